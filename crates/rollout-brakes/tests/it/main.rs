@@ -1,0 +1,1 @@
+//! Integration tests of `rollout-brakes` (one test binary per crate).

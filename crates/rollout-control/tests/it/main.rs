@@ -1,0 +1,1 @@
+//! Integration tests of `rollout-control` (one test binary per crate).

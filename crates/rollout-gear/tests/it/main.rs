@@ -1,0 +1,1 @@
+//! Integration tests of `rollout-gear` (one test binary per crate).

@@ -1,0 +1,3 @@
+//! `rollout-phm`: On-board PHM tire-wear estimation and Remaining Useful Life prognostics.
+//!
+//! (Being built: see the crate's issue.)

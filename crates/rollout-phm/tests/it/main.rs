@@ -1,0 +1,1 @@
+//! Integration tests of `rollout-phm` (one test binary per crate).

@@ -1,0 +1,1 @@
+//! Integration tests of `rollout-sim` (one test binary per crate).

@@ -1,0 +1,1 @@
+//! Integration tests of `rollout-tire` (one test binary per crate).

@@ -1,0 +1,1 @@
+//! Integration tests of `rollout-wear` (one test binary per crate).

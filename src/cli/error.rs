@@ -1,0 +1,57 @@
+//! The binary's error type: a one-line message and the process exit code.
+
+// Shared by the subcommands; some constructors are used only once every subcommand has landed.
+#![allow(dead_code)]
+
+use std::fmt::Display;
+use std::path::Path;
+
+/// Exit code: the simulation or computation failed (e.g. a numerical blow-up).
+pub const EXIT_FAILED: i32 = 1;
+/// Exit code: bad input (arguments, scenario, parameter values).
+pub const EXIT_BAD_INPUT: i32 = 2;
+/// Exit code: an output file could not be written.
+pub const EXIT_IO: i32 = 3;
+
+/// An error that ends the program with a one-line message on stderr and an exit code.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct CliError {
+    /// Process exit code ([`EXIT_FAILED`], [`EXIT_BAD_INPUT`] or [`EXIT_IO`]).
+    pub code: i32,
+    /// One-line message (without the `error: ` prefix).
+    pub message: String,
+}
+
+impl CliError {
+    /// Bad input: a value the user gave is not acceptable (exit code 2).
+    pub fn input(message: impl Display) -> Self {
+        Self {
+            code: EXIT_BAD_INPUT,
+            message: message.to_string(),
+        }
+    }
+
+    /// The computation itself failed (exit code 1).
+    pub fn failed(message: impl Display) -> Self {
+        Self {
+            code: EXIT_FAILED,
+            message: message.to_string(),
+        }
+    }
+
+    /// An output could not be written (exit code 3).
+    pub fn io(path: &Path, err: impl Display) -> Self {
+        Self {
+            code: EXIT_IO,
+            message: format!("cannot write {}: {err}", path.display()),
+        }
+    }
+}
+
+impl Display for CliError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for CliError {}

@@ -1,0 +1,84 @@
+//! Atomic output folders: files are written to a hidden staging folder beside the target and
+//! moved into place only by [`OutputDir::commit`], so a failed run never leaves a
+//! half-finished file that looks complete.
+
+// Shared by the subcommands; some helpers are used only once every subcommand has landed.
+#![allow(dead_code)]
+
+use super::CliError;
+use std::fs;
+use std::path::{Path, PathBuf};
+
+/// An output folder being filled. Dropping it without [`commit`](Self::commit) discards
+/// everything written so far.
+#[derive(Debug)]
+pub struct OutputDir {
+    target: PathBuf,
+    staging: PathBuf,
+    files: Vec<String>,
+    committed: bool,
+}
+
+impl OutputDir {
+    /// Prepares to write into `target` (created on commit if missing).
+    pub fn create(target: &Path) -> Result<Self, CliError> {
+        let name = target
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "out".to_owned());
+        let parent = match target.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        fs::create_dir_all(&parent).map_err(|e| CliError::io(&parent, e))?;
+        let staging = parent.join(format!(".{name}.partial-{}", std::process::id()));
+        if staging.exists() {
+            fs::remove_dir_all(&staging).map_err(|e| CliError::io(&staging, e))?;
+        }
+        fs::create_dir_all(&staging).map_err(|e| CliError::io(&staging, e))?;
+        Ok(Self {
+            target: target.to_path_buf(),
+            staging,
+            files: Vec::new(),
+            committed: false,
+        })
+    }
+
+    /// The folder the files will end up in.
+    pub fn target(&self) -> &Path {
+        &self.target
+    }
+
+    /// Writes one file (a plain name, e.g. `summary.json`) into the staging folder.
+    pub fn write(&mut self, name: &str, contents: impl AsRef<[u8]>) -> Result<(), CliError> {
+        let path = self.staging.join(name);
+        fs::write(&path, contents).map_err(|e| CliError::io(&path, e))?;
+        if !self.files.iter().any(|f| f == name) {
+            self.files.push(name.to_owned());
+        }
+        Ok(())
+    }
+
+    /// Moves every written file into the target folder and returns their final paths.
+    pub fn commit(mut self) -> Result<Vec<PathBuf>, CliError> {
+        fs::create_dir_all(&self.target).map_err(|e| CliError::io(&self.target, e))?;
+        let mut written = Vec::with_capacity(self.files.len());
+        for name in &self.files {
+            let from = self.staging.join(name);
+            let to = self.target.join(name);
+            fs::rename(&from, &to).map_err(|e| CliError::io(&to, e))?;
+            written.push(to);
+        }
+        self.committed = true;
+        let _ = fs::remove_dir_all(&self.staging);
+        Ok(written)
+    }
+}
+
+impl Drop for OutputDir {
+    fn drop(&mut self) {
+        if !self.committed {
+            let _ = fs::remove_dir_all(&self.staging);
+        }
+    }
+}
