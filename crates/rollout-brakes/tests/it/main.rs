@@ -1,1 +1,5 @@
 //! Integration tests of `rollout-brakes` (one test binary per crate).
+
+mod hydraulics;
+mod validation;
+mod wheel;
