@@ -1,1 +1,6 @@
 //! Integration tests of `rollout-phm` (one test binary per crate).
+
+mod bad_input;
+mod estimator;
+mod life;
+mod properties;

@@ -1,0 +1,186 @@
+//! Typed errors of `rollout-phm`: every variant carries the offending data.
+
+use thiserror::Error;
+
+/// Everything that can be wrong with the input of the PHM model or of a prognosis.
+///
+/// Each variant carries the data needed to fix the input (parameter name, value, allowed range,
+/// channel, sample index, condition name). Nothing in this crate panics on bad input.
+#[derive(Clone, Debug, PartialEq, Error)]
+#[non_exhaustive]
+pub enum PhmError {
+    /// A scalar parameter or argument is outside its allowed range (or not finite).
+    #[error("{name} = {value} is outside the allowed range [{min}, {max}]")]
+    OutOfRange {
+        /// Parameter or argument name.
+        name: &'static str,
+        /// Offending value.
+        value: f64,
+        /// Smallest allowed value.
+        min: f64,
+        /// Largest allowed value.
+        max: f64,
+    },
+    /// A parameter or argument that must be finite and strictly positive is not.
+    #[error("{name} = {value} must be finite and > 0")]
+    NotPositive {
+        /// Parameter or argument name.
+        name: &'static str,
+        /// Offending value.
+        value: f64,
+    },
+    /// A record channel does not have one sample per ground-speed sample.
+    #[error("channel `{channel}` of tire `{tire}` has {len} samples, expected {expected} (the ground-speed length)")]
+    LengthMismatch {
+        /// Tire name.
+        tire: String,
+        /// Channel name.
+        channel: &'static str,
+        /// Its length.
+        len: usize,
+        /// The ground-speed length.
+        expected: usize,
+    },
+    /// A record sample is not finite or is negative.
+    #[error(
+        "channel `{channel}` of `{tire}` sample {index} = {value}: samples must be finite and ≥ 0"
+    )]
+    InvalidSample {
+        /// Tire name (`aircraft` for the ground speed).
+        tire: String,
+        /// Channel name.
+        channel: &'static str,
+        /// Sample index.
+        index: usize,
+        /// Offending value.
+        value: f64,
+    },
+    /// A landing record is too short to integrate over.
+    #[error("a landing record needs at least {min} samples, got {len}")]
+    TooFewSamples {
+        /// Number of samples in the record.
+        len: usize,
+        /// Minimum number of samples.
+        min: usize,
+    },
+    /// A landing record has no tire channel.
+    #[error("the landing record has no tire channel")]
+    NoTires,
+    /// The shares of a landing-condition mix do not sum to 1.
+    #[error("the mix shares sum to {sum}, expected 1 within {tolerance}")]
+    SharesDoNotSumToOne {
+        /// Sum of the shares.
+        sum: f64,
+        /// Allowed deviation from 1.
+        tolerance: f64,
+    },
+    /// A share of a mix is negative or not finite.
+    #[error("the share of `{condition}` is {share}; shares must be finite and ≥ 0")]
+    NegativeShare {
+        /// Condition name.
+        condition: String,
+        /// Offending share.
+        share: f64,
+    },
+    /// A landing-condition name that does not parse.
+    #[error("unknown landing condition `{name}`: expected <dry|wet>-<calm|bump|constant>[-steering-failure], e.g. `dry-calm`")]
+    UnknownCondition {
+        /// The name given.
+        name: String,
+    },
+    /// A condition appears twice in a mix or in a wear table.
+    #[error("condition `{condition}` appears more than once in the {context}")]
+    DuplicateCondition {
+        /// Condition name.
+        condition: String,
+        /// `mix` or `wear table`.
+        context: &'static str,
+    },
+    /// A mix names a condition for which no per-landing wear is given.
+    #[error("the mix names `{condition}` but the wear table has no entry for it")]
+    MissingWear {
+        /// Condition name.
+        condition: String,
+    },
+    /// A mix with no condition.
+    #[error("the landing-condition mix is empty")]
+    EmptyMix,
+    /// A per-landing wear distribution is invalid.
+    #[error("per-landing wear of `{condition}`: {field} = {value} must be finite and ≥ 0 (and samples non-empty)")]
+    InvalidWear {
+        /// Condition name.
+        condition: String,
+        /// Offending field.
+        field: &'static str,
+        /// Offending value (NaN for an empty sample list).
+        value: f64,
+    },
+    /// The critical (removal) volume is not a finite positive number.
+    #[error("critical volume = {value} m³ must be finite and > 0")]
+    NonPositiveCriticalVolume {
+        /// Offending value.
+        value: f64,
+    },
+    /// The expected wear per landing of the mix is zero: the RUL would be infinite.
+    #[error(
+        "the expected wear per landing of the mix is {value} m³; it must be > 0 for a finite RUL"
+    )]
+    NoWear {
+        /// Expected wear per landing.
+        value: f64,
+    },
+    /// A Monte Carlo landing sequence did not reach the critical volume within the horizon.
+    #[error("Monte Carlo sample {sample} had not reached the critical volume after {max_landings} landings")]
+    HorizonExceeded {
+        /// Sample index.
+        sample: usize,
+        /// The landing horizon.
+        max_landings: u64,
+    },
+    /// The predictions given to a prognostic metric are unusable.
+    #[error("prognostic metric input: {reason} (prediction {index})")]
+    InvalidPredictions {
+        /// What is wrong.
+        reason: &'static str,
+        /// Index of the offending prediction (0 if the list is empty).
+        index: usize,
+    },
+}
+
+/// Checks that `value` is finite and in `[min, max]`.
+pub(crate) fn check_range(
+    name: &'static str,
+    value: f64,
+    min: f64,
+    max: f64,
+) -> Result<(), PhmError> {
+    if value.is_finite() && value >= min && value <= max {
+        Ok(())
+    } else {
+        Err(PhmError::OutOfRange {
+            name,
+            value,
+            min,
+            max,
+        })
+    }
+}
+
+/// Checks that `value` is finite and strictly positive.
+pub(crate) fn check_positive(name: &'static str, value: f64) -> Result<(), PhmError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(PhmError::NotPositive { name, value })
+    }
+}
+
+/// Checks that `value` is in `(0, max]`.
+pub(crate) fn check_positive_at_most(
+    name: &'static str,
+    value: f64,
+    max: f64,
+) -> Result<(), PhmError> {
+    check_positive(name, value)?;
+    check_range(name, value, 0.0, max)
+}

@@ -1,0 +1,91 @@
+//! The reduced tire model of the PHM estimator: the thesis's longitudinal Magic-Formula curve.
+//!
+//! μ(λ) = D·sin(C·atan(B·λ − E·(B·λ − atan(B·λ)))), Sh = Sv = 0 (MODEL.md §6.1, thesis
+//! Table 2.1 \[T\]). It is **re-implemented here** rather than taken from `rollout-tire`, because a
+//! focused crate may not depend on another `rollout-*` crate, and because the on-board model is
+//! deliberately reduced: pure longitudinal slip, no combined slip, no load or speed dependence.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{check_positive_at_most, check_range, PhmError};
+use crate::record::RunwayCondition;
+
+/// Largest |coefficient| accepted by [`MagicFormulaCurve::validate`] (a sanity bound, \[E\]).
+pub const MAX_COEFFICIENT: f64 = 100.0;
+
+/// Largest shape factor C accepted, − \[D\] (C = 2 makes the asymptote sin(π·C/2) zero).
+pub const MAX_SHAPE_FACTOR: f64 = 2.0;
+
+/// Largest peak friction coefficient D accepted, − \[E\] (no tire-runway pair exceeds it).
+pub const MAX_PEAK_FACTOR: f64 = 2.0;
+
+/// Four-coefficient Magic-Formula friction curve μ(λ) of the longitudinal slip ratio.
+///
+/// The curve is odd in λ; the estimator evaluates it at |λ| so the friction power is ≥ 0 for
+/// braking (λ > 0) and driving (λ < 0, spin-up overshoot) slip alike.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MagicFormulaCurve {
+    /// Stiffness factor B, − (dry 6.5, wet 10.5 \[T\]).
+    pub b: f64,
+    /// Shape factor C, − (dry 1.346, wet 1.323 \[T\]); must be in (0, 2].
+    pub c: f64,
+    /// Peak factor D = peak friction coefficient, − (dry 0.86, wet 0.43 \[T\]).
+    pub d: f64,
+    /// Curvature factor E, − (dry −4.0, wet −1.2 \[T\]); must be ≤ 1.
+    pub e: f64,
+}
+
+impl MagicFormulaCurve {
+    /// Thesis Table 2.1 longitudinal curve, dry runway \[T\]: B 6.5, C 1.346, D 0.86, E −4.0.
+    ///
+    /// ```
+    /// let dry = rollout_phm::MagicFormulaCurve::thesis_dry();
+    /// assert!((dry.mu(0.05) - 0.393).abs() < 1e-3); // MODEL.md §6.1 check value [D]
+    /// ```
+    pub fn thesis_dry() -> Self {
+        Self {
+            b: 6.5,
+            c: 1.346,
+            d: 0.86,
+            e: -4.0,
+        }
+    }
+
+    /// Thesis Table 2.1 longitudinal curve, wet runway \[T\]: B 10.5, C 1.323, D 0.43, E −1.2.
+    ///
+    /// ```
+    /// let wet = rollout_phm::MagicFormulaCurve::thesis_wet();
+    /// assert!((wet.mu(0.05) - 0.274).abs() < 1e-3); // MODEL.md §6.1 check value [D]
+    /// ```
+    pub fn thesis_wet() -> Self {
+        Self {
+            b: 10.5,
+            c: 1.323,
+            d: 0.43,
+            e: -1.2,
+        }
+    }
+
+    /// The thesis curve for a runway condition.
+    pub fn thesis(runway: RunwayCondition) -> Self {
+        match runway {
+            RunwayCondition::Dry => Self::thesis_dry(),
+            RunwayCondition::Wet => Self::thesis_wet(),
+        }
+    }
+
+    /// Friction coefficient μ(λ) (odd in λ; positive for positive slip).
+    pub fn mu(&self, slip: f64) -> f64 {
+        let bx = self.b * slip;
+        self.d * (self.c * (bx - self.e * (bx - bx.atan())).atan()).sin()
+    }
+
+    /// Checks 0 < B ≤ 100, 0 < C ≤ 2, 0 < D ≤ 2 and −100 ≤ E ≤ 1.
+    pub fn validate(&self) -> Result<(), PhmError> {
+        check_positive_at_most("magic_formula.b", self.b, MAX_COEFFICIENT)?;
+        check_positive_at_most("magic_formula.c", self.c, MAX_SHAPE_FACTOR)?;
+        check_positive_at_most("magic_formula.d", self.d, MAX_PEAK_FACTOR)?;
+        check_range("magic_formula.e", self.e, -MAX_COEFFICIENT, 1.0)
+    }
+}
