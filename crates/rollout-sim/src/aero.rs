@@ -1,0 +1,121 @@
+//! Ground-roll aerodynamics in the landing configuration (MODEL.md §5).
+//!
+//! With the relative wind V_a = V_body − W_body (W the wind, i.e. the gust, in body axes),
+//! q = ½ρ|V_a|² and sin β = V_a,y/|V_a|:
+//!
+//! - lateral-directional (total dynamic pressure, MODEL.md §5):
+//!   Y = q·S·(CYβ·sin β + CYδr·δr),
+//!   L = q·S·b·(Clβ·sin β + Clδr·δr + Clp·p·b/(2|V_a|)),
+//!   N = q·S·b·(Cnβ·sin β + Cnδr·δr + Cnr·r·b/(2|V_a|));
+//! - longitudinal (design choice, the spec is silent): lift, drag and Cm0 act on the flow in
+//!   the plane of symmetry, V_l² = V_a,x² + V_a,z², with drag along −(V_a,x, V_a,z) and lift
+//!   perpendicular to it in that plane, q_l = ½ρ·V_l². A wing in a pure cross-flow makes no
+//!   lift; at β ≈ 0 this is the usual q·S·CL, q·S·CD. The cross-flow force is the side force.
+//!
+//! Every product is written without dividing by |V_a| (q·sin β = ½ρ|V_a|·V_a,y), so the model
+//! is finite at zero airspeed. Forces and moments are about the CG, body axes.
+
+use crate::aircraft::{AircraftParams, Environment};
+use crate::vec3::Vec3;
+
+/// Aerodynamic forces and moments of one evaluation.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct AeroOutput {
+    /// Force on the airframe, body axes, N.
+    pub force_body_n: Vec3,
+    /// Moment about the CG, body axes (roll, pitch, yaw), N·m.
+    pub moment_body_nm: Vec3,
+    /// The yawing moment due to the rudder alone, q·S·b·Cnδr·δr, N·m (the rudder axis's
+    /// contribution, CAMPAIGNS.md).
+    pub rudder_yaw_moment_nm: f64,
+    /// Airspeed |V_a|, m/s.
+    pub airspeed_m_s: f64,
+    /// Sideslip angle β = asin(V_a,y/|V_a|), rad (0 at zero airspeed).
+    pub sideslip_rad: f64,
+}
+
+/// Aerodynamic forces for body velocity `velocity_body_m_s` (relative to the ground), wind
+/// `wind_body_m_s` (air velocity relative to the ground), body rates (p, q, r) and rudder
+/// deflection `rudder_rad`.
+///
+/// ```
+/// use rollout_sim::{aero_forces, AircraftParams, Environment, Vec3};
+/// let a = AircraftParams::business_jet_a();
+/// let out = aero_forces(&a, &Environment::sea_level(), Vec3::new(50.0, 0.0, 0.0), Vec3::ZERO, Vec3::ZERO, 0.0);
+/// // drag ½ρV²S·CD = 0.5·1.225·2500·21.5·0.157
+/// assert!((out.force_body_n.x + 0.5 * 1.225 * 2500.0 * 21.5 * 0.157).abs() < 1e-6);
+/// ```
+#[inline]
+pub fn aero_forces(
+    aircraft: &AircraftParams,
+    env: &Environment,
+    velocity_body_m_s: Vec3,
+    wind_body_m_s: Vec3,
+    rates_body_rad_s: Vec3,
+    rudder_rad: f64,
+) -> AeroOutput {
+    let c = &aircraft.aero;
+    let s = aircraft.wing_area_m2;
+    let b = aircraft.span_m;
+    let half_rho = 0.5 * env.air_density_kg_m3;
+    let va = velocity_body_m_s - wind_body_m_s;
+    let va2 = va.dot(va);
+    let va_mag = va2.sqrt();
+    let vl = (va.x * va.x + va.z * va.z).sqrt();
+
+    // Longitudinal: drag along −(Va,x, Va,z), lift ⟂ to it in the plane of symmetry.
+    let kl = half_rho * s * vl;
+    let fx = kl * (-c.c_drag * va.x + c.c_lift * va.z);
+    let fz = kl * (-c.c_drag * va.z - c.c_lift * va.x);
+    let pitch = half_rho * s * aircraft.mean_chord_m * c.c_m0 * vl * vl;
+
+    // Lateral-directional: q·sinβ = ½ρ|Va|·Va,y; q·r̂ = ½ρ|Va|·r·b/2.
+    let q = half_rho * va2;
+    let q_sin_beta = half_rho * va_mag * va.y;
+    let q_rate = half_rho * va_mag * 0.5 * b;
+    let fy = s * (c.c_y_beta * q_sin_beta + c.c_y_dr * q * rudder_rad);
+    let rudder_yaw = q * s * b * c.c_n_dr * rudder_rad;
+    let roll = s
+        * b
+        * (c.c_l_beta * q_sin_beta
+            + c.c_l_dr * q * rudder_rad
+            + c.c_l_p * q_rate * rates_body_rad_s.x);
+    let yaw =
+        s * b * (c.c_n_beta * q_sin_beta + c.c_n_r * q_rate * rates_body_rad_s.z) + rudder_yaw;
+
+    let sideslip_rad = if va_mag > 0.0 {
+        (va.y / va_mag).clamp(-1.0, 1.0).asin()
+    } else {
+        0.0
+    };
+    AeroOutput {
+        force_body_n: Vec3::new(fx, fy, fz),
+        moment_body_nm: Vec3::new(roll, pitch, yaw),
+        rudder_yaw_moment_nm: rudder_yaw,
+        airspeed_m_s: va_mag,
+        sideslip_rad,
+    }
+}
+
+/// Maximum rudder yaw-moment authority at speed V (MODEL.md §5):
+/// M_R,max(V) = ½ρV²·S·b·|Cnδr|·δr,max, N·m.
+///
+/// ```
+/// use rollout_sim::{rudder_authority_nm, AircraftParams, Environment};
+/// let m = rudder_authority_nm(&AircraftParams::business_jet_a(), &Environment::sea_level(), 50.0, 10f64.to_radians());
+/// assert!((m - 0.5 * 1.225 * 2500.0 * 21.5 * 10.4 * 0.0698 * 10f64.to_radians()).abs() < 1e-6);
+/// ```
+pub fn rudder_authority_nm(
+    aircraft: &AircraftParams,
+    env: &Environment,
+    speed_m_s: f64,
+    rudder_max_rad: f64,
+) -> f64 {
+    0.5 * env.air_density_kg_m3
+        * speed_m_s
+        * speed_m_s
+        * aircraft.wing_area_m2
+        * aircraft.span_m
+        * aircraft.aero.c_n_dr.abs()
+        * rudder_max_rad
+}

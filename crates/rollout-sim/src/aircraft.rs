@@ -1,0 +1,233 @@
+//! Airframe parameters of the reference aircraft (MODEL.md §2, §5) and the environment.
+//!
+//! The gear geometry (attachment points, struts, tires) lives in the gear-leg parameters of
+//! the scenario; this module holds what belongs to the rigid airframe: mass, inertia,
+//! reference areas and the ground-roll aerodynamic coefficients.
+
+use crate::error::{check_range, check_range_open_min, ScenarioError};
+use serde::{Deserialize, Serialize};
+
+/// Sea-level ISA air density, kg/m³ [S].
+pub const SEA_LEVEL_DENSITY_KG_M3: f64 = 1.225;
+/// Standard gravity, m/s² [S].
+pub const STANDARD_GRAVITY_M_S2: f64 = 9.80665;
+
+/// Air and gravity.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Environment {
+    /// Air density, kg/m³. Default 1.225 (sea-level ISA) [S]. Allowed 0.5–1.5.
+    pub air_density_kg_m3: f64,
+    /// Gravitational acceleration, m/s². Default 9.80665 [S]. Allowed 9.7–9.9.
+    pub gravity_m_s2: f64,
+}
+
+impl Environment {
+    /// Sea-level ISA, standard gravity.
+    ///
+    /// ```
+    /// let env = rollout_sim::Environment::sea_level();
+    /// assert_eq!(env.air_density_kg_m3, 1.225);
+    /// ```
+    pub fn sea_level() -> Self {
+        Self {
+            air_density_kg_m3: SEA_LEVEL_DENSITY_KG_M3,
+            gravity_m_s2: STANDARD_GRAVITY_M_S2,
+        }
+    }
+
+    /// Checks the ranges; `path` is the field path prefix (e.g. `environment`).
+    pub fn validate(&self, path: &str) -> Result<(), ScenarioError> {
+        check_range(
+            &format!("{path}.air_density_kg_m3"),
+            self.air_density_kg_m3,
+            0.5,
+            1.5,
+        )?;
+        check_range(&format!("{path}.gravity_m_s2"), self.gravity_m_s2, 9.7, 9.9)
+    }
+}
+
+impl Default for Environment {
+    fn default() -> Self {
+        Self::sea_level()
+    }
+}
+
+/// Ground-roll aerodynamic coefficients, landing configuration (MODEL.md §5).
+///
+/// Naming: `c_lift`, `c_drag` lift and drag; `c_y_*` side force, `c_l_*` rolling moment,
+/// `c_m*` pitching moment, `c_n_*` yawing moment; suffix `beta` per rad of sideslip (applied
+/// to sin β), `dr` per rad of rudder, `r`/`p` per unit of non-dimensional rate r·b/2V, p·b/2V.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct AeroCoefficients {
+    /// CL at the ground attitude, flaps landing. Default 0.61 [S][D]; calibration range
+    /// 0.4–1.2; allowed 0–2.
+    pub c_lift: f64,
+    /// CD at the ground attitude, gear down, flaps landing. Default 0.157 [S][D];
+    /// calibration range 0.10–0.30; allowed 0–1.
+    pub c_drag: f64,
+    /// CYβ, /rad. Default −0.626 [S]; calibration range 0.25–1.0× this; allowed −3–0.
+    pub c_y_beta: f64,
+    /// Cnβ, /rad. Default +0.1434 [S]; calibration range 0.25–1.0× this; allowed 0–1.
+    pub c_n_beta: f64,
+    /// Clβ, /rad. Default −0.165 [S]; allowed −1–1.
+    pub c_l_beta: f64,
+    /// CYδr, /rad. Default +0.1574 [T][S]; allowed 0–1.
+    pub c_y_dr: f64,
+    /// Cnδr, /rad. Default −0.0698 [S] (positive rudder yaws nose left); allowed −1–0.
+    pub c_n_dr: f64,
+    /// Clδr, /rad. Default +0.0175 [S]; allowed −0.5–0.5.
+    pub c_l_dr: f64,
+    /// Cnr, per unit r·b/2V. Default −0.13 [D]; allowed −2–0.
+    pub c_n_r: f64,
+    /// Clp, per unit p·b/2V. Default −0.81 [S][D]; allowed −3–0.
+    pub c_l_p: f64,
+    /// Cm0 at the ground attitude. Default −0.048 [S][D]; allowed −0.5–0.5.
+    pub c_m0: f64,
+}
+
+impl AeroCoefficients {
+    /// Stengel's Business Jet A values as MODEL.md §5 tabulates them.
+    ///
+    /// ```
+    /// let c = rollout_sim::AeroCoefficients::business_jet_a();
+    /// assert_eq!(c.c_lift, 0.61);
+    /// assert!(c.validate("aircraft.aero").is_ok());
+    /// ```
+    pub fn business_jet_a() -> Self {
+        Self {
+            c_lift: 0.61,
+            c_drag: 0.157,
+            c_y_beta: -0.626,
+            c_n_beta: 0.1434,
+            c_l_beta: -0.165,
+            c_y_dr: 0.1574,
+            c_n_dr: -0.0698,
+            c_l_dr: 0.0175,
+            c_n_r: -0.13,
+            c_l_p: -0.81,
+            c_m0: -0.048,
+        }
+    }
+
+    /// Checks the ranges; `path` is the field path prefix.
+    pub fn validate(&self, path: &str) -> Result<(), ScenarioError> {
+        let fields: [(&str, f64, f64, f64); 11] = [
+            ("c_lift", self.c_lift, 0.0, 2.0),
+            ("c_drag", self.c_drag, 0.0, 1.0),
+            ("c_y_beta", self.c_y_beta, -3.0, 0.0),
+            ("c_n_beta", self.c_n_beta, 0.0, 1.0),
+            ("c_l_beta", self.c_l_beta, -1.0, 1.0),
+            ("c_y_dr", self.c_y_dr, 0.0, 1.0),
+            ("c_n_dr", self.c_n_dr, -1.0, 0.0),
+            ("c_l_dr", self.c_l_dr, -0.5, 0.5),
+            ("c_n_r", self.c_n_r, -2.0, 0.0),
+            ("c_l_p", self.c_l_p, -3.0, 0.0),
+            ("c_m0", self.c_m0, -0.5, 0.5),
+        ];
+        for (name, value, min, max) in fields {
+            check_range(&format!("{path}.{name}"), value, min, max)?;
+        }
+        Ok(())
+    }
+}
+
+impl Default for AeroCoefficients {
+    fn default() -> Self {
+        Self::business_jet_a()
+    }
+}
+
+/// Mass, inertia and reference geometry of the airframe (MODEL.md §2).
+///
+/// The mass is the whole aircraft's, unsprung gear masses included (the gear legs hold
+/// their unsprung masses; the simulator gives the rigid airframe the rest in the vertical).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct AircraftParams {
+    /// Total mass, kg. Default 4,536 (10,000 lb) [T][S]. Allowed 1,000–20,000.
+    pub mass_kg: f64,
+    /// Roll inertia Ixx about the CG, body axes, kg·m². Default 35,926.5 [S].
+    pub ixx_kg_m2: f64,
+    /// Pitch inertia Iyy, kg·m². Default 33,940.7 [S].
+    pub iyy_kg_m2: f64,
+    /// Yaw inertia Izz, kg·m². Default 67,085.5 [S].
+    pub izz_kg_m2: f64,
+    /// Product of inertia Ixz = ∫x·z dm, body axes, kg·m². Default 3,418.17 [S];
+    /// must satisfy Ixz² < Ixx·Izz.
+    pub ixz_kg_m2: f64,
+    /// Wing reference area S, m². Default 21.5 [S]. Allowed 5–100.
+    pub wing_area_m2: f64,
+    /// Wing span b, m. Default 10.4 [S]. Allowed 3–40.
+    pub span_m: f64,
+    /// Mean aerodynamic chord c̄, m. Default 2.14 [S]. Allowed 0.5–10.
+    pub mean_chord_m: f64,
+    /// Ground-roll aerodynamic coefficients.
+    pub aero: AeroCoefficients,
+}
+
+impl AircraftParams {
+    /// The thesis aircraft: Stengel's Business Jet A (MODEL.md §2).
+    ///
+    /// ```
+    /// let a = rollout_sim::AircraftParams::business_jet_a();
+    /// assert_eq!(a.mass_kg, 4536.0);
+    /// assert!(a.validate("aircraft").is_ok());
+    /// ```
+    pub fn business_jet_a() -> Self {
+        Self {
+            mass_kg: 4536.0,
+            ixx_kg_m2: 35_926.5,
+            iyy_kg_m2: 33_940.7,
+            izz_kg_m2: 67_085.5,
+            ixz_kg_m2: 3_418.17,
+            wing_area_m2: 21.5,
+            span_m: 10.4,
+            mean_chord_m: 2.14,
+            aero: AeroCoefficients::business_jet_a(),
+        }
+    }
+
+    /// Checks the ranges; `path` is the field path prefix (e.g. `aircraft`).
+    pub fn validate(&self, path: &str) -> Result<(), ScenarioError> {
+        check_range(&format!("{path}.mass_kg"), self.mass_kg, 1_000.0, 20_000.0)?;
+        for (name, value) in [
+            ("ixx_kg_m2", self.ixx_kg_m2),
+            ("iyy_kg_m2", self.iyy_kg_m2),
+            ("izz_kg_m2", self.izz_kg_m2),
+        ] {
+            check_range_open_min(&format!("{path}.{name}"), value, 0.0, 1e7)?;
+        }
+        let bound = (self.ixx_kg_m2 * self.izz_kg_m2).sqrt();
+        if !(self.ixz_kg_m2.is_finite() && self.ixz_kg_m2.abs() < bound) {
+            return Err(ScenarioError::out_of_range(
+                format!("{path}.ixz_kg_m2"),
+                self.ixz_kg_m2,
+                -bound,
+                bound,
+            ));
+        }
+        check_range(
+            &format!("{path}.wing_area_m2"),
+            self.wing_area_m2,
+            5.0,
+            100.0,
+        )?;
+        check_range(&format!("{path}.span_m"), self.span_m, 3.0, 40.0)?;
+        check_range(
+            &format!("{path}.mean_chord_m"),
+            self.mean_chord_m,
+            0.5,
+            10.0,
+        )?;
+        self.aero.validate(&format!("{path}.aero"))
+    }
+}
+
+impl Default for AircraftParams {
+    fn default() -> Self {
+        Self::business_jet_a()
+    }
+}

@@ -1,0 +1,110 @@
+//! Discrete events of a roll-out, detected between integration steps, with their times.
+
+use serde::Serialize;
+use std::fmt;
+
+/// A main wheel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MainWheel {
+    /// Left main wheel (y < 0).
+    Left,
+    /// Right main wheel (y > 0).
+    Right,
+}
+
+impl fmt::Display for MainWheel {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Self::Left => "left",
+            Self::Right => "right",
+        })
+    }
+}
+
+/// Why the run ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum StopReason {
+    /// Ground speed fell below the stop speed (taxi speed).
+    TaxiSpeed,
+    /// The time cap was reached.
+    TimeCap,
+}
+
+/// What happened.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum EventKind {
+    /// Start of the run (main-gear touchdown).
+    Touchdown,
+    /// A main wheel has spun up: its slip ratio first fell below the spin-up threshold.
+    SpinUp {
+        /// Which wheel.
+        wheel: MainWheel,
+    },
+    /// Brakes-on time reached (antiskid braking allowed, thrust decays).
+    BrakesOn,
+    /// The gust starts.
+    GustOnset,
+    /// The steering actuator fails.
+    SteeringFailure,
+    /// The stand-by axis (differential brakes) is switched on.
+    StandbyActivated,
+    /// |y| exceeded the corridor half-width.
+    CorridorExit {
+        /// Lateral offset at exit, m.
+        lateral_m: f64,
+    },
+    /// |y| came back inside the corridor.
+    CorridorReentry,
+    /// A main wheel's slip ratio rose above the locked-wheel threshold (above the counting speed).
+    WheelLocked {
+        /// Which wheel.
+        wheel: MainWheel,
+    },
+    /// A locked main wheel's slip ratio fell back below the threshold.
+    WheelUnlocked {
+        /// Which wheel.
+        wheel: MainWheel,
+    },
+    /// End of the run.
+    Stop {
+        /// Why.
+        reason: StopReason,
+    },
+}
+
+/// An event and its time.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Event {
+    /// Simulated time, s.
+    pub time_s: f64,
+    /// What happened.
+    #[serde(flatten)]
+    pub kind: EventKind,
+}
+
+impl fmt::Display for Event {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{:9.4} s  ", self.time_s)?;
+        match self.kind {
+            EventKind::Touchdown => write!(f, "touchdown"),
+            EventKind::SpinUp { wheel } => write!(f, "{wheel} main wheel spun up"),
+            EventKind::BrakesOn => write!(f, "brakes on"),
+            EventKind::GustOnset => write!(f, "gust onset"),
+            EventKind::SteeringFailure => write!(f, "steering actuator failure"),
+            EventKind::StandbyActivated => write!(f, "stand-by differential brakes activated"),
+            EventKind::CorridorExit { lateral_m } => {
+                write!(f, "left the corridor (y = {lateral_m:+.3} m)")
+            }
+            EventKind::CorridorReentry => write!(f, "back inside the corridor"),
+            EventKind::WheelLocked { wheel } => write!(f, "{wheel} main wheel locked"),
+            EventKind::WheelUnlocked { wheel } => write!(f, "{wheel} main wheel unlocked"),
+            EventKind::Stop { reason } => match reason {
+                StopReason::TaxiSpeed => write!(f, "stop: taxi speed reached"),
+                StopReason::TimeCap => write!(f, "stop: time cap reached"),
+            },
+        }
+    }
+}

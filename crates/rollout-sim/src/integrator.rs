@@ -1,0 +1,116 @@
+//! Time integration, kept apart from the models so another mode can be added beside the
+//! reference without touching it.
+//!
+//! The reference is the classical fixed-step 4th-order Runge–Kutta method (MODEL.md §3,
+//! h = 1e-4 s [T]): k1 = f(t, y), k2 = f(t + h/2, y + h/2·k1), k3 = f(t + h/2, y + h/2·k2),
+//! k4 = f(t + h, y + h·k3), y' = y + h/6·(k1 + 2·k2 + 2·k3 + k4). The operations are always
+//! done in this order, so a run is bit-for-bit reproducible. Any `Copy` state with
+//! `Add` and `Mul<f64>` can be integrated ([`OdeState`]).
+
+use crate::error::{check_range, ScenarioError};
+use core::ops::{Add, Mul};
+use serde::{Deserialize, Serialize};
+
+/// Reference integration step, s [T].
+pub const REFERENCE_STEP_S: f64 = 1e-4;
+/// Default controller sampling rate, Hz [T][E] (MODEL.md §8: 1 kHz).
+pub const CONTROLLER_RATE_HZ: f64 = 1000.0;
+
+/// A state an integrator can advance: `state + derivative·h`.
+pub trait OdeState: Copy + Add<Output = Self> + Mul<f64, Output = Self> {}
+impl<T: Copy + Add<Output = T> + Mul<f64, Output = T>> OdeState for T {}
+
+/// Integration method.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum IntegrationMethod {
+    /// Classical fixed-step RK4, the reference [T].
+    Rk4,
+}
+
+/// Integrator and sampling settings.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct IntegratorSettings {
+    /// Method. Default `Rk4` [T].
+    pub method: IntegrationMethod,
+    /// Fixed step h, s. Default 1e-4 [T]. Allowed 1e-6–1e-3; the controller period must be
+    /// a whole number of steps.
+    pub step_s: f64,
+    /// Sampling rate of the discrete controllers (directional control and antiskid), Hz.
+    /// Default 1,000 [T][E]. Allowed 10–100,000. Outputs are held (zero-order hold) between
+    /// samples, across the RK4 stages.
+    pub controller_rate_hz: f64,
+}
+
+impl Default for IntegratorSettings {
+    fn default() -> Self {
+        Self {
+            method: IntegrationMethod::Rk4,
+            step_s: REFERENCE_STEP_S,
+            controller_rate_hz: CONTROLLER_RATE_HZ,
+        }
+    }
+}
+
+/// How many integration steps make one period of `rate_hz`, if it is a whole number (to
+/// 1e-6 relative).
+pub fn steps_per_period(step_s: f64, rate_hz: f64) -> Option<u64> {
+    let n = 1.0 / (rate_hz * step_s);
+    let k = n.round();
+    if k >= 1.0 && (n - k).abs() <= 1e-6 * k {
+        Some(k as u64)
+    } else {
+        None
+    }
+}
+
+impl IntegratorSettings {
+    /// Checks the ranges and that the controller period is a whole number of steps.
+    pub fn validate(&self, path: &str) -> Result<(), ScenarioError> {
+        check_range(&format!("{path}.step_s"), self.step_s, 1e-6, 1e-3)?;
+        check_range(
+            &format!("{path}.controller_rate_hz"),
+            self.controller_rate_hz,
+            10.0,
+            100_000.0,
+        )?;
+        if steps_per_period(self.step_s, self.controller_rate_hz).is_none() {
+            return Err(ScenarioError::invalid(
+                format!("{path}.controller_rate_hz"),
+                format!(
+                    "the controller period 1/{} s must be a whole number of integration steps of {} s",
+                    self.controller_rate_hz, self.step_s
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// One classical RK4 step of `y' = f(t, y)` from `(t, y)` with step `h`.
+///
+/// `f` returns the derivative and an output of the model at that stage; the output of the
+/// first stage (at `t`, `y`) is returned with the new state, so a recorder gets the model's
+/// outputs at every step without an extra evaluation.
+///
+/// ```
+/// use rollout_sim::rk4_step;
+/// // y' = −y from y(0) = 1: one step of 0.1 against exp(−0.1)
+/// let (y, _) = rk4_step(0.0, 1.0_f64, 0.1, |_, y: &f64| (-*y, ()));
+/// assert!((y - (-0.1f64).exp()).abs() < 1e-6);
+/// ```
+#[inline]
+pub fn rk4_step<S: OdeState, O>(
+    t: f64,
+    y: S,
+    h: f64,
+    mut f: impl FnMut(f64, &S) -> (S, O),
+) -> (S, O) {
+    let half = 0.5 * h;
+    let (k1, out) = f(t, &y);
+    let (k2, _) = f(t + half, &(y + k1 * half));
+    let (k3, _) = f(t + half, &(y + k2 * half));
+    let (k4, _) = f(t + h, &(y + k3 * h));
+    let next = y + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+    (next, out)
+}
