@@ -7,18 +7,18 @@
 use crate::error::{check_range, check_range_open_min, ScenarioError};
 use serde::{Deserialize, Serialize};
 
-/// Sea-level ISA air density, kg/m³ [S].
+/// Sea-level ISA air density, kg/m³ \[S\].
 pub const SEA_LEVEL_DENSITY_KG_M3: f64 = 1.225;
-/// Standard gravity, m/s² [S].
+/// Standard gravity, m/s² \[S\].
 pub const STANDARD_GRAVITY_M_S2: f64 = 9.80665;
 
 /// Air and gravity.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Environment {
-    /// Air density, kg/m³. Default 1.225 (sea-level ISA) [S]. Allowed 0.5–1.5.
+    /// Air density, kg/m³. Default 1.225 (sea-level ISA) \[S\]. Allowed 0.5–1.5.
     pub air_density_kg_m3: f64,
-    /// Gravitational acceleration, m/s². Default 9.80665 [S]. Allowed 9.7–9.9.
+    /// Gravitational acceleration, m/s². Default 9.80665 \[S\]. Allowed 9.7–9.9.
     pub gravity_m_s2: f64,
 }
 
@@ -62,29 +62,29 @@ impl Default for Environment {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct AeroCoefficients {
-    /// CL at the ground attitude, flaps landing. Default 0.61 [S][D]; calibration range
+    /// CL at the ground attitude, flaps landing. Default 0.61 \[S\]\[D\]; calibration range
     /// 0.4–1.2; allowed 0–2.
     pub c_lift: f64,
-    /// CD at the ground attitude, gear down, flaps landing. Default 0.157 [S][D];
+    /// CD at the ground attitude, gear down, flaps landing. Default 0.157 \[S\]\[D\];
     /// calibration range 0.10–0.30; allowed 0–1.
     pub c_drag: f64,
-    /// CYβ, /rad. Default −0.626 [S]; calibration range 0.25–1.0× this; allowed −3–0.
+    /// CYβ, /rad. Default −0.626 \[S\]; calibration range 0.25–1.0× this; allowed −3–0.
     pub c_y_beta: f64,
-    /// Cnβ, /rad. Default +0.1434 [S]; calibration range 0.25–1.0× this; allowed 0–1.
+    /// Cnβ, /rad. Default +0.1434 \[S\]; calibration range 0.25–1.0× this; allowed 0–1.
     pub c_n_beta: f64,
-    /// Clβ, /rad. Default −0.165 [S]; allowed −1–1.
+    /// Clβ, /rad. Default −0.165 \[S\]; allowed −1–1.
     pub c_l_beta: f64,
-    /// CYδr, /rad. Default +0.1574 [T][S]; allowed 0–1.
+    /// CYδr, /rad. Default +0.1574 \[T\]\[S\]; allowed 0–1.
     pub c_y_dr: f64,
-    /// Cnδr, /rad. Default −0.0698 [S] (positive rudder yaws nose left); allowed −1–0.
+    /// Cnδr, /rad. Default −0.0698 \[S\] (positive rudder yaws nose left); allowed −1–0.
     pub c_n_dr: f64,
-    /// Clδr, /rad. Default +0.0175 [S]; allowed −0.5–0.5.
+    /// Clδr, /rad. Default +0.0175 \[S\]; allowed −0.5–0.5.
     pub c_l_dr: f64,
-    /// Cnr, per unit r·b/2V. Default −0.13 [D]; allowed −2–0.
+    /// Cnr, per unit r·b/2V. Default −0.13 \[D\]; allowed −2–0.
     pub c_n_r: f64,
-    /// Clp, per unit p·b/2V. Default −0.81 [S][D]; allowed −3–0.
+    /// Clp, per unit p·b/2V. Default −0.81 \[S\]\[D\]; allowed −3–0.
     pub c_l_p: f64,
-    /// Cm0 at the ground attitude. Default −0.048 [S][D]; allowed −0.5–0.5.
+    /// Cm0 at the ground attitude. Default −0.048 \[S\]\[D\]; allowed −0.5–0.5.
     pub c_m0: f64,
 }
 
@@ -147,22 +147,22 @@ impl Default for AeroCoefficients {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct AircraftParams {
-    /// Total mass, kg. Default 4,536 (10,000 lb) [T][S]. Allowed 1,000–20,000.
+    /// Total mass, kg. Default 4,536 (10,000 lb) \[T\]\[S\]. Allowed 1,000–20,000.
     pub mass_kg: f64,
-    /// Roll inertia Ixx about the CG, body axes, kg·m². Default 35,926.5 [S].
+    /// Roll inertia Ixx about the CG, body axes, kg·m². Default 35,926.5 \[S\].
     pub ixx_kg_m2: f64,
-    /// Pitch inertia Iyy, kg·m². Default 33,940.7 [S].
+    /// Pitch inertia Iyy, kg·m². Default 33,940.7 \[S\].
     pub iyy_kg_m2: f64,
-    /// Yaw inertia Izz, kg·m². Default 67,085.5 [S].
+    /// Yaw inertia Izz, kg·m². Default 67,085.5 \[S\].
     pub izz_kg_m2: f64,
-    /// Product of inertia Ixz = ∫x·z dm, body axes, kg·m². Default 3,418.17 [S];
+    /// Product of inertia Ixz = ∫x·z dm, body axes, kg·m². Default 3,418.17 \[S\];
     /// must satisfy Ixz² < Ixx·Izz.
     pub ixz_kg_m2: f64,
-    /// Wing reference area S, m². Default 21.5 [S]. Allowed 5–100.
+    /// Wing reference area S, m². Default 21.5 \[S\]. Allowed 5–100.
     pub wing_area_m2: f64,
-    /// Wing span b, m. Default 10.4 [S]. Allowed 3–40.
+    /// Wing span b, m. Default 10.4 \[S\]. Allowed 3–40.
     pub span_m: f64,
-    /// Mean aerodynamic chord c̄, m. Default 2.14 [S]. Allowed 0.5–10.
+    /// Mean aerodynamic chord c̄, m. Default 2.14 \[S\]. Allowed 0.5–10.
     pub mean_chord_m: f64,
     /// Ground-roll aerodynamic coefficients.
     pub aero: AeroCoefficients,

@@ -4,18 +4,18 @@
 //! - bump: v_w = (U/2)·(1 − cos(2π·s/L)) for 0 < s < L, zero otherwise;
 //! - constant: the same rise for 0 < s < L/2, then v_w = U for s ≥ L/2.
 //!
-//! U = U_de = 15.24 m/s (50 ft/s) [T], L = 25·c̄ = 53.5 m [T][D] (the thesis text is garbled
+//! U = U_de = 15.24 m/s (50 ft/s) \[T\], L = 25·c̄ = 53.5 m \[T\]\[D\] (the thesis text is garbled
 //! around the length, so it is a parameter). A gust "from the left" blows toward +y
 //! (positive, MODEL.md §1): the aircraft weathercocks left (negative yaw) and drifts right.
 
 use crate::error::{check_range, ScenarioError};
 use serde::{Deserialize, Serialize};
 
-/// Derived gust velocity U_de = 50 ft/s, m/s [T].
+/// Derived gust velocity U_de = 50 ft/s, m/s \[T\].
 pub const DERIVED_GUST_VELOCITY_M_S: f64 = 15.24;
-/// Gust onset time t_g, s [T].
+/// Gust onset time t_g, s \[T\].
 pub const GUST_ONSET_S: f64 = 3.0;
-/// Gust length 25·c̄ with c̄ = 2.14 m, m [T][D].
+/// Gust length 25·c̄ with c̄ = 2.14 m, m \[T\]\[D\].
 pub const GUST_LENGTH_M: f64 = 25.0 * 2.14;
 
 /// Which side the gust comes from.
@@ -41,11 +41,11 @@ impl GustSide {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct GustParams {
-    /// Peak (bump) or plateau (constant) lateral wind U, m/s. Default 15.24 [T]. Allowed 0–40.
+    /// Peak (bump) or plateau (constant) lateral wind U, m/s. Default 15.24 \[T\]. Allowed 0–40.
     pub amplitude_m_s: f64,
-    /// Onset time t_g, s. Default 3.0 [T]. Allowed 0–200.
+    /// Onset time t_g, s. Default 3.0 \[T\]. Allowed 0–200.
     pub onset_s: f64,
-    /// Gust length L (full 1−cos wavelength), m. Default 53.5 = 25·c̄ [T][D]. Allowed 1–1000.
+    /// Gust length L (full 1−cos wavelength), m. Default 53.5 = 25·c̄ \[T\]\[D\]. Allowed 1–1000.
     pub length_m: f64,
     /// Side the wind comes from. Default `FromLeft` (positive gust).
     pub from: GustSide,

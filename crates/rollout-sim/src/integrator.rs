@@ -2,7 +2,7 @@
 //! reference without touching it.
 //!
 //! The reference is the classical fixed-step 4th-order Runge–Kutta method (MODEL.md §3,
-//! h = 1e-4 s [T]): k1 = f(t, y), k2 = f(t + h/2, y + h/2·k1), k3 = f(t + h/2, y + h/2·k2),
+//! h = 1e-4 s \[T\]): k1 = f(t, y), k2 = f(t + h/2, y + h/2·k1), k3 = f(t + h/2, y + h/2·k2),
 //! k4 = f(t + h, y + h·k3), y' = y + h/6·(k1 + 2·k2 + 2·k3 + k4). The operations are always
 //! done in this order, so a run is bit-for-bit reproducible. Any `Copy` state with
 //! `Add` and `Mul<f64>` can be integrated ([`OdeState`]).
@@ -11,9 +11,9 @@ use crate::error::{check_range, ScenarioError};
 use core::ops::{Add, Mul};
 use serde::{Deserialize, Serialize};
 
-/// Reference integration step, s [T].
+/// Reference integration step, s \[T\].
 pub const REFERENCE_STEP_S: f64 = 1e-4;
-/// Default controller sampling rate, Hz [T][E] (MODEL.md §8: 1 kHz).
+/// Default controller sampling rate, Hz \[T\]\[E\] (MODEL.md §8: 1 kHz).
 pub const CONTROLLER_RATE_HZ: f64 = 1000.0;
 
 /// A state an integrator can advance: `state + derivative·h`.
@@ -23,7 +23,7 @@ impl<T: Copy + Add<Output = T> + Mul<f64, Output = T>> OdeState for T {}
 /// Integration method.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum IntegrationMethod {
-    /// Classical fixed-step RK4, the reference [T].
+    /// Classical fixed-step RK4, the reference \[T\].
     Rk4,
 }
 
@@ -31,13 +31,13 @@ pub enum IntegrationMethod {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct IntegratorSettings {
-    /// Method. Default `Rk4` [T].
+    /// Method. Default `Rk4` \[T\].
     pub method: IntegrationMethod,
-    /// Fixed step h, s. Default 1e-4 [T]. Allowed 1e-6–1e-3; the controller period must be
+    /// Fixed step h, s. Default 1e-4 \[T\]. Allowed 1e-6–1e-3; the controller period must be
     /// a whole number of steps.
     pub step_s: f64,
     /// Sampling rate of the discrete controllers (directional control and antiskid), Hz.
-    /// Default 1,000 [T][E]. Allowed 10–100,000. Outputs are held (zero-order hold) between
+    /// Default 1,000 \[T\]\[E\]. Allowed 10–100,000. Outputs are held (zero-order hold) between
     /// samples, across the RK4 stages.
     pub controller_rate_hz: f64,
 }

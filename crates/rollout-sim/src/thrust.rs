@@ -2,23 +2,23 @@
 //! decay to idle (modelled as zero), T(t) = T0 for t < t_b, T0·exp(−(t − t_b)/τ_T) after.
 //!
 //! Thrust acts along the body x axis through the CG (symmetric thrust, MODEL.md §9; the
-//! engines' vertical offset is neglected [E]).
+//! engines' vertical offset is neglected \[E\]).
 
 use crate::error::{check_range, ScenarioError};
 use serde::{Deserialize, Serialize};
 
-/// Thrust decay time constant τ_T after brakes-on, s [T][E].
+/// Thrust decay time constant τ_T after brakes-on, s \[T\]\[E\].
 pub const THRUST_DECAY_TIME_S: f64 = 0.25;
-/// Maximum static thrust of both engines at sea level, N [S] (upper bound of a fixed level).
+/// Maximum static thrust of both engines at sea level, N \[S\] (upper bound of a fixed level).
 pub const MAX_STATIC_THRUST_N: f64 = 26_243.0;
 
 /// The thrust level held until the decay starts.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub enum ThrustLevel {
-    /// Equal to the aerodynamic drag at touchdown (the thesis's choice) [T].
+    /// Equal to the aerodynamic drag at touchdown (the thesis's choice) \[T\].
     DragAtTouchdown,
-    /// A fixed level, N (0 for a coasting test). Allowed 0–26,243 (max static thrust [S]).
+    /// A fixed level, N (0 for a coasting test). Allowed 0–26,243 (max static thrust \[S\]).
     Newtons(f64),
 }
 
@@ -26,9 +26,9 @@ pub enum ThrustLevel {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ThrustSettings {
-    /// Level before the decay. Default `DragAtTouchdown` [T].
+    /// Level before the decay. Default `DragAtTouchdown` \[T\].
     pub level: ThrustLevel,
-    /// Decay time constant τ_T, s. Default 0.25 [T][E]. Allowed 0.01–10.
+    /// Decay time constant τ_T, s. Default 0.25 \[T\]\[E\]. Allowed 0.01–10.
     pub decay_time_s: f64,
 }
 
