@@ -1,0 +1,359 @@
+//! The simplified Pacejka Magic Formula of the thesis (Table 2.1) with a combined-slip method.
+//!
+//! # Pure slip
+//!
+//! y(x) = D·sin(C·atan(B·x − E·(B·x − atan(B·x)))), Sh = Sv = 0 \[T\], with x = λ
+//! (longitudinal) or α in rad (lateral), and y a friction coefficient (force = y·Fz). The curve
+//! tends to y_s = D·sin(πC/2) for large slip and starts with slope B·C·D.
+//!
+//! # Friction level
+//!
+//! On a surface whose friction μ differs from the condition's reference (0.8 dry, 0.4 wet),
+//! each curve is scaled by k = μ/μ_ref as Pacejka's λμ scaling does (MF 6.1): D → k·D with the
+//! slip stiffness B·C·D kept, i.e. B → B/k. The friction level moves the peak, never the slip
+//! stiffness (a carcass property). On the thesis surfaces k = 1 and Table 2.1 is used as is.
+//!
+//! # Combined slip: normalised similarity with a monotone secant
+//!
+//! The thesis gives pure-slip curves only. Combined slip follows the similarity idea of
+//! Pacejka & Bakker (Pacejka, *Tire and Vehicle Dynamics*, 3rd ed., §4.3.2), with the slips
+//! normalised as in the brush model by the slip at which the linear force reaches the peak,
+//! λc = D/(B·C·D) = 1/(B_x·C_x) and αc = 1/(B_y·C_y):
+//!
+//! ρ = √((λ/λc)² + (α/αc)²),  u_x = ρ·λc ≥ |λ|,  u_y = ρ·αc ≥ |α|,
+//!
+//! μx = λ·min(g_x(|λ|), g_x(u_x)),  μy = α·min(g_y(|α|), g_y(u_y)),
+//!
+//! where g(u) = y(u)/u is the secant of the pure-slip curve (g(0) = B·C·D). Plain similarity
+//! uses g(u_x) alone; taking the minimum with the secant at the own slip is what keeps the
+//! three properties MODEL.md §6.1 asks for, even for the dry longitudinal curve whose E = −4
+//! makes it convex near the origin (its secant rises by 4.9 % up to λ ≈ 0.06):
+//!
+//! - **exact reduction**: with α = 0, u_x = |λ| and μx = λ·g_x(|λ|) = y_x(λ) (the code returns
+//!   the pure curve bit for bit when the other slip is exactly zero);
+//! - **friction bound**: |μx| ≤ (|λ|/u_x)·y_x(u_x) = (s_x/ρ)·y_x(u_x) ≤ (s_x/ρ)·D_x and
+//!   likewise for y, so √(μx² + μy²) ≤ max(D_x, D_y), the model's `peak_friction`;
+//! - **monotonicity**: at fixed λ, u_x grows with |α|; g_x rises to a single maximum and then
+//!   falls (true of every Table 2.1 set, checked by the tests), so min(g_x(|λ|), g_x(u_x)) can
+//!   only stay or fall: |Fx| is non-increasing in |α|, and |Fy| in |λ| by the same argument.
+//!
+//! In the linear range both secants equal the slip stiffness, so small combined slips
+//! superpose (μx ≈ B_xC_xD_x·λ, μy ≈ B_yC_yD_y·α) as they do in the brush model.
+
+use crate::contact::DEFAULT_ROLLING_RESISTANCE;
+use crate::error::check_range;
+use crate::{ContactInput, Surface, SurfaceCondition, TireError, TireForces, TireModel};
+use serde::{Deserialize, Serialize};
+
+/// Allowed range of the stiffness factor B, [1/unit slip]: [1e-3, 100] \[E\].
+pub const MF_B_RANGE: (f64, f64) = (1e-3, 100.0);
+/// Allowed range of the shape factor C, [-]: [0.1, 1.99] \[E\]. C < 2 keeps y(x) > 0 for x > 0.
+pub const MF_C_RANGE: (f64, f64) = (0.1, 1.99);
+/// Allowed range of the peak factor D, [-]: [0, 2] \[E\].
+pub const MF_D_RANGE: (f64, f64) = (0.0, 2.0);
+/// Allowed range of the curvature factor E, [-]: [−10, 1] \[E\]. E ≤ 1 keeps the argument of
+/// the outer atan increasing in x, so the curve has a single peak.
+pub const MF_E_RANGE: (f64, f64) = (-10.0, 1.0);
+
+/// Largest allowed rolling-resistance coefficient, [-]: 0.2 \[E\] (ten times the default).
+pub const MAX_ROLLING_RESISTANCE: f64 = 0.2;
+
+/// The four coefficients of one simplified Magic Formula curve (Sh = Sv = 0).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MfCoefficients {
+    /// Stiffness factor B, per unit slip (per rad for the lateral curve); allowed
+    /// [`MF_B_RANGE`].
+    pub b: f64,
+    /// Shape factor C, [-]; allowed [`MF_C_RANGE`].
+    pub c: f64,
+    /// Peak factor D, the peak friction coefficient [-]; allowed [`MF_D_RANGE`].
+    pub d: f64,
+    /// Curvature factor E, [-]; allowed [`MF_E_RANGE`].
+    pub e: f64,
+}
+
+impl MfCoefficients {
+    /// Longitudinal (λ), dry: B 6.5, C 1.346, D 0.86, E −4.0 \[T\] (Table 2.1).
+    ///
+    /// ```
+    /// use rollout_tire::MfCoefficients;
+    /// let c = MfCoefficients::thesis_dry_longitudinal();
+    /// assert!((c.value(0.05) - 0.393).abs() < 5e-4);
+    /// ```
+    pub fn thesis_dry_longitudinal() -> Self {
+        Self {
+            b: 6.5,
+            c: 1.346,
+            d: 0.86,
+            e: -4.0,
+        }
+    }
+
+    /// Longitudinal (λ), wet: B 10.5, C 1.323, D 0.43, E −1.2 \[T\] (Table 2.1).
+    ///
+    /// ```
+    /// use rollout_tire::MfCoefficients;
+    /// assert!((MfCoefficients::thesis_wet_longitudinal().asymptote() - 0.376).abs() < 5e-4);
+    /// ```
+    pub fn thesis_wet_longitudinal() -> Self {
+        Self {
+            b: 10.5,
+            c: 1.323,
+            d: 0.43,
+            e: -1.2,
+        }
+    }
+
+    /// Lateral (α in rad), dry: B 10.3, C 1.324, D 0.457, E −1.347 \[T\] (Table 2.1).
+    ///
+    /// ```
+    /// use rollout_tire::MfCoefficients;
+    /// assert!((MfCoefficients::thesis_dry_lateral().slope_at_origin() - 6.23).abs() < 5e-3);
+    /// ```
+    pub fn thesis_dry_lateral() -> Self {
+        Self {
+            b: 10.3,
+            c: 1.324,
+            d: 0.457,
+            e: -1.347,
+        }
+    }
+
+    /// Lateral (α in rad), wet: B 12.4, C 1.312, D 0.229, E 0.126 \[T\] (Table 2.1).
+    ///
+    /// ```
+    /// use rollout_tire::MfCoefficients;
+    /// assert!((MfCoefficients::thesis_wet_lateral().asymptote() - 0.202).abs() < 5e-4);
+    /// ```
+    pub fn thesis_wet_lateral() -> Self {
+        Self {
+            b: 12.4,
+            c: 1.312,
+            d: 0.229,
+            e: 0.126,
+        }
+    }
+
+    /// The pure-slip friction coefficient y(x), odd in x.
+    #[inline]
+    pub fn value(&self, x: f64) -> f64 {
+        let bx = self.b * x;
+        self.d * (self.c * (bx - self.e * (bx - bx.atan())).atan()).sin()
+    }
+
+    /// The large-slip asymptote y_s = D·sin(πC/2).
+    pub fn asymptote(&self) -> f64 {
+        self.d * (std::f64::consts::FRAC_PI_2 * self.c).sin()
+    }
+
+    /// The initial slope dy/dx at x = 0, B·C·D (per unit slip, or per rad).
+    pub fn slope_at_origin(&self) -> f64 {
+        self.b * self.c * self.d
+    }
+
+    /// Checks every coefficient against its allowed range.
+    pub fn validate(&self) -> Result<(), TireError> {
+        self.validate_as(["b", "c", "d", "e"])
+    }
+
+    fn validate_as(&self, names: [&'static str; 4]) -> Result<(), TireError> {
+        check_range(names[0], self.b, MF_B_RANGE.0, MF_B_RANGE.1)?;
+        check_range(names[1], self.c, MF_C_RANGE.0, MF_C_RANGE.1)?;
+        check_range(names[2], self.d, MF_D_RANGE.0, MF_D_RANGE.1)?;
+        check_range(names[3], self.e, MF_E_RANGE.0, MF_E_RANGE.1)
+    }
+
+    /// The curve at friction level `k` times the reference: D·k, B/k (slip stiffness kept).
+    #[inline]
+    fn scaled(&self, k: f64) -> Self {
+        Self {
+            b: self.b / k,
+            d: self.d * k,
+            ..*self
+        }
+    }
+
+    /// Secant g(u) = y(u)/u for u ≥ 0, with its limit B·C·D at u = 0.
+    #[inline]
+    fn secant(&self, u: f64) -> f64 {
+        if u > 0.0 {
+            self.value(u) / u
+        } else {
+            self.slope_at_origin()
+        }
+    }
+}
+
+/// The longitudinal and lateral curves of one runway condition.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MfCurves {
+    /// μx against slip ratio λ.
+    pub longitudinal: MfCoefficients,
+    /// μy against slip angle α in rad.
+    pub lateral: MfCoefficients,
+}
+
+/// The combined-slip Magic Formula of the main-gear tire (the default main-gear model).
+///
+/// ```
+/// use rollout_tire::{ContactInput, MagicFormula, Surface, TireModel};
+/// let mf = MagicFormula::thesis_main_gear();
+/// assert!(mf.validate().is_ok());
+/// let f = mf.forces(&ContactInput { load_n: 18_909.0, slip_ratio: 0.05, slip_angle_rad: 0.0,
+///                                   speed_m_s: 40.0, surface: Surface::dry() });
+/// assert!((-f.fx_n / 18_909.0 - 0.393).abs() < 5e-4); // μ(0.05) = 0.393 \[D\]
+/// assert!((f.rolling_resistance_n - 0.02 * 18_909.0).abs() < 1e-9);
+/// ```
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MagicFormula {
+    /// Curves on a dry runway; default Table 2.1 dry sets \[T\].
+    pub dry: MfCurves,
+    /// Curves on a wet runway; default Table 2.1 wet sets \[T\].
+    pub wet: MfCurves,
+    /// Rolling-resistance coefficient c_rr, [-]; default 0.02 \[E\]; allowed
+    /// `[0, MAX_ROLLING_RESISTANCE]`.
+    pub rolling_resistance: f64,
+}
+
+impl MagicFormula {
+    /// The thesis's main-gear tire: Table 2.1 coefficients on both surfaces \[T\], c_rr 0.02 \[E\].
+    ///
+    /// ```
+    /// use rollout_tire::MagicFormula;
+    /// let mf = MagicFormula::thesis_main_gear();
+    /// assert!((mf.dry.longitudinal.d - 0.86).abs() < 1e-12);
+    /// ```
+    pub fn thesis_main_gear() -> Self {
+        Self {
+            dry: MfCurves {
+                longitudinal: MfCoefficients::thesis_dry_longitudinal(),
+                lateral: MfCoefficients::thesis_dry_lateral(),
+            },
+            wet: MfCurves {
+                longitudinal: MfCoefficients::thesis_wet_longitudinal(),
+                lateral: MfCoefficients::thesis_wet_lateral(),
+            },
+            rolling_resistance: DEFAULT_ROLLING_RESISTANCE,
+        }
+    }
+
+    /// Checks every coefficient and the rolling-resistance coefficient.
+    pub fn validate(&self) -> Result<(), TireError> {
+        self.dry.longitudinal.validate_as([
+            "dry.longitudinal.b",
+            "dry.longitudinal.c",
+            "dry.longitudinal.d",
+            "dry.longitudinal.e",
+        ])?;
+        self.dry.lateral.validate_as([
+            "dry.lateral.b",
+            "dry.lateral.c",
+            "dry.lateral.d",
+            "dry.lateral.e",
+        ])?;
+        self.wet.longitudinal.validate_as([
+            "wet.longitudinal.b",
+            "wet.longitudinal.c",
+            "wet.longitudinal.d",
+            "wet.longitudinal.e",
+        ])?;
+        self.wet.lateral.validate_as([
+            "wet.lateral.b",
+            "wet.lateral.c",
+            "wet.lateral.d",
+            "wet.lateral.e",
+        ])?;
+        check_range(
+            "rolling_resistance",
+            self.rolling_resistance,
+            0.0,
+            MAX_ROLLING_RESISTANCE,
+        )
+    }
+
+    /// The curve set of a runway condition.
+    pub fn curves(&self, condition: SurfaceCondition) -> &MfCurves {
+        match condition {
+            SurfaceCondition::Dry => &self.dry,
+            SurfaceCondition::Wet => &self.wet,
+        }
+    }
+
+    /// The combined-slip friction coefficients (μx, μy), signed like the slips (positive for
+    /// braking slip and positive slip angle): Fx = −μx·Fz, Fy = −μy·Fz. The slips are used as
+    /// given (no clamping); `forces` clamps them first.
+    ///
+    /// ```
+    /// use rollout_tire::{MagicFormula, Surface};
+    /// let mf = MagicFormula::thesis_main_gear();
+    /// let (mx_pure, _) = mf.friction_coefficients(Surface::dry(), 0.1, 0.0);
+    /// let (mx, my) = mf.friction_coefficients(Surface::dry(), 0.1, 0.1);
+    /// assert!(mx < mx_pure && my > 0.0); // cornering takes friction from braking
+    /// ```
+    pub fn friction_coefficients(
+        &self,
+        surface: Surface,
+        slip_ratio: f64,
+        slip_angle_rad: f64,
+    ) -> (f64, f64) {
+        let k = surface.friction.max(0.0) / surface.condition.reference_friction();
+        if k.is_nan() || k <= 0.0 {
+            return (0.0, 0.0);
+        }
+        let curves = self.curves(surface.condition);
+        combined(
+            &curves.longitudinal.scaled(k),
+            &curves.lateral.scaled(k),
+            slip_ratio,
+            slip_angle_rad,
+        )
+    }
+}
+
+/// Combined-slip (μx, μy) of two curves by the normalised similarity with a monotone secant
+/// (see the module docs).
+#[inline]
+fn combined(lon: &MfCoefficients, lat: &MfCoefficients, lambda: f64, alpha: f64) -> (f64, f64) {
+    if alpha == 0.0 {
+        return (lon.value(lambda), 0.0);
+    }
+    if lambda == 0.0 {
+        return (0.0, lat.value(alpha));
+    }
+    let bc_x = lon.b * lon.c;
+    let bc_y = lat.b * lat.c;
+    let (abs_l, abs_a) = (lambda.abs(), alpha.abs());
+    let rho = (abs_l * bc_x).hypot(abs_a * bc_y);
+    let g_x = lon.secant(abs_l).min(lon.secant(rho / bc_x));
+    let g_y = lat.secant(abs_a).min(lat.secant(rho / bc_y));
+    (lambda * g_x, alpha * g_y)
+}
+
+impl TireModel for MagicFormula {
+    fn forces(&self, input: &ContactInput) -> TireForces {
+        let Some(c) = input.clamped() else {
+            return TireForces::NAN;
+        };
+        let surface = Surface::custom(input.surface.condition, c.friction);
+        let (mu_x, mu_y) = self.friction_coefficients(surface, c.slip_ratio, c.slip_angle_rad);
+        TireForces {
+            fx_n: -mu_x * c.load_n,
+            fy_n: -mu_y * c.load_n,
+            mz_nm: 0.0,
+            rolling_resistance_n: self.rolling_resistance * c.load_n,
+        }
+    }
+
+    fn peak_friction(&self, surface: Surface) -> f64 {
+        let k = surface.friction.max(0.0) / surface.condition.reference_friction();
+        let curves = self.curves(surface.condition);
+        k * curves.longitudinal.d.max(curves.lateral.d)
+    }
+
+    fn name(&self) -> &str {
+        "Magic Formula"
+    }
+}

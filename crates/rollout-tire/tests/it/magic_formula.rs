@@ -1,0 +1,136 @@
+//! The Magic Formula against an independently written formula, and its combined-slip method.
+
+use crate::*;
+use approx::{assert_abs_diff_eq, assert_relative_eq};
+use rollout_tire::{MagicFormula, Surface, SurfaceCondition, TireModel};
+
+#[test]
+fn pure_slip_matches_table_2_1_formula_on_both_surfaces() {
+    let mf = MagicFormula::thesis_main_gear();
+    let cases = [
+        (Surface::dry(), DRY_LONGITUDINAL, DRY_LATERAL),
+        (Surface::wet(), WET_LONGITUDINAL, WET_LATERAL),
+    ];
+    for (surface, (bx, cx, dx, ex), (by, cy, dy, ey)) in cases {
+        for i in -20..=20 {
+            let l = i as f64 / 20.0;
+            let f = forces(&mf, 10_000.0, l, 0.0, surface);
+            assert_relative_eq!(
+                -f.fx_n,
+                10_000.0 * mf_oracle(bx, cx, dx, ex, l),
+                max_relative = 1e-12
+            );
+            assert_abs_diff_eq!(f.fy_n, 0.0);
+            let a = (i as f64 * 4.5).to_radians();
+            let f = forces(&mf, 10_000.0, 0.0, a, surface);
+            assert_relative_eq!(
+                -f.fy_n,
+                10_000.0 * mf_oracle(by, cy, dy, ey, a),
+                max_relative = 1e-12
+            );
+            assert_abs_diff_eq!(f.fx_n, 0.0);
+        }
+    }
+}
+
+#[test]
+fn combined_slip_is_continuous_with_pure_slip() {
+    // The exact-zero branch and the combined formula agree in the limit.
+    let mf = MagicFormula::thesis_main_gear();
+    for surface in [Surface::dry(), Surface::wet()] {
+        for &l in &[0.01, 0.05, 0.177, 0.5, 1.0, -0.3] {
+            let (pure, _) = mf.friction_coefficients(surface, l, 0.0);
+            let (near, _) = mf.friction_coefficients(surface, l, 1e-12);
+            assert_abs_diff_eq!(pure, near, epsilon = 1e-9);
+        }
+        for &a in &[0.01_f64, 0.1, 0.5, 1.5] {
+            let (_, pure) = mf.friction_coefficients(surface, 0.0, a);
+            let (_, near) = mf.friction_coefficients(surface, 1e-12, a);
+            assert_abs_diff_eq!(pure, near, epsilon = 1e-9);
+        }
+    }
+}
+
+#[test]
+fn braking_reduces_side_force_and_cornering_reduces_braking_force() {
+    // The reason combined slip exists (MODEL.md §6.1): at λ = 0.1 and α = 5° on dry, each force
+    // is clearly below its pure-slip value.
+    let mf = MagicFormula::thesis_main_gear();
+    let a = 5_f64.to_radians();
+    let (mx_pure, _) = mf.friction_coefficients(Surface::dry(), 0.1, 0.0);
+    let (_, my_pure) = mf.friction_coefficients(Surface::dry(), 0.0, a);
+    let (mx, my) = mf.friction_coefficients(Surface::dry(), 0.1, a);
+    assert!(mx < 0.95 * mx_pure, "{mx} vs {mx_pure}");
+    assert!(my < 0.95 * my_pure, "{my} vs {my_pure}");
+    // A locked wheel keeps little side force: at λ = 1 and α = 5°, μy < 0.1.
+    let (_, my_locked) = mf.friction_coefficients(Surface::dry(), 1.0, a);
+    assert!(my_locked < 0.1, "{my_locked}");
+}
+
+#[test]
+fn small_combined_slips_superpose_linearly() {
+    // In the linear range both forces follow their slip stiffness B·C·D (brush-model limit).
+    let mf = MagicFormula::thesis_main_gear();
+    let (bx, cx, dx, _) = DRY_LONGITUDINAL;
+    let (by, cy, dy, _) = DRY_LATERAL;
+    let (l, a) = (1e-4, 1e-4);
+    let (mx, my) = mf.friction_coefficients(Surface::dry(), l, a);
+    assert_relative_eq!(mx, bx * cx * dx * l, max_relative = 1e-3);
+    assert_relative_eq!(my, by * cy * dy * a, max_relative = 1e-3);
+}
+
+#[test]
+fn custom_friction_scales_the_peak_and_keeps_the_slip_stiffness() {
+    let mf = MagicFormula::thesis_main_gear();
+    let half_dry = Surface::custom(SurfaceCondition::Dry, 0.4);
+    // Peak over λ: 0.86 × 0.4/0.8 = 0.43.
+    let peak = (1..=20_000)
+        .map(|i| mf.friction_coefficients(half_dry, i as f64 * 5e-5, 0.0).0)
+        .fold(f64::MIN, f64::max);
+    assert_abs_diff_eq!(peak, 0.43, epsilon = 1e-6);
+    assert_abs_diff_eq!(mf.peak_friction(half_dry), 0.43, epsilon = 1e-12);
+    // Initial slope unchanged: B·C·D = 7.524.
+    let slope = derivative(|l| mf.friction_coefficients(half_dry, l, 0.0).0, 0.0, 1e-7);
+    let (bx, cx, dx, _) = DRY_LONGITUDINAL;
+    assert_relative_eq!(slope, bx * cx * dx, max_relative = 1e-6);
+    // Zero friction: no force.
+    let none = Surface::custom(SurfaceCondition::Dry, 0.0);
+    assert_eq!(mf.friction_coefficients(none, 0.3, 0.2), (0.0, 0.0));
+    // At the reference friction the custom surface is the thesis surface.
+    let same = Surface::custom(SurfaceCondition::Wet, 0.4);
+    assert_eq!(
+        mf.friction_coefficients(same, 0.2, 0.1),
+        mf.friction_coefficients(Surface::wet(), 0.2, 0.1)
+    );
+}
+
+#[test]
+fn rolling_resistance_is_reported_apart_from_the_slip_force() {
+    let mf = MagicFormula::thesis_main_gear();
+    let f = forces(&mf, MAIN_STATIC_LOAD_N, 0.0, 0.0, Surface::dry());
+    assert_abs_diff_eq!(f.fx_n, 0.0);
+    assert_abs_diff_eq!(
+        f.rolling_resistance_n,
+        0.02 * MAIN_STATIC_LOAD_N,
+        epsilon = 1e-9
+    );
+    assert_abs_diff_eq!(f.mz_nm, 0.0);
+}
+
+#[test]
+fn out_of_range_inputs_are_clamped_and_non_finite_inputs_give_nan() {
+    let mf = MagicFormula::thesis_main_gear();
+    let over = forces(&mf, 1_000.0, 1.7, 2.0, Surface::dry());
+    let edge = forces(
+        &mf,
+        1_000.0,
+        1.0,
+        std::f64::consts::FRAC_PI_2,
+        Surface::dry(),
+    );
+    assert_eq!(over, edge);
+    let negative_load = forces(&mf, -1_000.0, 0.2, 0.1, Surface::dry());
+    assert_eq!(negative_load, rollout_tire::TireForces::default());
+    let nan = forces(&mf, f64::NAN, 0.2, 0.1, Surface::dry());
+    assert!(nan.fx_n.is_nan() && nan.fy_n.is_nan() && nan.rolling_resistance_n.is_nan());
+}

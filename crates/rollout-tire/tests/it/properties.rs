@@ -1,0 +1,183 @@
+//! Property tests of every model over loads 0–40 kN, λ ∈ [−1, 1], α ∈ ±90°, dry and wet.
+
+use proptest::prelude::*;
+use rollout_tire::{
+    ContactInput, Dugoff, MagicFormula, NoseCornering, Surface, TireModel, TireModelKind,
+};
+
+/// Largest load of the property tests, N (twice the static main-wheel load).
+const MAX_LOAD_N: f64 = 40_000.0;
+/// Tolerance on force comparisons, N.
+const TOL_N: f64 = 1e-9;
+
+fn surface() -> impl Strategy<Value = Surface> {
+    prop_oneof![Just(Surface::dry()), Just(Surface::wet())]
+}
+
+fn kind() -> impl Strategy<Value = TireModelKind> {
+    prop_oneof![
+        Just(TireModelKind::MagicFormula),
+        Just(TireModelKind::NoseCornering),
+        Just(TireModelKind::Dugoff),
+    ]
+}
+
+/// Slip ratios in [−1, 1], half of them in the linear range |λ| ≤ 0.1 where curvature effects
+/// of the combined-slip method live.
+fn slip_ratio() -> impl Strategy<Value = f64> {
+    prop_oneof![-1.0..=1.0_f64, -0.1..=0.1_f64]
+}
+
+/// Slip angles in ±90°, half of them within ±5°.
+fn slip_angle_deg() -> impl Strategy<Value = f64> {
+    prop_oneof![-90.0..=90.0_f64, -5.0..=5.0_f64]
+}
+
+fn input(load_n: f64, slip_ratio: f64, angle_deg: f64, surface: Surface) -> ContactInput {
+    ContactInput {
+        load_n,
+        slip_ratio,
+        slip_angle_rad: angle_deg.to_radians(),
+        speed_m_s: 30.0,
+        surface,
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2_000))]
+
+    #[test]
+    fn bounded_finite_odd_and_opposing_the_slip(
+        kind in kind(), surface in surface(),
+        load in 0.0..=MAX_LOAD_N, l in slip_ratio(), deg in slip_angle_deg(),
+    ) {
+        let model = kind.main_gear_preset();
+        let i = input(load, l, deg, surface);
+        let f = model.forces(&i);
+        prop_assert!(f.fx_n.is_finite() && f.fy_n.is_finite() && f.mz_nm.is_finite());
+        let limit = model.peak_friction(surface) * load;
+        prop_assert!(f.tangential_n() <= limit * (1.0 + 1e-12) + TOL_N, "{f:?} vs {limit}");
+        // Forces oppose the slip.
+        prop_assert!(f.fx_n * l <= TOL_N && f.fy_n * deg <= TOL_N, "{f:?}");
+        // Odd in α (Fy), even in α (Fx).
+        let m = model.forces(&input(load, l, -deg, surface));
+        prop_assert!((m.fy_n + f.fy_n).abs() <= TOL_N + 1e-12 * f.fy_n.abs());
+        prop_assert!((m.fx_n - f.fx_n).abs() <= TOL_N + 1e-12 * f.fx_n.abs());
+        // Rolling resistance c_rr·Fz, never in Fx.
+        prop_assert!((f.rolling_resistance_n - 0.02 * load).abs() <= TOL_N);
+    }
+
+    #[test]
+    fn magic_formula_side_force_falls_with_slip_ratio(
+        surface in surface(), load in 1.0..=MAX_LOAD_N, deg in slip_angle_deg(),
+        l1 in slip_ratio(), l2 in slip_ratio(),
+    ) {
+        // |Fy| non-increasing in |λ| at fixed α (MODEL.md §6.1).
+        let mf = MagicFormula::thesis_main_gear();
+        let (small, large) = if l1.abs() <= l2.abs() { (l1, l2) } else { (l2, l1) };
+        let a = mf.forces(&input(load, small, deg, surface)).fy_n.abs();
+        let b = mf.forces(&input(load, large, deg, surface)).fy_n.abs();
+        prop_assert!(b <= a * (1.0 + 1e-12) + TOL_N, "|Fy|({large}) = {b} > |Fy|({small}) = {a}");
+    }
+
+    #[test]
+    fn magic_formula_braking_force_falls_with_slip_angle(
+        surface in surface(), load in 1.0..=MAX_LOAD_N, l in slip_ratio(),
+        d1 in slip_angle_deg(), d2 in slip_angle_deg(),
+    ) {
+        // |Fx| non-increasing in |α| at fixed λ (MODEL.md §6.1).
+        let mf = MagicFormula::thesis_main_gear();
+        let (small, large) = if d1.abs() <= d2.abs() { (d1, d2) } else { (d2, d1) };
+        let a = mf.forces(&input(load, l, small, surface)).fx_n.abs();
+        let b = mf.forces(&input(load, l, large, surface)).fx_n.abs();
+        prop_assert!(b <= a * (1.0 + 1e-12) + TOL_N, "|Fx|({large}°) = {b} > |Fx|({small}°) = {a}");
+    }
+
+    #[test]
+    fn magic_formula_and_dugoff_friction_do_not_depend_on_load(
+        surface in surface(), f1 in 100.0..=MAX_LOAD_N, f2 in 100.0..=MAX_LOAD_N,
+        l in slip_ratio(), deg in slip_angle_deg(),
+    ) {
+        let models: [Box<dyn TireModel>; 2] =
+            [Box::new(MagicFormula::thesis_main_gear()), Box::new(Dugoff::thesis_main_gear())];
+        for m in &models {
+            let a = m.forces(&input(f1, l, deg, surface));
+            let b = m.forces(&input(f2, l, deg, surface));
+            prop_assert!((a.fx_n / f1 - b.fx_n / f2).abs() <= 1e-12);
+            prop_assert!((a.fy_n / f1 - b.fy_n / f2).abs() <= 1e-12);
+        }
+    }
+
+    #[test]
+    fn nose_side_force_grows_with_slip_angle(
+        surface in surface(), load in 1.0..=MAX_LOAD_N, d1 in 0.0..=90.0_f64, d2 in 0.0..=90.0_f64,
+    ) {
+        // tanh is increasing: |Fy| non-decreasing in |α| (no post-peak fall-off in this law).
+        let nose = NoseCornering::thesis_nose_gear();
+        let (small, large) = if d1 <= d2 { (d1, d2) } else { (d2, d1) };
+        let a = nose.forces(&input(load, 0.0, small, surface)).fy_n.abs();
+        let b = nose.forces(&input(load, 0.0, large, surface)).fy_n.abs();
+        prop_assert!(b >= a - TOL_N);
+    }
+}
+
+#[test]
+fn secant_of_every_table_2_1_curve_is_unimodal() {
+    // The monotonicity argument of the combined-slip method needs g(u) = y(u)/u to rise to one
+    // maximum and then fall. Check it on a fine grid for all four curves, u up to 10.
+    use rollout_tire::MfCoefficients;
+    for c in [
+        MfCoefficients::thesis_dry_longitudinal(),
+        MfCoefficients::thesis_wet_longitudinal(),
+        MfCoefficients::thesis_dry_lateral(),
+        MfCoefficients::thesis_wet_lateral(),
+    ] {
+        let g: Vec<f64> = (1..=200_000)
+            .map(|i| {
+                let u = i as f64 * 5e-5;
+                c.value(u) / u
+            })
+            .collect();
+        let falls_from = g.windows(2).position(|w| w[1] < w[0]).unwrap_or(g.len());
+        assert!(
+            g[falls_from..].windows(2).all(|w| w[1] <= w[0] + 1e-15),
+            "{c:?}"
+        );
+    }
+}
+
+#[test]
+fn magic_formula_monotonicity_on_a_dense_grid() {
+    // Deterministic companion of the two property tests, dense where the dry longitudinal
+    // curve is convex (λ < 0.1, α < 5°): each row and column must be non-increasing.
+    let mf = MagicFormula::thesis_main_gear();
+    for surface in [Surface::dry(), Surface::wet()] {
+        let slips: Vec<f64> = (0..=200).map(|i| (i as f64 / 200.0).powi(2)).collect();
+        let angles: Vec<f64> = (0..=200)
+            .map(|i| (i as f64 / 200.0).powi(2) * 90_f64.to_radians())
+            .collect();
+        let mu = |l: f64, a: f64| mf.friction_coefficients(surface, l, a);
+        for &l in &slips {
+            for w in angles.windows(2) {
+                let (a, b) = (mu(l, w[0]).0.abs(), mu(l, w[1]).0.abs());
+                assert!(
+                    b <= a * (1.0 + 1e-12),
+                    "μx({l}, {}) = {b} > μx({l}, {}) = {a}",
+                    w[1],
+                    w[0]
+                );
+            }
+        }
+        for &a in &angles {
+            for w in slips.windows(2) {
+                let (p, q) = (mu(w[0], a).1.abs(), mu(w[1], a).1.abs());
+                assert!(
+                    q <= p * (1.0 + 1e-12),
+                    "μy({}, {a}) = {q} > μy({}, {a}) = {p}",
+                    w[1],
+                    w[0]
+                );
+            }
+        }
+    }
+}
