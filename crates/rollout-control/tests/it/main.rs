@@ -1,1 +1,9 @@
 //! Integration tests of `rollout-control` (one test binary per crate).
+
+mod actuators;
+mod closed_loop;
+mod common;
+mod failures;
+mod properties;
+mod symmetry;
+mod validation;
