@@ -1,1 +1,12 @@
 //! Integration tests of `rollout-wear` (one test binary per crate).
+
+mod common;
+mod cooling;
+mod errors;
+mod health;
+mod heat;
+mod landing;
+mod patch;
+mod props;
+mod spinup;
+mod wear;
