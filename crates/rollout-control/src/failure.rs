@@ -17,7 +17,9 @@ pub const EVENT_TIME_TOLERANCE_S: f64 = 1e-9;
 pub enum SteeringFailureMode {
     /// Jam in place: the angle is frozen where it is at the failure time (the thesis's case).
     JamInPlace,
-    /// Jam at a given angle: the wheel is stuck at `angle_rad` from the failure time on.
+    /// Jam at a given angle: the wheel is stuck at `angle_rad` from the failure time on (the
+    /// actuator's projection puts it there at once: an instantaneous jump, e.g. a linkage
+    /// failure; use [`Self::JamInPlace`] to freeze it where it is).
     JamAt {
         /// The stuck angle, rad (positive = right); must lie within the steering travel.
         angle_rad: f64,

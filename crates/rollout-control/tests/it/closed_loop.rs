@@ -98,6 +98,13 @@ fn heading_step_meets_design_overshoot_and_settling() {
     let overshoot = peak - 1.0;
     let design_overshoot = (-std::f64::consts::PI * z / (1.0 - z * z).sqrt()).exp();
     let design_settling = analytic_settling_time(z, wn);
+    eprintln!(
+        "heading step: overshoot {:.4} % (design {:.4} %), 2 % settling {:.3} s (design {:.3} s)",
+        100.0 * overshoot,
+        100.0 * design_overshoot,
+        last_outside,
+        design_settling
+    );
     assert_abs_diff_eq!(design_overshoot, 0.01516, epsilon = 1e-5);
     assert!(
         (overshoot / design_overshoot - 1.0).abs() < 0.10,
@@ -144,6 +151,7 @@ fn path_loop_offset_decays_at_the_design_pole() {
         y += v * (psi0 * dt + 0.5 * r0 * dt * dt + acc * dt * dt * dt / 6.0);
     }
     let rate = (y6 / y9).ln() / 3.0;
+    eprintln!("path loop: tail decay rate {rate:.4} rad/s (design pole 0.5 rad/s)");
     assert!(y9 > 0.0 && y9 < y6, "no sign change, monotone tail");
     assert_abs_diff_eq!(rate, 0.5, epsilon = 0.5 * 0.02);
 }

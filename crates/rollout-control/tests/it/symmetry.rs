@@ -8,8 +8,10 @@
 
 use proptest::prelude::*;
 use rollout_control::{
-    allocate, AllocationStrategy, Axis, Commands, ControllerParams, DirectionalController,
-    EnabledAxes, FailureSchedule, Measurements, Reconfiguration, SteeringFailureMode,
+    allocate, project_steering, rudder_derivative, steering_derivative, ActuatorMode,
+    AllocationStrategy, Axis, Commands, ControllerParams, DirectionalController, EnabledAxes,
+    FailureSchedule, Measurements, Reconfiguration, RudderActuatorParams, RudderActuatorState,
+    SteeringActuatorParams, SteeringActuatorState, SteeringFailureMode,
 };
 
 fn assert_mirrored(name: &str, a: f64, b: f64) -> Result<(), TestCaseError> {
@@ -161,5 +163,39 @@ proptest! {
         assert_mirrored("rudder", x.rudder_rad, y.rudder_rad)?;
         assert_mirrored("steering", x.steering_rad, y.steering_rad)?;
         assert_mirrored("differential", x.differential_slip, y.differential_slip)?;
+    }
+
+    /// The actuator models are odd too: mirrored state, command, failure data and caster angle
+    /// give the mirrored derivative and projection.
+    #[test]
+    fn actuators_are_odd(
+        angle in -0.3f64..0.3,
+        rate in -1.0f64..1.0,
+        command in -0.5f64..0.5,
+        caster in -1.0f64..1.0,
+        data in -1.0f64..1.0,
+        kind in 0usize..4,
+    ) {
+        let p = SteeringActuatorParams::reference();
+        let mode = |sign: f64| match kind {
+            0 => ActuatorMode::Normal,
+            1 => ActuatorMode::Jammed { angle_rad: sign * data * 0.2 },
+            2 => ActuatorMode::Runaway { rate_rad_s: sign * data },
+            _ => ActuatorMode::FreeCaster,
+        };
+        let s = SteeringActuatorState { angle_rad: angle, rate_rad_s: rate };
+        let m = SteeringActuatorState { angle_rad: -angle, rate_rad_s: -rate };
+        let d = steering_derivative(&p, &s, command, mode(1.0), caster);
+        let e = steering_derivative(&p, &m, -command, mode(-1.0), -caster);
+        assert_mirrored("d angle", d.angle_rad, e.angle_rad)?;
+        assert_mirrored("d rate", d.rate_rad_s, e.rate_rad_s)?;
+        let x = project_steering(&p, s + d * 1e-3, mode(1.0));
+        let y = project_steering(&p, m + e * 1e-3, mode(-1.0));
+        assert_mirrored("angle", x.angle_rad, y.angle_rad)?;
+        assert_mirrored("rate", x.rate_rad_s, y.rate_rad_s)?;
+        let r = RudderActuatorParams::reference();
+        let a = rudder_derivative(&r, &RudderActuatorState { angle_rad: angle }, command);
+        let b = rudder_derivative(&r, &RudderActuatorState { angle_rad: -angle }, -command);
+        assert_mirrored("rudder", a.angle_rad, b.angle_rad)?;
     }
 }
