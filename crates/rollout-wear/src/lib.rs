@@ -26,11 +26,12 @@
 //!   lumped layer reproduces the semi-infinite surface temperature 2q·sqrt(t/π)/e), regularised
 //!   by d0 at t = 0 and saturating at half the tread thickness ([`heated_depth_m`]).
 //! * **Two-node tread**, layer excess θ = T_s − T_b over a bulk node:
-//!   d(C_s·θ)/dt = η·Q̇ − h·A_h·(T_s − T_a) − G·θ − θ·ρc·d·max(0, −dA_h/dt),
+//!   d(C_s·θ)/dt = η·Q̇ − h·A_h·(T_s − T_a) − G·θ − θ·ρc·d·max(0, −dA_h/dt) − θ·ρc·dV/dt,
 //!   C_b·dT_b/dt = G·θ + θ·ρc·d·max(0, −dA_h/dt) − h·(A_band − A_h)·(T_b − T_a),
 //!   C_s = ρc·A_h·d, G = k·A_h/((d + t_tread)/2), C_b = ρc·A_band·t_tread. A growing layer
 //!   dilutes θ (it engulfs bulk rubber); a shrinking heated area hands its excess heat to the
-//!   bulk. Stored heat [`stored_heat_j`] changes exactly by heat in − convection.
+//!   bulk; worn-off rubber leaves at T_s and takes its excess θ·ρc per unit volume with it
+//!   (ablation). Stored heat [`stored_heat_j`] changes by heat in − convection − ablation.
 //! * **Hardness** \[S\]: S(T) = S23 − 0.1·(T − 23 °C); H = E(S) by Gent's relation
 //!   E = 0.0981·(56 + 7.62336·S)/(0.137505·(254 − 2.54·S)) MPa ([`gent_modulus_pa`]).
 //! * **Wear** \[S\]: Archard dV/dt = k_w·Fn·|V_slip|/H(T_s) (McCarty, NASA TN D-6963: wear grows

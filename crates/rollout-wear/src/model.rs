@@ -67,7 +67,11 @@ pub fn heat_partition(p: &TreadParams, slip_ratio: f64) -> f64 {
     let lambda = slip_ratio.clamp(-1.0, 1.0);
     let eps = 1.0 / p.locked_contact_time_ratio;
     let ratio = (1.0 + eps) / (1.0 - lambda + eps);
-    1.0 / (1.0 + p.runway_effusivity() / p.rubber_effusivity() * ratio.sqrt())
+    // (e_r/e_t)·sqrt(r) with a single square root.
+    let effusivity_ratio_sq =
+        p.runway_conductivity_w_mk * p.runway_density_kg_m3 * p.runway_specific_heat_j_kgk
+            / (p.rubber_conductivity_w_mk * p.rubber_volumetric_heat_j_m3k());
+    1.0 / (1.0 + (effusivity_ratio_sq * ratio).sqrt())
 }
 
 /// Target heated fraction φ*(λ) = (1 − λ)^n for λ ∈ [0, 1], 1 for driving slip \[-\].
@@ -93,7 +97,7 @@ fn depth_and_rate(p: &TreadParams, contact_time_s: f64, tau_rate: f64) -> (f64, 
     let dmax = p.max_heated_depth_m();
     let cd2k = p.heated_depth_factor * p.heated_depth_factor * p.rubber_diffusivity_m2_s();
     let u = d0 * d0 + cd2k * contact_time_s.max(0.0);
-    let d = (1.0 / u + 1.0 / (dmax * dmax)).powf(-0.5);
+    let d = 1.0 / (1.0 / u + 1.0 / (dmax * dmax)).sqrt();
     let d_rate = 0.5 * d * d * d * cd2k * tau_rate / (u * u);
     (d, d_rate)
 }
@@ -104,7 +108,7 @@ pub fn surface_heat_capacity_j_k(p: &TreadParams, s: &TreadState) -> f64 {
 }
 
 /// Heat stored in the tread, C_b·T_b + C_s·(T_s − T_b) \[J\] (relative to 0 K). Its change
-/// equals `heat_into_tire_j − convected_heat_j` (energy bookkeeping).
+/// equals `heat_into_tire_j − convected_heat_j − ablated_heat_j` (energy bookkeeping).
 pub fn stored_heat_j(p: &TreadParams, s: &TreadState) -> f64 {
     p.bulk_heat_capacity_j_k() * s.bulk_temp_k
         + surface_heat_capacity_j_k(p, s) * (s.surface_temp_k - s.bulk_temp_k)
@@ -159,6 +163,22 @@ pub fn evaluate(p: &TreadParams, s: &TreadState, c: &ContactSample) -> TreadEval
     let c_s_rate = rc * (area_rate * depth + area * depth_rate);
     let c_b = p.bulk_heat_capacity_j_k();
 
+    // Wear.
+    // Physical slip speeds cannot overflow the square; hypot is several times slower.
+    let slip_speed = (c.slip_velocity_x_m_s * c.slip_velocity_x_m_s
+        + c.slip_velocity_y_m_s * c.slip_velocity_y_m_s)
+        .sqrt()
+        * in_contact;
+    let shore_a = p.shore_a(s.surface_temp_k);
+    let hardness_pa = crate::params::gent_modulus_pa(shore_a);
+    let wear_rate = p.wear_coefficient * load * slip_speed / hardness_pa;
+    let w_lock = lock_weight(p, c.slip_ratio);
+    let flat_rate = if patch.area_m2 > 0.0 {
+        w_lock * wear_rate / patch.area_m2
+    } else {
+        0.0
+    };
+
     // Two-node network.
     let theta = s.surface_temp_k - s.bulk_temp_k;
     let conductance = p.rubber_conductivity_w_mk * area / ((depth + p.tread_thickness_m) / 2.0);
@@ -168,21 +188,11 @@ pub fn evaluate(p: &TreadParams, s: &TreadState, c: &ContactSample) -> TreadEval
     // Area given up by a shrinking heated zone hands its excess heat to the bulk.
     let q_release = theta * rc * depth * (-area_rate).max(0.0);
     let q_sb = conductance * theta;
-    let e_s_rate = heat_in - q_conv_s - q_sb - q_release;
+    // Worn-off rubber leaves at the surface temperature: it takes the layer's excess with it.
+    let q_ablation = theta * rc * wear_rate;
+    let e_s_rate = heat_in - q_conv_s - q_sb - q_release - q_ablation;
     let theta_rate = (e_s_rate - theta * c_s_rate) / c_s;
     let bulk_rate = (q_sb + q_release - q_conv_b) / c_b;
-
-    // Wear.
-    let slip_speed = c.slip_velocity_x_m_s.hypot(c.slip_velocity_y_m_s) * in_contact;
-    let shore_a = p.shore_a(s.surface_temp_k);
-    let hardness_pa = p.hardness_pa(s.surface_temp_k);
-    let wear_rate = p.wear_coefficient * load * slip_speed / hardness_pa;
-    let w_lock = lock_weight(p, c.slip_ratio);
-    let flat_rate = if patch.area_m2 > 0.0 {
-        w_lock * wear_rate / patch.area_m2
-    } else {
-        0.0
-    };
 
     TreadEvaluation {
         derivative: TreadState {
@@ -193,6 +203,7 @@ pub fn evaluate(p: &TreadParams, s: &TreadState, c: &ContactSample) -> TreadEval
             friction_work_j: friction_power_w,
             heat_into_tire_j: heat_in,
             convected_heat_j: q_conv_s + q_conv_b,
+            ablated_heat_j: q_ablation,
             sliding_distance_m: slip_speed,
             contact_time_s: tau_rate,
             heated_fraction: phi_rate,

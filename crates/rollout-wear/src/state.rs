@@ -9,9 +9,9 @@ use serde::{Deserialize, Serialize};
 ///
 /// It is `Copy` and implements `Add` and `Mul<f64>` so that any explicit integrator can form
 /// `state + derivative * h`. The accumulators (`friction_work_j`, `heat_into_tire_j`,
-/// `convected_heat_j`, `sliding_distance_m`) integrate the model's power and speed outputs so
+/// `convected_heat_j`, `ablated_heat_j`, `sliding_distance_m`) integrate the model's power and speed outputs so
 /// that the energy bookkeeping can be closed at any time:
-/// `heat_into_tire_j − convected_heat_j = stored heat − initial stored heat`
+/// `heat_into_tire_j − convected_heat_j − ablated_heat_j = stored heat − initial stored heat`
 /// ([`crate::stored_heat_j`]).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -30,6 +30,9 @@ pub struct TreadState {
     pub heat_into_tire_j: f64,
     /// Heat the tread gave to the air by convection \[J\].
     pub convected_heat_j: f64,
+    /// Heat carried away by the worn-off rubber (debris leaves at the surface temperature, so
+    /// it takes the layer's excess ρc·(T_s − T_b) per unit volume) \[J\].
+    pub ablated_heat_j: f64,
     /// Distance slid at the contact, ∫|V_slip|dt while loaded \[m\].
     pub sliding_distance_m: f64,
     /// Time spent in contact, the age t of the heated layer in d = c_d·sqrt(κ·t) \[s\].
@@ -57,6 +60,7 @@ impl TreadState {
             friction_work_j: 0.0,
             heat_into_tire_j: 0.0,
             convected_heat_j: 0.0,
+            ablated_heat_j: 0.0,
             sliding_distance_m: 0.0,
             contact_time_s: 0.0,
             heated_fraction: 0.0,
@@ -84,6 +88,7 @@ impl TreadState {
             self.friction_work_j,
             self.heat_into_tire_j,
             self.convected_heat_j,
+            self.ablated_heat_j,
             self.sliding_distance_m,
             self.contact_time_s,
             self.heated_fraction,
@@ -104,6 +109,7 @@ impl Add for TreadState {
             friction_work_j: self.friction_work_j + o.friction_work_j,
             heat_into_tire_j: self.heat_into_tire_j + o.heat_into_tire_j,
             convected_heat_j: self.convected_heat_j + o.convected_heat_j,
+            ablated_heat_j: self.ablated_heat_j + o.ablated_heat_j,
             sliding_distance_m: self.sliding_distance_m + o.sliding_distance_m,
             contact_time_s: self.contact_time_s + o.contact_time_s,
             heated_fraction: self.heated_fraction + o.heated_fraction,
@@ -122,6 +128,7 @@ impl Mul<f64> for TreadState {
             friction_work_j: self.friction_work_j * k,
             heat_into_tire_j: self.heat_into_tire_j * k,
             convected_heat_j: self.convected_heat_j * k,
+            ablated_heat_j: self.ablated_heat_j * k,
             sliding_distance_m: self.sliding_distance_m * k,
             contact_time_s: self.contact_time_s * k,
             heated_fraction: self.heated_fraction * k,

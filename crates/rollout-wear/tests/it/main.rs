@@ -5,6 +5,7 @@ mod cooling;
 mod errors;
 mod health;
 mod heat;
+mod integration;
 mod landing;
 mod patch;
 mod props;

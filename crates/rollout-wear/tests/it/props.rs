@@ -51,11 +51,11 @@ proptest! {
             // Heat in is a fraction of the friction work; both accumulate.
             prop_assert!(s.heat_into_tire_j >= prev.heat_into_tire_j);
             prop_assert!(s.heat_into_tire_j <= s.friction_work_j * (1.0 + 1e-12) + 1e-12);
-            // Bookkeeping: stored heat changed by heat in − convection (to RK4 truncation;
+            // Bookkeeping: stored heat changed by heat in − convection − heat carried by debris (to RK4 truncation;
             // a missing term would show at the percent level).
             let stored = stored_heat_j(&p, &s);
-            let balance = s.heat_into_tire_j - s.convected_heat_j;
-            let scale = 1.0 + s.heat_into_tire_j + s.convected_heat_j.abs();
+            let balance = s.heat_into_tire_j - s.convected_heat_j - s.ablated_heat_j;
+            let scale = 1.0 + s.heat_into_tire_j + s.convected_heat_j.abs() + s.ablated_heat_j.abs();
             prop_assert!(((stored - stored0) - balance).abs() <= 1e-6 * scale,
                 "stored change {} vs balance {}", stored - stored0, balance);
             prev = s;
