@@ -35,7 +35,8 @@ pub struct DropTestConfig {
     pub lift_ratio: f64,
     /// Gravity, m/s². Default 9.80665 \[S\] (MODEL.md §2).
     pub gravity_m_s2: f64,
-    /// Simulated time after first contact, s. Default 1.0 \[E\] (several strut cycles).
+    /// Simulated time after first contact, s. Default 0.6 \[E\]: compression, rebound and
+    /// top-out of a 1–3 m/s drop of the reference legs.
     pub duration_s: f64,
     /// RK4 step, s. Default 1e-5 \[E\] (ten times finer than the simulator's reference step, so
     /// the energy audit closes to well under 0.1 %).
@@ -57,7 +58,7 @@ impl DropTestConfig {
             sink_rate_m_s,
             lift_ratio: 1.0,
             gravity_m_s2: STANDARD_GRAVITY_M_S2,
-            duration_s: 1.0,
+            duration_s: 0.6,
             step_s: 1e-5,
             record_interval_s: 5e-4,
         }
@@ -131,6 +132,8 @@ pub struct DropSample {
     pub end_stop_energy_j: f64,
     /// Work done on the strut, ∫F_s·ṡ dt since contact, J.
     pub strut_work_j: f64,
+    /// Kinetic + potential (gravity and lift) energy lost since contact, J.
+    pub mechanical_energy_lost_j: f64,
 }
 
 /// The figures of merit of a drop test.
@@ -276,7 +279,7 @@ impl Rig<'_> {
             + m_u * self.gravity_m_s2 * s.leg.axle_height_m
     }
 
-    fn sample(&self, time_s: f64, s: &RigState, out: &GearLegOutput) -> DropSample {
+    fn sample(&self, time_s: f64, s: &RigState, out: &GearLegOutput, e0: f64) -> DropSample {
         DropSample {
             time_s,
             sprung_height_m: s.height_m,
@@ -298,6 +301,7 @@ impl Rig<'_> {
             tire_damping_energy_j: s.tire_j,
             end_stop_energy_j: s.stop_j,
             strut_work_j: s.strut_work_j,
+            mechanical_energy_lost_j: e0 - self.mechanical_energy_j(s),
         }
     }
 }
@@ -346,7 +350,7 @@ pub fn drop_test(
     let out0 = rig.leg_output(&state);
     let stored0 = out0.spring_energy_j;
     let mut samples = Vec::with_capacity(steps / record_every + 2);
-    samples.push(rig.sample(0.0, &state, &out0));
+    samples.push(rig.sample(0.0, &state, &out0, e0));
 
     let mut peak_strut: f64 = out0.strut_force_n;
     let mut peak_tire: f64 = out0.tire_normal_load_n;
@@ -380,7 +384,7 @@ pub fn drop_test(
         max_deflection = max_deflection.max(out.tire_deflection_m);
         rebound = rebound.max(state.velocity_m_s);
         if i % record_every == 0 || i == steps {
-            samples.push(rig.sample(t, &state, &out));
+            samples.push(rig.sample(t, &state, &out, e0));
         }
     }
 

@@ -1,6 +1,7 @@
 //! Integration tests of `rollout-gear` (one test binary per crate): physics checked against
 //! analytic results written out in the tests.
 
+mod drop;
 mod leg;
 mod strut;
 mod track;
