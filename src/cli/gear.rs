@@ -199,7 +199,7 @@ fn run_static(a: StaticArgs) -> Result<(), CliError> {
         for (name, value, unit) in [
             ("tire load", format!("{:.1}", eq.tire_load_n), "N"),
             (
-                "strut force (load − unsprung weight)",
+                "strut force (load - unsprung weight)",
                 format!("{:.1}", eq.strut_force_n),
                 "N",
             ),

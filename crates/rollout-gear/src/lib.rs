@@ -60,6 +60,28 @@
 //!   fraction of the dropped weight (default 1, lift = weight, the usual certification drop
 //!   assumption, CS 25.473 / CS 25.723). Shock-absorber efficiency = ∫F_s ds up to the maximum
 //!   stroke / (peak strut force × maximum stroke); load factor = peak tire load / (M·g).
+//!   The default dropped mass is the leg's static tire load / g (conservative by m_u).
+//! - **No rebound orifice** in the presets (MODEL.md §7.1 makes it optional): with lift =
+//!   weight a 3 m/s main-gear drop rebounds at 1.4 m/s and the strut tops out on its extension
+//!   stop (a short stop-force spike on the unsprung mass); set
+//!   [`StrutParams::rebound_orifice_area_m2`] to study snubbing.
+//! - **\[E\] presets kept as MODEL.md gives them**: the main gear meets the design drop
+//!   (below). The nose strut carrying its full static-load mass bottoms at 3 m/s with lift =
+//!   weight; it absorbs 2 m/s within its stroke. A nose-only 3 m/s drop at that mass is not a
+//!   design case (the nose touches down after the mains, at a lower sink rate), so its values
+//!   were not changed.
+//!
+//! # Validation figures (release build, h = 1e-5 s)
+//!
+//! | drop (lift = weight) | peak strut load | max stroke | efficiency | load factor | rebound |
+//! |---|---|---|---|---|---|
+//! | main, 3.0 m/s, 1,928 kg | 41.4 kN | 211.6 mm (limit 220) | 0.87 | 2.25 | 1.43 m/s |
+//! | nose, 2.0 m/s, 681 kg | 8.1 kN | 177.8 mm (limit 200) | 0.87 | 1.25 | 1.00 m/s |
+//!
+//! Energy books of the main 3 m/s drop close to 3e-4 J out of 6.9 kJ lost. Static strokes under
+//! the \[T\] wheel loads: main 176.7 mm (7.72 MPa, tire 23.6 mm), nose 176.5 mm (6.53 MPa, tire
+//! 19.1 mm). Cost: `leg_derivative` ≈ 60 ns per call, a 0.6 s drop ≈ 23 ms
+//! (`cargo bench -p rollout-gear`).
 
 mod drop;
 mod error;
