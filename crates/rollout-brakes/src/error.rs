@@ -39,6 +39,12 @@ pub enum BrakeError {
         /// Upper bound (excluded).
         max: f64,
     },
+    /// The braking rig's state stopped being finite (e.g. a friction curve returned NaN).
+    #[error("the braking rig's state became non-finite at t = {time_s} s")]
+    NonFiniteState {
+        /// Simulation time at which it was detected, s.
+        time_s: f64,
+    },
 }
 
 /// `Ok` if `value` is finite and `> 0`.
@@ -47,5 +53,56 @@ pub(crate) fn positive(name: &'static str, value: f64) -> Result<(), BrakeError>
         Ok(())
     } else {
         Err(BrakeError::NotPositive { name, value })
+    }
+}
+/// `Ok` if `min ≤ value ≤ max` (and `value` is not NaN).
+pub(crate) fn in_range(
+    name: &'static str,
+    value: f64,
+    min: f64,
+    max: f64,
+) -> Result<(), BrakeError> {
+    if value >= min && value <= max {
+        Ok(())
+    } else {
+        Err(BrakeError::OutOfRange {
+            name,
+            value,
+            min,
+            max,
+        })
+    }
+}
+
+/// `Ok` if `value` is finite and `≥ 0`.
+pub(crate) fn non_negative(name: &'static str, value: f64) -> Result<(), BrakeError> {
+    if value.is_finite() {
+        in_range(name, value, 0.0, f64::INFINITY)
+    } else {
+        Err(BrakeError::OutOfRange {
+            name,
+            value,
+            min: 0.0,
+            max: f64::INFINITY,
+        })
+    }
+}
+
+/// `Ok` if `min < value < max`.
+pub(crate) fn in_open_range(
+    name: &'static str,
+    value: f64,
+    min: f64,
+    max: f64,
+) -> Result<(), BrakeError> {
+    if value > min && value < max {
+        Ok(())
+    } else {
+        Err(BrakeError::OutOfOpenRange {
+            name,
+            value,
+            min,
+            max,
+        })
     }
 }

@@ -1,5 +1,9 @@
 //! Integration tests of `rollout-brakes` (one test binary per crate).
 
+mod antiskid;
+mod curves;
 mod hydraulics;
+mod notch;
+mod rig;
 mod validation;
 mod wheel;

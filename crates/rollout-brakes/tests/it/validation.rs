@@ -1,12 +1,17 @@
 //! Bad parameters are rejected with typed errors that name the field and the range.
 
-use rollout_brakes::{BrakeError, BrakeParams, ValveModel, WheelParams};
+use rollout_brakes::rig::RigParams;
+use rollout_brakes::{
+    Antiskid, AntiskidParams, BrakeError, BrakeParams, NotchParams, ValveModel, WheelParams,
+};
 
 #[test]
 fn reference_presets_are_valid() {
     assert_eq!(BrakeParams::reference_main().validate(), Ok(()));
     assert_eq!(WheelParams::reference_main().validate(), Ok(()));
     assert_eq!(WheelParams::reference_nose().validate(), Ok(()));
+    assert_eq!(AntiskidParams::reference().validate(), Ok(()));
+    assert_eq!(RigParams::reference().validate(), Ok(()));
 }
 
 #[test]
@@ -113,4 +118,162 @@ fn non_positive_wheel_parameters_are_rejected() {
         w.validate(),
         Err(BrakeError::NotPositive { name: "rolling_radius_m", value }) if value < 0.0
     ));
+}
+
+#[test]
+fn slip_target_must_lie_strictly_inside_zero_one() {
+    for bad in [0.0, 1.0, -0.05, 1.5, f64::NAN] {
+        let p = AntiskidParams {
+            slip_target: bad,
+            ..AntiskidParams::reference()
+        };
+        assert!(
+            matches!(
+                Antiskid::new(p),
+                Err(BrakeError::OutOfOpenRange { name: "slip_target", min, max, .. })
+                    if min == 0.0 && max.to_bits() == 1.0_f64.to_bits()
+            ),
+            "{bad}"
+        );
+    }
+}
+
+#[test]
+fn negative_gains_and_non_positive_sample_time_are_rejected() {
+    let base = AntiskidParams::reference();
+    let cases = [
+        (
+            AntiskidParams {
+                proportional_gain_pa: -1.0,
+                ..base.clone()
+            },
+            "proportional_gain_pa",
+        ),
+        (
+            AntiskidParams {
+                integral_gain_pa_s: -1.0,
+                ..base.clone()
+            },
+            "integral_gain_pa_s",
+        ),
+        (
+            AntiskidParams {
+                derivative_gain_pa_s2_m: -1.0,
+                ..base.clone()
+            },
+            "derivative_gain_pa_s2_m",
+        ),
+    ];
+    for (p, field) in cases {
+        assert!(
+            matches!(p.validate(), Err(BrakeError::OutOfRange { name, value, min, .. })
+                if name == field && value < 0.0 && min == 0.0),
+            "{field}"
+        );
+    }
+    // Zero gains are allowed (e.g. a pure PI with K_d = 0).
+    let pi = AntiskidParams {
+        derivative_gain_pa_s2_m: 0.0,
+        ..base.clone()
+    };
+    assert_eq!(pi.validate(), Ok(()));
+    for dt in [0.0, -1e-3] {
+        let p = AntiskidParams {
+            sample_time_s: dt,
+            ..base.clone()
+        };
+        assert!(matches!(
+            p.validate(),
+            Err(BrakeError::NotPositive {
+                name: "sample_time_s",
+                ..
+            })
+        ));
+    }
+    let p = AntiskidParams {
+        rolling_radius_m: 0.0,
+        ..base.clone()
+    };
+    assert!(matches!(
+        p.validate(),
+        Err(BrakeError::NotPositive {
+            name: "rolling_radius_m",
+            ..
+        })
+    ));
+    let p = AntiskidParams {
+        notch: Some(NotchParams {
+            frequency_hz: -15.0,
+            damping_ratio: 0.2,
+        }),
+        ..base
+    };
+    assert!(matches!(
+        p.validate(),
+        Err(BrakeError::NotPositive {
+            name: "notch.frequency_hz",
+            ..
+        })
+    ));
+}
+
+#[test]
+fn rig_parameters_are_checked_including_the_nested_sets() {
+    let base = RigParams::reference();
+    let mut p = base.clone();
+    p.wheel.inertia_kg_m2 = -1.2;
+    assert!(matches!(
+        p.validate(),
+        Err(BrakeError::NotPositive {
+            name: "inertia_kg_m2",
+            ..
+        })
+    ));
+    let mut p = base.clone();
+    p.brake.time_constant_s = 0.0;
+    assert!(matches!(
+        p.validate(),
+        Err(BrakeError::NotPositive {
+            name: "time_constant_s",
+            ..
+        })
+    ));
+    let mut p = base.clone();
+    p.step_s = 2e-3; // longer than the 1 ms antiskid sample
+    assert!(matches!(
+        p.validate(),
+        Err(BrakeError::OutOfRange { name: "step_s", .. })
+    ));
+    let mut p = base.clone();
+    p.initial_speed_m_s = 0.5; // below the 1 m/s stop speed
+    assert!(matches!(
+        p.validate(),
+        Err(BrakeError::OutOfRange {
+            name: "initial_speed_m_s",
+            ..
+        })
+    ));
+    let mut p = base;
+    p.mass_kg = 0.0;
+    assert!(matches!(
+        rollout_brakes::rig::run(&p, |_, _| 0.5),
+        Err(BrakeError::NotPositive {
+            name: "mass_kg",
+            ..
+        })
+    ));
+}
+
+#[test]
+fn a_non_finite_friction_curve_is_reported_not_propagated() {
+    let p = RigParams {
+        initial_speed_m_s: 10.0,
+        ..RigParams::reference()
+    };
+    let r = rollout_brakes::rig::run(&p, |s, _| if s > 0.01 { f64::NAN } else { 0.5 });
+    assert!(
+        matches!(r, Err(BrakeError::NonFiniteState { time_s }) if time_s > 0.0),
+        "{:?}",
+        r.err()
+    );
 }
