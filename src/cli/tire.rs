@@ -1,14 +1,567 @@
-//! `rollout tire` (being built under issue 2).
+//! `rollout tire`: the thesis's tire-curve comparisons (CSV + SVG) or one force evaluation.
 
+use super::output::OutputDir;
+use super::plot::{panels_svg, LineChart, Series};
+use super::table::Table;
 use super::CliError;
+use rollout::tire::{
+    ContactInput, CorneringStiffness, Dugoff, MagicFormula, NoseCornering, Surface,
+    SurfaceCondition, TireError, TireForces, TireModel, TireModelKind,
+};
+use std::path::PathBuf;
+
+/// Static load on each main wheel, N [T] (MODEL.md §2): the load of the main-gear curves.
+const MAIN_STATIC_LOAD_N: f64 = 18_909.0;
+/// Static load on the nose wheel, N [T] (MODEL.md §2): the load of the nose curves.
+const NOSE_STATIC_LOAD_N: f64 = 6_679.0;
+/// Default contact speed of a point evaluation, m/s: the touchdown speed, 50 m/s [T].
+const DEFAULT_SPEED_M_S: f64 = 50.0;
+/// Points per curve.
+const CURVE_POINTS: usize = 401;
+/// Largest slip angle of the lateral curves, degrees.
+const MAX_PLOT_SLIP_ANGLE_DEG: f64 = 30.0;
+/// Slip angles of the combined-slip μx(λ) family, degrees.
+const COMBINED_SLIP_ANGLES_DEG: [f64; 5] = [0.0, 2.0, 5.0, 10.0, 20.0];
+/// Slip ratios of the combined-slip μy(α) family.
+const COMBINED_SLIP_RATIOS: [f64; 6] = [0.0, 0.05, 0.1, 0.2, 0.5, 1.0];
+
+/// Tire model of a point evaluation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum ModelArg {
+    /// Magic Formula, Table 2.1 main-gear coefficients, combined slip.
+    MagicFormula,
+    /// Nose-gear tanh cornering law (no longitudinal slip force).
+    NoseCornering,
+    /// Dugoff model.
+    Dugoff,
+}
+
+impl ModelArg {
+    fn kind(self) -> TireModelKind {
+        match self {
+            Self::MagicFormula => TireModelKind::MagicFormula,
+            Self::NoseCornering => TireModelKind::NoseCornering,
+            Self::Dugoff => TireModelKind::Dugoff,
+        }
+    }
+}
+
+/// Runway condition of a point evaluation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum SurfaceArg {
+    /// Dry runway, μ = 0.8.
+    Dry,
+    /// Wet runway, μ = 0.4.
+    Wet,
+}
 
 /// Arguments of `rollout tire`.
+///
+/// Without point options, writes the curve comparisons to `--out`. With `--load` (and the other
+/// point options), evaluates one contact state and prints the forces.
 #[derive(Debug, clap::Args)]
-pub struct Args {}
+#[command(after_help = "\
+Sign conventions: slip ratio λ = (Vx − ωRe)/Vx, braking positive; forces are in the wheel frame \
+and oppose the slip, so braking gives fx_n < 0 and a positive slip angle gives fy_n < 0. \
+mu_x = −fx_n/load and mu_y = −fy_n/load, so braking slip and positive slip angle give the \
+positive tabulated friction coefficients (null at zero load). rolling_resistance_n = 0.02·load \
+is reported apart and is not in fx_n.
+
+Point evaluation uses the main-gear preset of magic-formula and dugoff and the nose-gear preset \
+of nose-cornering.
+
+Examples:
+  rollout tire                                   # curves to out/tire/
+  rollout tire --model magic-formula --surface dry --load 18909 --slip-ratio 0.05 --json")]
+pub struct Args {
+    /// Output folder of the curve comparison (CSV and SVG files).
+    #[arg(long, value_name = "DIR", default_value = "out/tire")]
+    out: PathBuf,
+
+    /// Point evaluation: the tire model [default: magic-formula].
+    #[arg(long, value_enum)]
+    model: Option<ModelArg>,
+
+    /// Point evaluation: the runway condition [default: dry].
+    #[arg(long, value_enum)]
+    surface: Option<SurfaceArg>,
+
+    /// Point evaluation: runway friction coefficient μ, to override the condition's
+    /// (0.8 dry, 0.4 wet); allowed [0, 1.5].
+    #[arg(long, value_name = "MU", allow_negative_numbers = true)]
+    friction: Option<f64>,
+
+    /// Point evaluation: normal load Fz in N, ≥ 0 (required for a point evaluation).
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    load: Option<f64>,
+
+    /// Point evaluation: slip ratio λ in [-1, 1], braking positive [default: 0].
+    #[arg(long, value_name = "X", allow_negative_numbers = true)]
+    slip_ratio: Option<f64>,
+
+    /// Point evaluation: slip angle α in degrees, finite (|α| > 90° is evaluated at 90°)
+    /// [default: 0].
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    slip_angle_deg: Option<f64>,
+
+    /// Point evaluation: contact speed in m/s (used by Dugoff's friction reduction only)
+    /// [default: 50].
+    #[arg(long, value_name = "M_S", allow_negative_numbers = true)]
+    speed: Option<f64>,
+
+    /// Point evaluation: print one JSON object instead of a text line.
+    #[arg(long)]
+    json: bool,
+}
+
+impl Args {
+    fn is_point(&self) -> bool {
+        self.model.is_some()
+            || self.surface.is_some()
+            || self.friction.is_some()
+            || self.load.is_some()
+            || self.slip_ratio.is_some()
+            || self.slip_angle_deg.is_some()
+            || self.speed.is_some()
+            || self.json
+    }
+}
 
 /// Runs `rollout tire`.
-pub fn run(_args: Args) -> Result<(), CliError> {
-    Err(CliError::failed(
-        "`rollout tire` is not built yet (issue 2)",
-    ))
+pub fn run(args: Args) -> Result<(), CliError> {
+    if args.is_point() {
+        point(&args)
+    } else {
+        curves(&args)
+    }
+}
+
+/// The command-line option that sets a `ContactInput` field: its flag, unit, the allowed
+/// values in words, and the value the user typed (the slip angle is typed in degrees).
+fn option_of(name: &str, args: &Args) -> (&'static str, &'static str, &'static str, Option<f64>) {
+    match name {
+        "load_n" => ("--load", " N", "[0, inf] N", args.load),
+        "slip_ratio" => ("--slip-ratio", "", "[-1, 1]", args.slip_ratio),
+        "slip_angle_rad" => (
+            "--slip-angle-deg",
+            " deg",
+            "any finite angle in deg",
+            args.slip_angle_deg,
+        ),
+        "speed_m_s" => ("--speed", " m/s", "any finite speed in m/s", args.speed),
+        _ => ("--friction", "", "[0, 1.5]", args.friction),
+    }
+}
+
+/// A one-line message naming the option, the value and the allowed range.
+fn input_error(err: TireError, args: &Args) -> CliError {
+    match err {
+        TireError::OutOfRange {
+            name,
+            value,
+            min,
+            max,
+        } => {
+            let (flag, unit, _, typed) = option_of(name, args);
+            CliError::input(format!(
+                "{flag} {} is outside the allowed range [{min}, {max}]{unit}",
+                typed.unwrap_or(value)
+            ))
+        }
+        TireError::NotFinite { name, value } => {
+            let (flag, _, allowed, typed) = option_of(name, args);
+            CliError::input(format!(
+                "{flag} {} is not a finite number (allowed: {allowed})",
+                typed.unwrap_or(value)
+            ))
+        }
+        other => CliError::input(other),
+    }
+}
+
+fn point(args: &Args) -> Result<(), CliError> {
+    let Some(load_n) = args.load else {
+        return Err(CliError::input(
+            "--load <N> is required for a point evaluation (allowed range [0, inf] N)",
+        ));
+    };
+    let kind = args.model.unwrap_or(ModelArg::MagicFormula).kind();
+    let condition = match args.surface.unwrap_or(SurfaceArg::Dry) {
+        SurfaceArg::Dry => SurfaceCondition::Dry,
+        SurfaceArg::Wet => SurfaceCondition::Wet,
+    };
+    let friction = args
+        .friction
+        .unwrap_or_else(|| condition.reference_friction());
+    let slip_angle_deg = args.slip_angle_deg.unwrap_or(0.0);
+    let input = ContactInput {
+        load_n,
+        slip_ratio: args.slip_ratio.unwrap_or(0.0),
+        slip_angle_rad: slip_angle_deg.to_radians(),
+        speed_m_s: args.speed.unwrap_or(DEFAULT_SPEED_M_S),
+        surface: Surface::custom(condition, friction),
+    };
+    input.validate().map_err(|e| input_error(e, args))?;
+    let model = match kind {
+        TireModelKind::NoseCornering => kind.nose_gear_preset(),
+        _ => kind.main_gear_preset(),
+    };
+    let f = model.forces(&input);
+    if !(f.fx_n.is_finite() && f.fy_n.is_finite()) {
+        return Err(CliError::failed(format!(
+            "{} returned non-finite forces for a valid input",
+            model.name()
+        )));
+    }
+    let (mu_x, mu_y) = friction_coefficients(&f, load_n);
+    if args.json {
+        let value = serde_json::json!({
+            "model": kind.as_str(),
+            "surface": condition.as_str(),
+            "friction": friction,
+            "load_n": load_n,
+            "slip_ratio": input.slip_ratio,
+            "slip_angle_deg": slip_angle_deg,
+            "speed_m_s": input.speed_m_s,
+            // `+ 0.0` turns a negative zero into 0 for readers of the JSON.
+            "fx_n": f.fx_n + 0.0,
+            "fy_n": f.fy_n + 0.0,
+            "mz_nm": f.mz_nm + 0.0,
+            "rolling_resistance_n": f.rolling_resistance_n,
+            "mu_x": mu_x,
+            "mu_y": mu_y,
+        });
+        println!("{value:#}");
+    } else {
+        let fmt_mu = |m: Option<f64>| m.map_or_else(|| "n/a".to_owned(), |m| format!("{m:.4}"));
+        println!(
+            "{} on {} (μ {friction}), Fz {load_n} N, λ {}, α {slip_angle_deg}°: \
+             Fx {:.1} N, Fy {:.1} N, μx {}, μy {}, rolling resistance {:.1} N",
+            model.name(),
+            condition.as_str(),
+            input.slip_ratio,
+            f.fx_n,
+            f.fy_n,
+            fmt_mu(mu_x),
+            fmt_mu(mu_y),
+            f.rolling_resistance_n
+        );
+    }
+    Ok(())
+}
+
+/// (μx, μy) = (−Fx/Fz, −Fy/Fz); `None` at zero load.
+fn friction_coefficients(f: &TireForces, load_n: f64) -> (Option<f64>, Option<f64>) {
+    if load_n > 0.0 {
+        (Some(-f.fx_n / load_n + 0.0), Some(-f.fy_n / load_n + 0.0))
+    } else {
+        (None, None)
+    }
+}
+
+/// Evenly spaced samples of [0, max], `CURVE_POINTS` of them.
+fn samples(max: f64) -> Vec<f64> {
+    (0..CURVE_POINTS)
+        .map(|i| max * i as f64 / (CURVE_POINTS - 1) as f64)
+        .collect()
+}
+
+/// μx = −Fx/Fz of `model` along λ at slip angle `angle_deg`.
+fn mu_x_curve(model: &dyn TireModel, surface: Surface, load_n: f64, angle_deg: f64) -> Vec<f64> {
+    samples(1.0)
+        .into_iter()
+        .map(|l| {
+            let input = contact(load_n, l, angle_deg, surface);
+            -model.forces(&input).fx_n / load_n
+        })
+        .collect()
+}
+
+/// μy = −Fy/Fz of `model` along α (degrees) at slip ratio `slip_ratio`.
+fn mu_y_curve(model: &dyn TireModel, surface: Surface, load_n: f64, slip_ratio: f64) -> Vec<f64> {
+    samples(MAX_PLOT_SLIP_ANGLE_DEG)
+        .into_iter()
+        .map(|a| {
+            let input = contact(load_n, slip_ratio, a, surface);
+            -model.forces(&input).fy_n / load_n
+        })
+        .collect()
+}
+
+fn contact(load_n: f64, slip_ratio: f64, angle_deg: f64, surface: Surface) -> ContactInput {
+    ContactInput {
+        load_n,
+        slip_ratio,
+        slip_angle_rad: angle_deg.to_radians(),
+        speed_m_s: DEFAULT_SPEED_M_S,
+        surface,
+    }
+}
+
+/// A set of curves sharing one x axis: (CSV column name, legend label, y values, dashed).
+struct Family {
+    x_column: &'static str,
+    x: Vec<f64>,
+    columns: Vec<(String, String, Vec<f64>, bool)>,
+}
+
+impl Family {
+    fn table(&self) -> Table {
+        let mut t = Table::new(
+            std::iter::once(self.x_column.to_owned())
+                .chain(self.columns.iter().map(|c| c.0.clone())),
+        );
+        for (i, x) in self.x.iter().enumerate() {
+            t.push(
+                std::iter::once(format!("{x:.4}"))
+                    .chain(self.columns.iter().map(|c| format!("{:.6}", c.2[i]))),
+            );
+        }
+        t
+    }
+
+    /// The columns whose name contains `filter`, as chart series (colours by position).
+    fn series(&self, filter: &str) -> Vec<Series> {
+        self.columns
+            .iter()
+            .filter(|c| c.0.contains(filter))
+            .enumerate()
+            .map(|(i, (_, label, y, dashed))| {
+                let points = self.x.iter().copied().zip(y.iter().copied()).collect();
+                let s = if *dashed {
+                    Series::dashed(label.clone(), points)
+                } else {
+                    Series::line(label.clone(), points)
+                };
+                s.with_color(i)
+            })
+            .collect()
+    }
+}
+
+fn surface_title(surface: Surface) -> String {
+    format!(
+        "{} runway (μ = {})",
+        match surface.condition {
+            SurfaceCondition::Dry => "dry",
+            SurfaceCondition::Wet => "wet",
+        },
+        surface.friction
+    )
+}
+
+/// Top of the friction axis as a multiple of the runway friction: 1.375 leaves room for the
+/// legend above the curves (peaks reach 1.075 × μ on dry).
+const Y_AXIS_HEADROOM: f64 = 1.375;
+
+fn chart(
+    title: String,
+    x_label: &str,
+    y_label: &str,
+    series: Vec<Series>,
+    x_max: f64,
+    surface: Surface,
+) -> LineChart {
+    series
+        .into_iter()
+        .fold(LineChart::new(title, x_label, y_label), LineChart::with)
+        .x_range(0.0, x_max)
+        .y_range(0.0, Y_AXIS_HEADROOM * surface.friction)
+}
+
+/// Slip-ratio axis label.
+const SLIP_RATIO_LABEL: &str = "slip ratio λ [-] (braking positive)";
+/// Slip-angle axis label.
+const SLIP_ANGLE_LABEL: &str = "slip angle α [deg]";
+/// Longitudinal friction axis label.
+const MU_X_LABEL: &str = "longitudinal friction μx = −Fx/Fz [-]";
+/// Lateral friction axis label.
+const MU_Y_LABEL: &str = "lateral friction μy = −Fy/Fz [-]";
+
+fn curves(args: &Args) -> Result<(), CliError> {
+    let mf = MagicFormula::thesis_main_gear();
+    let dugoff = Dugoff::thesis_main_gear();
+    let dugoff_nose = Dugoff::thesis_nose_gear();
+    let nose = NoseCornering::thesis_nose_gear();
+    let surfaces = [Surface::dry(), Surface::wet()];
+
+    // 1. Longitudinal: Magic Formula vs Dugoff, main wheel at its static load.
+    let mut longitudinal = Family {
+        x_column: "slip_ratio",
+        x: samples(1.0),
+        columns: Vec::new(),
+    };
+    for s in surfaces {
+        let c = s.condition.as_str();
+        longitudinal.columns.push((
+            format!("mu_x_magic_formula_{c}"),
+            "Magic Formula (Table 2.1)".into(),
+            mu_x_curve(&mf, s, MAIN_STATIC_LOAD_N, 0.0),
+            false,
+        ));
+        longitudinal.columns.push((
+            format!("mu_x_dugoff_{c}"),
+            "Dugoff (same initial slope)".into(),
+            mu_x_curve(&dugoff, s, MAIN_STATIC_LOAD_N, 0.0),
+            true,
+        ));
+    }
+
+    // 2. Nose lateral: nose cornering law vs Dugoff at the static nose load, with the
+    //    main-gear Magic Formula lateral curve for reference.
+    let mut lateral = Family {
+        x_column: "slip_angle_deg",
+        x: samples(MAX_PLOT_SLIP_ANGLE_DEG),
+        columns: Vec::new(),
+    };
+    for s in surfaces {
+        let c = s.condition.as_str();
+        lateral.columns.push((
+            format!("mu_y_nose_cornering_{c}"),
+            "nose cornering (tanh law)".into(),
+            mu_y_curve(&nose, s, NOSE_STATIC_LOAD_N, 0.0),
+            false,
+        ));
+        lateral.columns.push((
+            format!("mu_y_dugoff_{c}"),
+            "Dugoff".into(),
+            mu_y_curve(&dugoff_nose, s, NOSE_STATIC_LOAD_N, 0.0),
+            true,
+        ));
+        lateral.columns.push((
+            format!("mu_y_magic_formula_main_{c}"),
+            "Magic Formula lateral, main gear (reference)".into(),
+            mu_y_curve(&mf, s, NOSE_STATIC_LOAD_N, 0.0),
+            true,
+        ));
+    }
+
+    // 3. Combined slip, Magic Formula: μx(λ) at several α, μy(α) at several λ.
+    let mut combined_x = Family {
+        x_column: "slip_ratio",
+        x: samples(1.0),
+        columns: Vec::new(),
+    };
+    let mut combined_y = Family {
+        x_column: "slip_angle_deg",
+        x: samples(MAX_PLOT_SLIP_ANGLE_DEG),
+        columns: Vec::new(),
+    };
+    for s in surfaces {
+        let c = s.condition.as_str();
+        for a in COMBINED_SLIP_ANGLES_DEG {
+            combined_x.columns.push((
+                format!("mu_x_{c}_alpha_{a}deg"),
+                format!("α = {a}°"),
+                mu_x_curve(&mf, s, MAIN_STATIC_LOAD_N, a),
+                false,
+            ));
+        }
+        for l in COMBINED_SLIP_RATIOS {
+            combined_y.columns.push((
+                format!("mu_y_{c}_lambda_{l}"),
+                format!("λ = {l}"),
+                mu_y_curve(&mf, s, MAIN_STATIC_LOAD_N, l),
+                false,
+            ));
+        }
+    }
+
+    let panels = |family: &Family, what: &str, x_label: &str, y_label: &str, x_max: f64| {
+        surfaces
+            .iter()
+            .map(|&s| {
+                chart(
+                    format!("{what}, {}", surface_title(s)),
+                    x_label,
+                    y_label,
+                    family.series(s.condition.as_str()),
+                    x_max,
+                    s,
+                )
+            })
+            .collect::<Vec<_>>()
+    };
+    let figures = [
+        (
+            "longitudinal",
+            &longitudinal,
+            panels(
+                &longitudinal,
+                "Main tire, pure braking",
+                SLIP_RATIO_LABEL,
+                MU_X_LABEL,
+                1.0,
+            ),
+        ),
+        (
+            "nose_lateral",
+            &lateral,
+            panels(
+                &lateral,
+                "Nose tire, pure cornering",
+                SLIP_ANGLE_LABEL,
+                MU_Y_LABEL,
+                MAX_PLOT_SLIP_ANGLE_DEG,
+            ),
+        ),
+        (
+            "combined_mu_x",
+            &combined_x,
+            panels(
+                &combined_x,
+                "Magic Formula, braking at slip angle α",
+                SLIP_RATIO_LABEL,
+                MU_X_LABEL,
+                1.0,
+            ),
+        ),
+        (
+            "combined_mu_y",
+            &combined_y,
+            panels(
+                &combined_y,
+                "Magic Formula, cornering at slip ratio λ",
+                SLIP_ANGLE_LABEL,
+                MU_Y_LABEL,
+                MAX_PLOT_SLIP_ANGLE_DEG,
+            ),
+        ),
+    ];
+
+    let mut out = OutputDir::create(&args.out)?;
+    for (name, family, charts) in &figures {
+        out.write(&format!("{name}.csv"), family.table().to_csv())?;
+        out.write(&format!("{name}.svg"), panels_svg(charts, 2)?)?;
+    }
+    let written = out.commit()?;
+
+    println!("rollout tire: thesis tire-curve comparisons (main wheel {MAIN_STATIC_LOAD_N} N, nose wheel {NOSE_STATIC_LOAD_N} N)");
+    let mu_at = |surface: Surface, l: f64| {
+        -mf.forces(&contact(MAIN_STATIC_LOAD_N, l, 0.0, surface))
+            .fx_n
+            / MAIN_STATIC_LOAD_N
+    };
+    // Peak of the dry curve on a 1e-5 grid of λ.
+    let (lambda_peak, mu_peak) = (1..=100_000)
+        .map(|i| {
+            let l = i as f64 * 1e-5;
+            (l, mu_at(Surface::dry(), l))
+        })
+        .fold((0.0, f64::MIN), |a, b| if b.1 > a.1 { b } else { a });
+    println!(
+        "  Magic Formula dry: peak μ {mu_peak:.3} at λ {lambda_peak:.3}, μ(0.05) {:.3}, μ(1) {:.3}; wet μ(0.05) {:.3}",
+        mu_at(Surface::dry(), 0.05),
+        mu_at(Surface::dry(), 1.0),
+        mu_at(Surface::wet(), 0.05),
+    );
+    println!(
+        "  nose cornering stiffness Cα({NOSE_STATIC_LOAD_N} N) = {:.1} kN/rad",
+        CorneringStiffness::thesis_nose_gear().at_load(NOSE_STATIC_LOAD_N) / 1e3
+    );
+    println!("  wrote {} files:", written.len());
+    for path in &written {
+        println!("    {}", path.display());
+    }
+    Ok(())
 }
