@@ -18,19 +18,20 @@ use crate::error::{check_positive, check_positive_at_most, check_range, PhmError
 use crate::friction::MagicFormulaCurve;
 use crate::record::{LandingRecord, RunwayCondition};
 
-/// Archard wear coefficient k_w default, − \[E\]: chosen so that a typical dry landing removes a few
-/// cm³ from a main tire (≈ 7e5 N·m of load × sliding distance → ≈ 4 cm³) and a tire lasts a few
-/// hundred landings (MODEL.md §10 calibration target). Mirrors the physical model's nominal value;
-/// change both together.
-pub const DEFAULT_WEAR_COEFFICIENT: f64 = 2.5e-5;
+/// Archard wear coefficient k_w default, − \[E\]: the physical model's nominal value
+/// (`rollout_wear::TreadParams::reference_main().wear_coefficient` = 1.4e-5, calibrated there to
+/// ≈ 4 cm³ per typical dry landing, docs/wear.md). Mirrored, not imported (no `rollout-*`
+/// dependency): change both together.
+pub const DEFAULT_WEAR_COEFFICIENT: f64 = 1.4e-5;
 
-/// Tread Shore A hardness at 23 °C used for the reference hardness, − \[E\] (passenger/aircraft
-/// tread compounds are ≈ 60–70 Shore A).
-pub const REFERENCE_SHORE_A: f64 = 65.0;
+/// Tread Shore A hardness at 23 °C, − \[E\]: the physical model's `shore_a_at_23c` = 62
+/// (aircraft tread compounds 60–65).
+pub const REFERENCE_SHORE_A: f64 = 62.0;
 
 /// Reference hardness H_ref default, Pa \[D\]: Gent's modulus of [`REFERENCE_SHORE_A`]
-/// (≈ 4.43 MPa), see [`gent_modulus_pa`].
-pub const DEFAULT_REFERENCE_HARDNESS_PA: f64 = 4.425_98e6;
+/// (≈ 3.91 MPa), see [`gent_modulus_pa`] — the physical model's hardness at 23 °C. Hot tread is
+/// softer there (S falls 0.1 Shore A per K), so this frozen value under-predicts hot-tread wear.
+pub const DEFAULT_REFERENCE_HARDNESS_PA: f64 = 3.907_509_66e6;
 
 /// Ground speed below which the slip ratio is not evaluated, m/s \[E\] (the roll-out stop speed).
 pub const DEFAULT_MIN_GROUND_SPEED_M_S: f64 = 1.0;
@@ -49,7 +50,7 @@ pub const DEFAULT_LOCKED_SLIP: f64 = 0.9;
 /// (MODEL.md §10 \[S\]); valid for 0 ≤ S < 100 Shore A.
 ///
 /// ```
-/// let h = rollout_phm::gent_modulus_pa(65.0);
+/// let h = rollout_phm::gent_modulus_pa(62.0);
 /// assert!((h - rollout_phm::DEFAULT_REFERENCE_HARDNESS_PA).abs() < 10.0);
 /// ```
 pub fn gent_modulus_pa(shore_a: f64) -> f64 {
@@ -65,10 +66,10 @@ pub struct PhmParams {
     pub dry_curve: MagicFormulaCurve,
     /// Reduced friction curve used on a wet runway (default thesis wet curve \[T\]).
     pub wet_curve: MagicFormulaCurve,
-    /// Archard wear coefficient k_w, − (default [`DEFAULT_WEAR_COEFFICIENT`] = 2.5e-5 \[E\]).
+    /// Archard wear coefficient k_w, − (default [`DEFAULT_WEAR_COEFFICIENT`] = 1.4e-5 \[E\]).
     pub wear_coefficient: f64,
     /// Constant reference tread hardness H_ref, Pa (default [`DEFAULT_REFERENCE_HARDNESS_PA`]
-    /// ≈ 4.43 MPa \[D\]). The physical model lets H fall with temperature; this model does not.
+    /// ≈ 3.91 MPa \[D\]). The physical model lets H fall with temperature; this model does not.
     pub reference_hardness_pa: f64,
     /// Ground speed below which samples are skipped, m/s (default 1.0 \[E\]).
     pub min_ground_speed_m_s: f64,
@@ -81,7 +82,7 @@ pub struct PhmParams {
 }
 
 impl PhmParams {
-    /// Reference parameters: thesis curves, k_w 2.5e-5, H_ref ≈ 4.43 MPa, thresholds above.
+    /// Reference parameters: thesis curves, k_w 1.4e-5, H_ref ≈ 3.91 MPa (Shore A 62), thresholds above.
     ///
     /// ```
     /// let p = rollout_phm::PhmParams::reference();

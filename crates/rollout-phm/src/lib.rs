@@ -27,23 +27,46 @@
 //!
 //! # Remaining Useful Life
 //!
-//! - [`LifeModel::expected_rul_landings`]: renewal-rate RUL (V_crit − V_worn)/E\[ΔV\] for a
-//!   [`LandingMix`] (default [`LandingMix::c7_default`], CAMPAIGNS.md C7).
-//! - [`LifeModel::monte_carlo`]: RUL distribution by seeded Monte Carlo over landing sequences
-//!   (ChaCha8, one stream per sample: identical for equal seeds, independent of evaluation order).
+//! A jet life is a sequence of landings whose conditions ([`LandingCondition`]: runway × gust ×
+//! steering failure, named like `dry-calm` or `dry-constant-steering-failure`) are drawn from a
+//! [`LandingMix`] (default [`LandingMix::c7_default`], CAMPAIGNS.md C7; also dry- and
+//! wet-climate presets). Each condition has a per-landing wear ([`WearDistribution`]: a constant,
+//! a normal law, or the samples of dispersed simulations). A [`LifeModel`] joins the critical
+//! volume, the mix and the wear table:
+//!
+//! - (a) [`LifeModel::expected_rul_landings`]: renewal-rate RUL (V_crit − V_worn)/E\[ΔV\],
+//!   E\[ΔV\] = Σ share·mean;
+//! - (b) [`LifeModel::monte_carlo`]: RUL distribution by seeded Monte Carlo over landing
+//!   sequences (ChaCha8, one stream per sample: identical for equal seeds, independent of
+//!   evaluation order). Its mean exceeds (a) by the mean overshoot ≈ E\[ΔV²\]/(2·E\[ΔV\]²);
+//! - (c) [`ParticleFilter`]: Bayesian update of (worn volume, wear rate) from noisy tread-depth
+//!   or worn-volume checks ([`CheckMeasurement`]), systematic resampling with a Liu–West kernel,
+//!   and the RUL band [`ParticleFilter::rul`] that tightens as checks accumulate;
+//! - (d) [`metrics`](PrognosticMetrics): Saxena et al. (2010) prognostic horizon, α–λ accuracy,
+//!   relative accuracy, cumulative relative accuracy and convergence.
+//!
+//! # Performance
+//!
+//! The ProgPy anchor problem (`shared/bench/progpy_rul.py`, bench `benches/progpy_rul.rs`), on
+//! one 2-core machine in one session: 1,000 samples in 1.6–2.2 ms against ProgPy 1.9's
+//! 5.1–6.4 s (≈ 2,300–4,100×); 10,000 samples in 16–21 ms against 40.9 s (≈ 2,000–2,500×).
+//! Both give RUL mean ≈ 229 and spread ≈ 5.2 landings (renewal theory: 229.1 and 5.18).
+//! Figures in `docs/benchmarks.md`.
 //!
 //! # Design notes (where the spec is silent)
 //!
-//! See `docs/phm.md` for the full list; in short: the estimator ignores lateral slip (no
-//! lateral-acceleration channel — a crosswind side force of ≈ 0.06·Fz adds ≈ 2 % to the sliding
-//! speed of a braked main tire), skips samples below 1 m/s, and treats an empty brake-pressure
-//! channel as an unbraked wheel.
+//! See `docs/phm.md` for the full list; in short: no lateral-slip channel (a crosswind side
+//! force of ≈ 0.06·Fz adds ≈ 2 % to the sliding speed of a braked main tire), samples below
+//! 1 m/s skipped, an empty brake-pressure channel means an unbraked wheel, negative wear draws
+//! truncated at 0, first-passage counts as the RUL in landings.
 
 mod condition;
 mod error;
 mod estimator;
+mod filter;
 mod friction;
 mod life;
+mod metrics;
 mod mix;
 mod record;
 mod stats;
@@ -56,10 +79,20 @@ pub use estimator::{
     DEFAULT_REFERENCE_HARDNESS_PA, DEFAULT_SPIN_UP_END_SLIP, DEFAULT_WEAR_COEFFICIENT,
     REFERENCE_SHORE_A,
 };
+pub use filter::{
+    CheckMeasurement, FilterEstimate, FilterParams, ParticleFilter, RulBand, TreadGauge,
+    DEFAULT_KERNEL_BANDWIDTH, DEFAULT_PARTICLES, DEFAULT_RATE_DRIFT_REL, DEFAULT_RATE_REL_STD,
+    DEFAULT_RESAMPLE_THRESHOLD, DEFAULT_RUL_HORIZON_LANDINGS, MAIN_GROOVE_DEPTH_M,
+    MAIN_OUTSIDE_RADIUS_M, MAIN_TREAD_WIDTH_M, MAX_KERNEL_BANDWIDTH,
+};
 pub use friction::{MagicFormulaCurve, MAX_COEFFICIENT, MAX_PEAK_FACTOR, MAX_SHAPE_FACTOR};
 pub use life::{
     ConditionWear, InitialWorn, LifeModel, MonteCarloConfig, RulDistribution, WearDistribution,
     DEFAULT_MAX_LANDINGS,
+};
+pub use metrics::{
+    alpha_lambda_accuracy, convergence, cumulative_relative_accuracy, prognostic_horizon,
+    relative_accuracy, PrognosticMetrics, RulPrediction,
 };
 pub use mix::{ConditionShare, LandingMix, SHARE_SUM_TOLERANCE};
 pub use record::{LandingRecord, RunwayCondition, TireChannel, MIN_RECORD_SAMPLES};

@@ -63,6 +63,19 @@ impl WearDistribution {
         }
     }
 
+    /// Variance of the wear per landing, m⁶ (0 for a constant; the sample variance, divisor n,
+    /// for a list of samples).
+    pub fn variance_m6(&self) -> f64 {
+        match self {
+            Self::Constant { .. } => 0.0,
+            Self::Normal { std_dev_m3, .. } => std_dev_m3 * std_dev_m3,
+            Self::Samples { wear_m3 } => {
+                let mean = self.mean_m3();
+                wear_m3.iter().map(|w| (w - mean).powi(2)).sum::<f64>() / wear_m3.len() as f64
+            }
+        }
+    }
+
     /// Checks finite, non-negative values and a non-empty sample list.
     pub fn validate(&self, condition: LandingCondition) -> Result<(), PhmError> {
         let bad = |field: &'static str, value: f64| PhmError::InvalidWear {
@@ -334,6 +347,22 @@ impl LifeModel {
     pub fn expected_wear_per_landing_m3(&self) -> Result<f64, PhmError> {
         self.validate()?;
         Ok(self.mean_wear())
+    }
+
+    /// Variance of the wear per landing of the mix (a mixture), m⁶:
+    /// Σ share·(σ_c² + μ_c²) − E\[ΔV\]².
+    pub fn wear_variance_per_landing_m6(&self) -> Result<f64, PhmError> {
+        let mean = self.expected_wear_per_landing_m3()?;
+        let second: f64 = self
+            .mix
+            .shares
+            .iter()
+            .filter_map(|s| {
+                self.wear_of(s.condition)
+                    .map(|w| s.share * (w.variance_m6() + w.mean_m3().powi(2)))
+            })
+            .sum();
+        Ok((second - mean * mean).max(0.0))
     }
 
     /// Expected RUL for the mix from a worn volume: max(0, V_crit − V_worn) / E\[ΔV\], landings.

@@ -38,3 +38,18 @@ pub(crate) fn quantile_sorted(sorted: &[f64], q: f64) -> f64 {
         }
     }
 }
+/// Weighted quantile: the smallest value whose cumulative normalised weight reaches `q`
+/// (inverse of the weighted empirical distribution). `pairs` are (value, weight), weights ≥ 0.
+pub(crate) fn weighted_quantile(pairs: &mut [(f64, f64)], q: f64) -> f64 {
+    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let total: f64 = pairs.iter().map(|p| p.1).sum();
+    let target = q.clamp(0.0, 1.0) * total;
+    let mut cumulative = 0.0;
+    for &(value, weight) in pairs.iter() {
+        cumulative += weight;
+        if cumulative >= target {
+            return value;
+        }
+    }
+    pairs.last().map_or(f64::NAN, |p| p.0)
+}

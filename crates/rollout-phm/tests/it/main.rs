@@ -2,5 +2,7 @@
 
 mod bad_input;
 mod estimator;
+mod filter;
 mod life;
+mod metrics;
 mod properties;
