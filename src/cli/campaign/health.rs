@@ -1,0 +1,25 @@
+//! The tire-health campaigns C5–C7 (being built under issues 8 and 9).
+
+use super::Context;
+use crate::cli::CliError;
+
+/// C5: tire heat and wear per scenario.
+pub fn wear(ctx: &Context) -> Result<(), CliError> {
+    Err(CliError::failed(
+        "campaign `wear` is not built yet (issue 8)",
+    ))
+}
+
+/// C6: PHM estimate against the physical simulation.
+pub fn phm(ctx: &Context) -> Result<(), CliError> {
+    Err(CliError::failed(
+        "campaign `phm` is not built yet (issue 9)",
+    ))
+}
+
+/// C7: remaining useful life.
+pub fn life(ctx: &Context) -> Result<(), CliError> {
+    Err(CliError::failed(
+        "campaign `life` is not built yet (issue 9)",
+    ))
+}
