@@ -6,7 +6,7 @@ use crate::cli::CliError;
 /// C1: command-axis authority.
 pub fn authority(ctx: &Context) -> Result<(), CliError> {
     Err(CliError::failed(format!(
-        "campaign `authority` is not built yet (issue 7); it will write to %s",
+        "campaign `authority` is not built yet (issue 7); it will write to {}",
         ctx.campaign_dir("authority").display()
     )))
 }
@@ -14,7 +14,7 @@ pub fn authority(ctx: &Context) -> Result<(), CliError> {
 /// C2: single command axes.
 pub fn commands(ctx: &Context) -> Result<(), CliError> {
     Err(CliError::failed(format!(
-        "campaign `commands` is not built yet (issue 7); it will write to %s",
+        "campaign `commands` is not built yet (issue 7); it will write to {}",
         ctx.campaign_dir("commands").display()
     )))
 }
@@ -22,7 +22,7 @@ pub fn commands(ctx: &Context) -> Result<(), CliError> {
 /// C3: failure transients against latency.
 pub fn latency(ctx: &Context) -> Result<(), CliError> {
     Err(CliError::failed(format!(
-        "campaign `latency` is not built yet (issue 7); it will write to %s",
+        "campaign `latency` is not built yet (issue 7); it will write to {}",
         ctx.campaign_dir("latency").display()
     )))
 }
@@ -30,7 +30,7 @@ pub fn latency(ctx: &Context) -> Result<(), CliError> {
 /// C4: the latency requirement.
 pub fn latency_requirement(ctx: &Context) -> Result<(), CliError> {
     Err(CliError::failed(format!(
-        "campaign `latency-requirement` is not built yet (issue 7); it will write to %s",
+        "campaign `latency-requirement` is not built yet (issue 7); it will write to {}",
         ctx.campaign_dir("latency-requirement").display()
     )))
 }

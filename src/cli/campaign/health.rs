@@ -6,7 +6,7 @@ use crate::cli::CliError;
 /// C5: tire heat and wear per scenario.
 pub fn wear(ctx: &Context) -> Result<(), CliError> {
     Err(CliError::failed(format!(
-        "campaign `wear` is not built yet (issue 8); it will write to %s",
+        "campaign `wear` is not built yet (issue 8); it will write to {}",
         ctx.campaign_dir("wear").display()
     )))
 }
@@ -14,7 +14,7 @@ pub fn wear(ctx: &Context) -> Result<(), CliError> {
 /// C6: PHM estimate against the physical simulation.
 pub fn phm(ctx: &Context) -> Result<(), CliError> {
     Err(CliError::failed(format!(
-        "campaign `phm` is not built yet (issue 9); it will write to %s",
+        "campaign `phm` is not built yet (issue 9); it will write to {}",
         ctx.campaign_dir("phm").display()
     )))
 }
@@ -22,7 +22,7 @@ pub fn phm(ctx: &Context) -> Result<(), CliError> {
 /// C7: remaining useful life.
 pub fn life(ctx: &Context) -> Result<(), CliError> {
     Err(CliError::failed(format!(
-        "campaign `life` is not built yet (issue 9); it will write to %s",
+        "campaign `life` is not built yet (issue 9); it will write to {}",
         ctx.campaign_dir("life").display()
     )))
 }
