@@ -9,6 +9,12 @@ mod error;
 mod events;
 mod gust;
 mod integrator;
+mod metrics;
+mod model;
+mod recorder;
+mod scenario;
+mod sim;
+mod state;
 mod rigid_body;
 mod thrust;
 mod vec3;
@@ -29,3 +35,15 @@ pub use integrator::{
 pub use rigid_body::{rigid_body_derivative, Attitude, MassProperties, RigidBodyState};
 pub use thrust::{thrust_n, ThrustLevel, ThrustSettings, MAX_STATIC_THRUST_N, THRUST_DECAY_TIME_S};
 pub use vec3::Vec3;
+pub use metrics::{AxisMoments, AxisRatios, Authorities, PerWheel, Summary, Work};
+pub use model::{ContactOutput, HeldCommands, ModelOutputs, Vehicle};
+pub use recorder::{HistoryRecorder, NoObserver, Observer, Sample};
+pub use scenario::{
+    BrakeSystem, BrakingSettings, ControlSettings, Failure, GearSettings, InitialConditions,
+    InitialGear, InitialWheelSpin, MetricSettings, NoseWheelMode, RecorderSettings, Runway,
+    Scenario, StopConditions, TireSettings, BRAKES_ON_S, CORRIDOR_HALF_WIDTH_M, FAILURE_TIME_S,
+    LOCKED_SLIP_RATIO, RECORDER_RATE_HZ, SLIP_SPEED_FLOOR_M_S, STANDBY_LATENCY_S, STOP_SPEED_M_S,
+    TIME_CAP_S, TOUCHDOWN_SPEED_M_S,
+};
+pub use sim::{simulate, simulate_observed, simulate_with_tires, static_wheel_loads_n, RunOutput};
+pub use state::{AircraftState, MainPair, TreadSlot, WorkLedger};

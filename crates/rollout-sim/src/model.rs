@@ -1,0 +1,435 @@
+//! The composed aircraft model: one derivative evaluation of the whole state (airframe, gear
+//! legs, tires, wheels, brakes, actuators) under commands held by the discrete controllers.
+//!
+//! Per evaluation (docs/architecture.md, "Data flow of one integration step"):
+//!
+//! 1. attitude trigonometry once ([`Attitude`]), body velocity, gust and relative wind;
+//! 2. each gear leg (`rollout-gear`) from its attachment point's height and vertical
+//!    velocity: the strut force on the airframe (applied along the runway vertical at the
+//!    attachment point — the leg model is 1-D along the vertical, so applying it there keeps
+//!    momentum and energy exact) and the tire normal load Fz;
+//! 3. the contact point is where the strut axis (body z through the attachment) meets the
+//!    runway, moved laterally to the current half-track on the main legs (tripod); the wheel
+//!    centre lies on the same axis at the axle height. Wheel-centre velocities are resolved in
+//!    the heading frame, then in the wheel frame after the steering angle δ;
+//! 4. slip ratio λ = (Vx − ω·Re)/max(|Vx|, V_ε) on the main wheels (0 on the unbraked nose
+//!    wheel, whose spin is not a state: it is taken as rolling freely), slip angle
+//!    α = atan2(Vy, |Vx|) − δ, and the tire model of that gear (`rollout-tire`) → (Fx, Fy);
+//!    rolling resistance is a moment c_rr·Fz·Re on a main wheel and a force opposing Vx on
+//!    the nose wheel (regularised as Vx/max(|Vx|, V_ε));
+//! 5. tire forces rotated wheel → heading → runway → body and applied at the contact points;
+//! 6. wheel spin (`rollout-brakes`): J·ω̇ = −Fx·Re − T_b − M_roll with the stiction-safe law;
+//!    brake pressure lag; rudder and steering actuators (`rollout-control`);
+//! 7. aerodynamics and thrust; gravity on the sprung mass; the rigid-body derivative;
+//! 8. the work ledger (powers of brakes, tire slip, rolling resistance, gear dissipation,
+//!    aerodynamics and thrust).
+//!
+//! No allocation, no dynamic dispatch other than the two tire-model calls (static dispatch
+//! when the models are concrete types), no hashing.
+
+use crate::aero::{aero_forces, AeroOutput};
+use crate::aircraft::{AircraftParams, Environment};
+use crate::gust::Gust;
+use crate::rigid_body::{rigid_body_derivative, Attitude, MassProperties};
+use crate::state::{AircraftState, MainPair, TreadSlot, WorkLedger};
+use crate::thrust::thrust_n;
+use crate::vec3::Vec3;
+use rollout_brakes::{
+    applied_brake_torque_nm, brake_torque_nm, pressure_derivative, wheel_acceleration,
+    BrakeParams, WheelParams,
+};
+use rollout_control::{
+    rudder_derivative, steering_derivative, ActuatorMode, RudderActuatorParams,
+    SteeringActuatorParams,
+};
+use rollout_gear::{leg_derivative, GearLegOutput, GearLegParams, GearLegState, LegKinematics};
+use rollout_tire::{ContactInput, Surface, TireModel};
+
+/// Commands held (zero-order hold) between controller samples, across the RK4 stages.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HeldCommands {
+    /// Rudder command, rad.
+    pub rudder_rad: f64,
+    /// Steering command, rad.
+    pub steering_rad: f64,
+    /// Steering actuator mode (healthy, jammed, runaway, free caster).
+    pub steering_mode: ActuatorMode,
+    /// Brake pressure commands from the antiskid, Pa.
+    pub pressure_command_pa: MainPair<f64>,
+}
+
+impl Default for HeldCommands {
+    fn default() -> Self {
+        Self {
+            rudder_rad: 0.0,
+            steering_rad: 0.0,
+            steering_mode: ActuatorMode::Normal,
+            pressure_command_pa: MainPair::default(),
+        }
+    }
+}
+
+/// What one tire contact does at one instant.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct ContactOutput {
+    /// Normal load Fz, N.
+    pub load_n: f64,
+    /// Tire deflection, m.
+    pub deflection_m: f64,
+    /// Strut stroke, m.
+    pub stroke_m: f64,
+    /// Half-track (main legs) or 0, m.
+    pub half_track_m: f64,
+    /// Wheel-centre speed along the wheel heading, m/s.
+    pub rolling_speed_m_s: f64,
+    /// Wheel-centre speed across the wheel heading, m/s.
+    pub lateral_speed_m_s: f64,
+    /// Slip ratio λ (0 on the nose wheel).
+    pub slip_ratio: f64,
+    /// Slip angle α, rad.
+    pub slip_angle_rad: f64,
+    /// Longitudinal tire force, wheel frame, N (braking < 0; the nose wheel's is its
+    /// rolling resistance).
+    pub fx_n: f64,
+    /// Lateral tire force, wheel frame, N.
+    pub fy_n: f64,
+    /// Tire force in body axes (tangential, in the runway plane), N.
+    pub force_body_n: Vec3,
+    /// Brake torque actually applied, N·m (main wheels).
+    pub brake_torque_nm: f64,
+}
+
+/// Everything the model computes at one evaluation that the recorder and metrics need.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct ModelOutputs {
+    /// Nose contact.
+    pub nose: ContactOutput,
+    /// Main contacts.
+    pub main: MainPair<ContactOutput>,
+    /// Aerodynamics.
+    pub aero: AeroOutput,
+    /// Thrust, N.
+    pub thrust_n: f64,
+    /// Lateral gust velocity toward +y, m/s.
+    pub gust_m_s: f64,
+    /// Ground speed, m/s.
+    pub ground_speed_m_s: f64,
+    /// Steering yaw moment: nose tire side force × its arm, body axes, N·m.
+    pub steering_yaw_moment_nm: f64,
+    /// Brake yaw moment (Fx,left·ht_left − Fx,right·ht_right), N·m.
+    pub brake_yaw_moment_nm: f64,
+    /// Caster angle the free nose wheel would trail to, rad.
+    pub caster_angle_rad: f64,
+    /// Mechanical energy of the aircraft: airframe kinetic and potential energy, unsprung
+    /// masses' kinetic and potential energy, elastic energy stored in the legs, main-wheel
+    /// spin energy, J.
+    pub mechanical_energy_j: f64,
+}
+
+/// The aircraft model of one scenario, with everything precomputed that does not change
+/// during the run. Holds only shared references and plain data: `Send + Sync`.
+pub struct Vehicle<'a, M: ?Sized, N: ?Sized> {
+    pub(crate) aircraft: &'a AircraftParams,
+    pub(crate) env: &'a Environment,
+    pub(crate) gust: &'a Gust,
+    pub(crate) surface: Surface,
+    pub(crate) mass: MassProperties,
+    pub(crate) nose_leg: &'a GearLegParams,
+    pub(crate) right_leg: &'a GearLegParams,
+    pub(crate) left_leg: GearLegParams,
+    pub(crate) brake: &'a BrakeParams,
+    pub(crate) main_wheel: &'a WheelParams,
+    pub(crate) steering: &'a SteeringActuatorParams,
+    pub(crate) rudder: &'a RudderActuatorParams,
+    pub(crate) main_tire: &'a M,
+    pub(crate) nose_tire: &'a N,
+    pub(crate) slip_speed_floor_m_s: f64,
+    pub(crate) initial_thrust_n: f64,
+    pub(crate) thrust_decay_start_s: f64,
+    pub(crate) thrust_decay_time_s: f64,
+    pub(crate) gust_onset_s: f64,
+}
+
+/// Kinematics of one leg's attachment point and contact geometry.
+struct LegGeometry {
+    attachment_body: Vec3,
+    height_m: f64,
+    up_velocity_m_s: f64,
+}
+
+fn vec(a: [f64; 3]) -> Vec3 {
+    Vec3::new(a[0], a[1], a[2])
+}
+
+impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
+    #[inline]
+    fn leg_geometry(&self, att: &Attitude, s: &AircraftState, v_body: Vec3, params: &GearLegParams) -> LegGeometry {
+        let r = vec(params.attachment_body_m);
+        let pos = s.body.position_runway_m + att.body_to_runway(r);
+        let vel_body = v_body + s.body.rates_body_rad_s.cross(r);
+        let vel = att.body_to_runway(vel_body);
+        LegGeometry {
+            attachment_body: r,
+            height_m: -pos.z,
+            up_velocity_m_s: -vel.z,
+        }
+    }
+
+    /// The tangential contact of one tire. `lateral_sign` is +1 right, −1 left, 0 nose.
+    /// Returns the contact, its point of application (body axes), the rolling-resistance
+    /// moment on a main wheel (0 on the nose) and the rolling-resistance force on the nose
+    /// wheel along its heading (0 on a main wheel).
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn contact<T: TireModel + ?Sized>(
+        &self,
+        model: &T,
+        att: &Attitude,
+        s: &AircraftState,
+        v_body: Vec3,
+        geo: &LegGeometry,
+        leg: &GearLegState,
+        out: &GearLegOutput,
+        lateral_sign: f64,
+        steer_rad: f64,
+        wheel: Option<(f64, f64)>,
+    ) -> (ContactOutput, Vec3, f64, f64) {
+        // Along the strut axis (body z) down to the ground, and to the axle.
+        let cos_tilt = att.matrix[2][2];
+        let mut contact = geo.attachment_body;
+        contact.z += geo.height_m / cos_tilt;
+        let mut centre = geo.attachment_body;
+        centre.z += (geo.height_m - leg.axle_height_m) / cos_tilt;
+        if lateral_sign != 0.0 {
+            contact.y = lateral_sign * out.half_track_m;
+            centre.y = contact.y;
+        }
+        let w = s.body.rates_body_rad_s;
+        let mut v_centre_body = v_body + w.cross(centre);
+        v_centre_body.x += out.walk_velocity_m_s;
+        let v_heading = att.runway_to_heading(att.body_to_runway(v_centre_body));
+        let (sin_d, cos_d) = steer_rad.sin_cos();
+        let vx = cos_d * v_heading.x + sin_d * v_heading.y;
+        let vy = -sin_d * v_heading.x + cos_d * v_heading.y;
+        let alpha = v_heading.y.atan2(v_heading.x.abs()) - steer_rad;
+        let denom = vx.abs().max(self.slip_speed_floor_m_s);
+        let load = out.tire_normal_load_n;
+        let slip = match wheel {
+            Some((omega, re)) => ((vx - omega * re) / denom).clamp(-1.0, 1.0),
+            None => 0.0,
+        };
+        let f = model.forces(&ContactInput {
+            load_n: load,
+            slip_ratio: slip,
+            slip_angle_rad: alpha,
+            speed_m_s: vx,
+            surface: self.surface,
+        });
+        let (fx, rolling_moment, rolling_force) = match wheel {
+            Some((_, re)) => (f.fx_n, f.rolling_resistance_n * re, 0.0),
+            None => {
+                let rr = -f.rolling_resistance_n * vx / denom;
+                (f.fx_n + rr, 0.0, rr)
+            }
+        };
+        let fy = f.fy_n;
+        let f_heading = Vec3::new(cos_d * fx - sin_d * fy, sin_d * fx + cos_d * fy, 0.0);
+        let f_body = att.runway_to_body(att.heading_to_runway(f_heading));
+        (
+            ContactOutput {
+                load_n: load,
+                deflection_m: out.tire_deflection_m,
+                stroke_m: out.stroke_m,
+                half_track_m: out.half_track_m,
+                rolling_speed_m_s: vx,
+                lateral_speed_m_s: vy,
+                slip_ratio: slip,
+                slip_angle_rad: alpha,
+                fx_n: fx,
+                fy_n: fy,
+                force_body_n: f_body,
+                brake_torque_nm: 0.0,
+            },
+            contact,
+            rolling_moment,
+            rolling_force,
+        )
+    }
+
+    /// The derivative of the whole state at time `t_s` under held commands, and the model's
+    /// outputs at that point.
+    pub fn derivative(
+        &self,
+        t_s: f64,
+        s: &AircraftState,
+        held: &HeldCommands,
+    ) -> (AircraftState, ModelOutputs) {
+        let g = self.env.gravity_m_s2;
+        let att = Attitude::new(s.body.euler_rad);
+        let v_body = att.runway_to_body(s.body.velocity_runway_m_s);
+        let w = s.body.rates_body_rad_s;
+        let ground_speed = s.body.ground_speed_m_s();
+
+        // Gust, aerodynamics, thrust.
+        let gust_on = t_s >= self.gust_onset_s;
+        let gust = if gust_on {
+            self.gust.lateral_wind_m_s(s.gust_distance_m)
+        } else {
+            0.0
+        };
+        let wind_body = att.runway_to_body(Vec3::new(0.0, gust, 0.0));
+        let aero = aero_forces(self.aircraft, self.env, v_body, wind_body, w, s.rudder.angle_rad);
+        let thrust = thrust_n(
+            self.initial_thrust_n,
+            self.thrust_decay_start_s,
+            self.thrust_decay_time_s,
+            t_s,
+        );
+
+        // Gear legs (vertical).
+        let params: [&GearLegParams; 3] = [self.nose_leg, &self.left_leg, self.right_leg];
+        let states: [&GearLegState; 3] = [&s.nose_leg, &s.main_legs.left, &s.main_legs.right];
+        let geo: [LegGeometry; 3] = params.map(|p| self.leg_geometry(&att, s, v_body, p));
+        let mut leg_out = [GearLegOutput::default(); 3];
+        for i in 0..3 {
+            let kin = LegKinematics {
+                attachment_height_m: geo[i].height_m,
+                attachment_velocity_m_s: geo[i].up_velocity_m_s,
+                longitudinal_force_n: 0.0,
+            };
+            leg_out[i] = leg_derivative(params[i], states[i], &kin, g);
+        }
+
+        // Tires.
+        let re = self.main_wheel.rolling_radius_m;
+        let omega = s.wheel_speed_rad_s;
+        let steer = s.steering.angle_rad;
+        let (nose, nose_point, _, nose_rr_force) = self.contact(
+            self.nose_tire, &att, s, v_body, &geo[0], states[0], &leg_out[0], 0.0, steer, None,
+        );
+        let (mut left, left_point, left_roll, _) = self.contact(
+            self.main_tire, &att, s, v_body, &geo[1], states[1], &leg_out[1], -1.0, 0.0,
+            Some((omega.left, re)),
+        );
+        let (mut right, right_point, right_roll, _) = self.contact(
+            self.main_tire, &att, s, v_body, &geo[2], states[2], &leg_out[2], 1.0, 0.0,
+            Some((omega.right, re)),
+        );
+        // Gear walk feeds the ground force back into the main legs: re-evaluate them.
+        for (i, c) in [(1usize, &mut left), (2usize, &mut right)] {
+            if params[i].gear_walk.is_some() {
+                let kin = LegKinematics {
+                    attachment_height_m: geo[i].height_m,
+                    attachment_velocity_m_s: geo[i].up_velocity_m_s,
+                    longitudinal_force_n: c.force_body_n.x,
+                };
+                leg_out[i] = leg_derivative(params[i], states[i], &kin, g);
+                c.force_body_n.x = leg_out[i].longitudinal_force_on_airframe_n;
+            }
+        }
+
+        // Wheel spin and brakes.
+        let wheel = |c: &mut ContactOutput, omega: f64, pressure: f64, rolling: f64| {
+            let ground = -c.fx_n * re;
+            let capacity = brake_torque_nm(self.brake, pressure);
+            c.brake_torque_nm = applied_brake_torque_nm(omega, ground, capacity, rolling);
+            wheel_acceleration(self.main_wheel, omega, ground, capacity, rolling)
+        };
+        let left_accel = wheel(&mut left, omega.left, s.brakes.left.pressure_pa, left_roll);
+        let right_accel = wheel(&mut right, omega.right, s.brakes.right.pressure_pa, right_roll);
+
+        // Actuators; a free-castering wheel trails into its velocity (α = 0).
+        let caster = steer + nose.slip_angle_rad;
+        let steering_d = steering_derivative(
+            self.steering,
+            &s.steering,
+            held.steering_rad,
+            held.steering_mode,
+            caster,
+        );
+        let rudder_d = rudder_derivative(self.rudder, &s.rudder, held.rudder_rad);
+
+        // Forces and moments about the CG.
+        let mut force_body = aero.force_body_n;
+        force_body.x += thrust;
+        let mut moment = aero.moment_body_nm;
+        for (c, p) in [(&nose, nose_point), (&left, left_point), (&right, right_point)] {
+            force_body = force_body + c.force_body_n;
+            moment = moment + p.cross(c.force_body_n);
+        }
+        let mut force_runway = att.body_to_runway(force_body);
+        let mut gear_dissipation = 0.0;
+        let mut leg_energy = 0.0;
+        for i in 0..3 {
+            let o = &leg_out[i];
+            let strut = Vec3::new(0.0, 0.0, -o.strut_force_n);
+            force_runway = force_runway + strut;
+            moment = moment + geo[i].attachment_body.cross(att.runway_to_body(strut));
+            gear_dissipation += o.orifice_power_w
+                + o.friction_power_w
+                + o.tire_damping_power_w
+                + o.end_stop_power_w
+                + o.walk_damping_power_w;
+            let m_u = params[i].unsprung_mass_kg;
+            let v_u = states[i].axle_velocity_m_s;
+            leg_energy += o.spring_energy_j + m_u * (0.5 * v_u * v_u + g * states[i].axle_height_m);
+        }
+        force_runway.z += self.mass.vertical_mass_kg * g;
+        let body_d = rigid_body_derivative(&self.mass, &s.body, &att, force_runway, moment);
+
+        // Work ledger: the power of every force at its point of application. The ground's
+        // tangential forces act on the airframe at the contacts and on the main wheels as
+        // −Fx·Re; their total power is minus the slip (and nose rolling-resistance) loss.
+        let power_at = |c: &ContactOutput, p: Vec3| c.force_body_n.dot(v_body + w.cross(p));
+        let ground_power = power_at(&nose, nose_point)
+            + power_at(&left, left_point)
+            + power_at(&right, right_point)
+            - left.fx_n * re * omega.left
+            - right.fx_n * re * omega.right;
+        let nose_rr_w = -nose_rr_force * nose.rolling_speed_m_s;
+        let work = WorkLedger {
+            brakes_j: left.brake_torque_nm * omega.left + right.brake_torque_nm * omega.right,
+            tire_slip_j: -ground_power - nose_rr_w,
+            rolling_resistance_j: left_roll * omega.left + right_roll * omega.right + nose_rr_w,
+            gear_dissipation_j: gear_dissipation,
+            aero_j: aero.force_body_n.dot(v_body) + aero.moment_body_nm.dot(w),
+            thrust_j: thrust * v_body.x,
+        };
+
+        let j = self.main_wheel.inertia_kg_m2;
+        let energy = self.mass.kinetic_energy_j(&s.body)
+            - self.mass.vertical_mass_kg * g * s.body.position_runway_m.z
+            + leg_energy
+            + 0.5 * j * (omega.left * omega.left + omega.right * omega.right);
+
+        let derivative = AircraftState {
+            body: body_d,
+            nose_leg: leg_out[0].derivative,
+            main_legs: MainPair::new(leg_out[1].derivative, leg_out[2].derivative),
+            wheel_speed_rad_s: MainPair::new(left_accel, right_accel),
+            brakes: MainPair::new(
+                pressure_derivative(self.brake, &s.brakes.left, held.pressure_command_pa.left),
+                pressure_derivative(self.brake, &s.brakes.right, held.pressure_command_pa.right),
+            ),
+            rudder: rudder_d,
+            steering: steering_d,
+            gust_distance_m: if gust_on { ground_speed } else { 0.0 },
+            work,
+            tread: TreadSlot,
+        };
+        let outputs = ModelOutputs {
+            steering_yaw_moment_nm: nose_point.x * nose.force_body_n.y
+                - nose_point.y * nose.force_body_n.x,
+            brake_yaw_moment_nm: left.fx_n * left.half_track_m - right.fx_n * right.half_track_m,
+            nose,
+            main: MainPair::new(left, right),
+            aero,
+            thrust_n: thrust,
+            gust_m_s: gust,
+            ground_speed_m_s: ground_speed,
+            caster_angle_rad: caster,
+            mechanical_energy_j: energy,
+        };
+        (derivative, outputs)
+    }
+}

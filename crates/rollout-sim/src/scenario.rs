@@ -1,0 +1,552 @@
+//! Scenarios: everything that defines one roll-out, read from RON (serde,
+//! `deny_unknown_fields` everywhere) and validated field by field.
+//!
+//! Every struct defaults field by field (`#[serde(default)]`), so a RON file may give only
+//! what it changes from the embedded default ([`Scenario::default_scenario`]); `()` is the
+//! default scenario itself. Parameter structs of the focused crates (gear legs, brakes,
+//! antiskid, controller) are embedded as they are and validated by their own crates; a
+//! rejection names the scenario path of the struct and the crate's message names the field.
+
+use crate::aircraft::{AircraftParams, Environment};
+use crate::error::{check_range, ScenarioError};
+use crate::gust::Gust;
+use crate::integrator::{steps_per_period, IntegratorSettings};
+use crate::thrust::ThrustSettings;
+use rollout_brakes::AntiskidParams;
+use rollout_brakes::{BrakeParams, WheelParams};
+use rollout_control::{ControllerParams, EnabledAxes, FailureSchedule, Reconfiguration, SteeringFailureMode};
+use rollout_gear::GearLegParams;
+use rollout_tire::{Surface, SurfaceCondition, TireModelKind};
+use serde::{Deserialize, Serialize};
+
+/// Brakes-on time t_b, s \[T\].
+pub const BRAKES_ON_S: f64 = 2.5;
+/// Touchdown speed, m/s \[T\].
+pub const TOUCHDOWN_SPEED_M_S: f64 = 50.0;
+/// Stop (taxi) speed, m/s \[T\].
+pub const STOP_SPEED_M_S: f64 = 1.0;
+/// Default time cap, s \[E\] (the thesis runs stop in about 39 s).
+pub const TIME_CAP_S: f64 = 90.0;
+/// Default recorder rate, Hz \[E\].
+pub const RECORDER_RATE_HZ: f64 = 100.0;
+/// Default lateral corridor half-width, m (CAMPAIGNS.md).
+pub const CORRIDOR_HALF_WIDTH_M: f64 = 1.0;
+/// Slip ratio above which a main wheel counts as locked (CAMPAIGNS.md, MODEL.md §8.1).
+pub const LOCKED_SLIP_RATIO: f64 = 0.9;
+/// Speed floor of the slip-ratio denominator, max(|Vx|, V_ε), m/s \[E\].
+pub const SLIP_SPEED_FLOOR_M_S: f64 = 0.5;
+/// Steering failure time t_f of the default scenario, s \[E\] (MODEL.md §8.1).
+pub const FAILURE_TIME_S: f64 = 5.0;
+/// Stand-by latency t_l of the default scenario, s \[T\].
+pub const STANDBY_LATENCY_S: f64 = 0.25;
+
+/// Runway surface.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub enum Runway {
+    /// Dry, μ = 0.8 \[T\].
+    Dry,
+    /// Wet, μ = 0.4 \[T\].
+    Wet,
+    /// A condition's curves scaled to another friction level μ (allowed 0.05–1.2).
+    Custom {
+        /// Which tabulated curves (dry or wet).
+        condition: SurfaceCondition,
+        /// Runway friction coefficient μ.
+        friction: f64,
+    },
+}
+
+impl Runway {
+    /// The tire crate's surface.
+    pub fn surface(&self) -> Surface {
+        match *self {
+            Self::Dry => Surface::dry(),
+            Self::Wet => Surface::wet(),
+            Self::Custom { condition, friction } => Surface::custom(condition, friction),
+        }
+    }
+}
+
+/// Wheel spin at the start of the run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum InitialWheelSpin {
+    /// Not spinning: the touchdown spin-up is simulated \[T\].
+    Stopped,
+    /// Free rolling at the touchdown speed (ω = V/Re), e.g. for coasting tests.
+    Rolling,
+}
+
+/// Gear state at the start of the run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum InitialGear {
+    /// Struts fully extended, the three tires just touching the runway \[T\].
+    Touching,
+    /// Every leg at its static equilibrium under the static wheel loads (no aerodynamic
+    /// lift), the airframe at the corresponding height and pitch.
+    Static,
+}
+
+/// Initial conditions at touchdown.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct InitialConditions {
+    /// Ground speed along the heading, m/s. Default 50 \[T\]. Allowed 0–100.
+    pub speed_m_s: f64,
+    /// Sink rate (down positive), m/s. Default 0 \[T\]\[E\]. Allowed 0–3.
+    pub sink_rate_m_s: f64,
+    /// Heading ψ, deg. Default 0 \[T\]. Allowed −30–30.
+    pub heading_deg: f64,
+    /// Lateral offset y of the CG, m. Default 0 \[T\]. Allowed −20–20.
+    pub lateral_offset_m: f64,
+    /// Main-wheel spin. Default `Stopped` \[T\].
+    pub wheel_spin: InitialWheelSpin,
+    /// Gear state. Default `Touching` \[T\].
+    pub gear: InitialGear,
+}
+
+impl Default for InitialConditions {
+    fn default() -> Self {
+        Self {
+            speed_m_s: TOUCHDOWN_SPEED_M_S,
+            sink_rate_m_s: 0.0,
+            heading_deg: 0.0,
+            lateral_offset_m: 0.0,
+            wheel_spin: InitialWheelSpin::Stopped,
+            gear: InitialGear::Touching,
+        }
+    }
+}
+
+/// Symmetric braking demand (MODEL.md §3, §7.4).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BrakingSettings {
+    /// Brakes-on time t_b (antiskid braking allowed; thrust starts to decay), s.
+    /// Default 2.5 \[T\]. Allowed 0–200.
+    pub brakes_on_s: f64,
+    /// Pilot pressure demand to the antiskid, Pa. Default 20.7e6 (P_max, full braking
+    /// governed by the antiskid) \[T\]\[E\]. Allowed 0–P_max; 0 = no braking.
+    pub demand_pa: f64,
+}
+
+impl Default for BrakingSettings {
+    fn default() -> Self {
+        Self {
+            brakes_on_s: BRAKES_ON_S,
+            demand_pa: BrakeParams::reference_main().max_pressure_pa,
+        }
+    }
+}
+
+/// What the nose wheel does when nose-wheel steering is not an active command axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum NoseWheelMode {
+    /// Held straight by its actuator (commanded to 0) — default, the thesis's runs most
+    /// likely \[E\], to be fixed by the calibration.
+    HeldStraight,
+    /// Free to caster (trails into the local velocity).
+    FreeCaster,
+}
+
+/// A steering failure and the stand-by reconfiguration.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub enum Failure {
+    /// No failure.
+    None,
+    /// The steering actuator fails at `schedule.time_s` in `schedule.mode`; the stand-by
+    /// differential brakes come on per `standby` (`None` = never).
+    Steering {
+        /// When and how the actuator fails.
+        schedule: FailureSchedule,
+        /// Fixed latency or detection monitor.
+        standby: Option<Reconfiguration>,
+    },
+}
+
+/// The directional control system.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ControlSettings {
+    /// Active command axes. Default: steering only (the differential brakes are the stand-by).
+    pub axes: EnabledAxes,
+    /// Nose-wheel behaviour when steering is not active. Default `HeldStraight` \[E\].
+    pub nose_wheel: NoseWheelMode,
+    /// Steering failure. Default: jam in place at 5 s, stand-by after 250 ms.
+    pub failure: Failure,
+    /// Gains, limits, allocation and actuators (rollout-control's reference by default).
+    pub controller: ControllerParams,
+}
+
+impl Default for ControlSettings {
+    fn default() -> Self {
+        Self {
+            axes: EnabledAxes {
+                rudder: false,
+                steering: true,
+                differential_brakes: false,
+            },
+            nose_wheel: NoseWheelMode::HeldStraight,
+            failure: Failure::Steering {
+                schedule: FailureSchedule {
+                    time_s: FAILURE_TIME_S,
+                    mode: SteeringFailureMode::JamInPlace,
+                },
+                standby: Some(Reconfiguration::FixedLatency {
+                    latency_s: STANDBY_LATENCY_S,
+                }),
+            },
+            controller: ControllerParams::reference(),
+        }
+    }
+}
+
+/// Tire-force models per gear, and the slip-ratio regularisation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TireSettings {
+    /// Main-gear model. Default `magic-formula` \[T\].
+    pub main: TireModelKind,
+    /// Nose-gear model. Default `nose-cornering` \[T\].
+    pub nose: TireModelKind,
+    /// Speed floor V_ε of the slip-ratio denominator λ = (Vx − ωRe)/max(|Vx|, V_ε), m/s.
+    /// Default 0.5 \[E\] (below the 1 m/s stop speed). Allowed 0.05–5.
+    pub slip_speed_floor_m_s: f64,
+}
+
+impl Default for TireSettings {
+    fn default() -> Self {
+        Self {
+            main: TireModelKind::MagicFormula,
+            nose: TireModelKind::NoseCornering,
+            slip_speed_floor_m_s: SLIP_SPEED_FLOOR_M_S,
+        }
+    }
+}
+
+/// Landing-gear legs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct GearSettings {
+    /// Right main leg; the left one is its mirror image (body y negated).
+    pub main: GearLegParams,
+    /// Nose leg.
+    pub nose: GearLegParams,
+}
+
+impl Default for GearSettings {
+    fn default() -> Self {
+        Self {
+            main: GearLegParams::reference_main(),
+            nose: GearLegParams::reference_nose(),
+        }
+    }
+}
+
+/// Main-wheel brakes, wheels and antiskid (both main wheels alike).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BrakeSystem {
+    /// Hydraulic brake of each main wheel.
+    pub brake: BrakeParams,
+    /// Main wheel spin inertia and rolling radius.
+    pub main_wheel: WheelParams,
+    /// Nose wheel rolling radius (its inertia is unused: its spin is not a state).
+    pub nose_wheel: WheelParams,
+    /// Antiskid of each main wheel.
+    pub antiskid: AntiskidParams,
+}
+
+impl Default for BrakeSystem {
+    fn default() -> Self {
+        Self {
+            brake: BrakeParams::reference_main(),
+            main_wheel: WheelParams::reference_main(),
+            nose_wheel: WheelParams::reference_nose(),
+            antiskid: AntiskidParams::reference(),
+        }
+    }
+}
+
+/// When the run ends.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct StopConditions {
+    /// Stop when the ground speed falls below this, m/s. Default 1 \[T\]. Allowed 0–20
+    /// (0 = run to the time cap).
+    pub speed_m_s: f64,
+    /// Time cap, s. Default 90 \[E\] (20 in the thesis's rudder-only runs). Allowed 0.01–600.
+    pub time_cap_s: f64,
+}
+
+impl Default for StopConditions {
+    fn default() -> Self {
+        Self {
+            speed_m_s: STOP_SPEED_M_S,
+            time_cap_s: TIME_CAP_S,
+        }
+    }
+}
+
+/// Time-history recording.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RecorderSettings {
+    /// Sampling rate of the decimated time history, Hz. Default 100 \[E\]. Allowed 0–10,000
+    /// (0 = no time history, metrics only); the period must be a whole number of steps.
+    pub rate_hz: f64,
+}
+
+impl Default for RecorderSettings {
+    fn default() -> Self {
+        Self {
+            rate_hz: RECORDER_RATE_HZ,
+        }
+    }
+}
+
+/// Metric definitions (CAMPAIGNS.md).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MetricSettings {
+    /// Lateral corridor half-width, m. Default 1.0 (CAMPAIGNS.md). Allowed 0.01–50.
+    pub corridor_half_width_m: f64,
+    /// Slip ratio above which a main wheel counts as locked. Default 0.9 (CAMPAIGNS.md).
+    /// Allowed 0.5–1.
+    pub locked_slip_ratio: f64,
+    /// Locked-wheel time is counted only above this ground speed, m/s. Default 4 \[E\]: the
+    /// antiskid's low-speed hand-over speed (MODEL.md §7.4), below which braking is no longer
+    /// antiskid-governed and a skid at taxi speed is not the failure transient the metric is
+    /// about. Allowed 0–20.
+    pub locked_wheel_min_speed_m_s: f64,
+    /// Slip ratio below which a main wheel counts as spun up after touchdown (the spin-up
+    /// event; locked time is counted only after it). Default 0.1 \[E\]. Allowed 0.01–0.5.
+    pub spin_up_slip_ratio: f64,
+}
+
+impl Default for MetricSettings {
+    fn default() -> Self {
+        Self {
+            corridor_half_width_m: CORRIDOR_HALF_WIDTH_M,
+            locked_slip_ratio: LOCKED_SLIP_RATIO,
+            locked_wheel_min_speed_m_s: 4.0,
+            spin_up_slip_ratio: 0.1,
+        }
+    }
+}
+
+/// One landing roll-out, complete.
+///
+/// ```
+/// use rollout_sim::Scenario;
+/// let s = Scenario::default_scenario();
+/// s.validate().unwrap();
+/// let text = s.to_ron();
+/// assert_eq!(Scenario::from_ron(&text).unwrap(), s);
+/// ```
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Scenario {
+    /// A short name for tables and file names. Default `default`.
+    pub name: String,
+    /// Airframe mass, inertia, geometry and aerodynamics. Default Business Jet A \[S\].
+    pub aircraft: AircraftParams,
+    /// Air density and gravity. Default sea-level ISA.
+    pub environment: Environment,
+    /// Runway surface. Default `Dry` \[T\].
+    pub runway: Runway,
+    /// Lateral gust. Default `Constant` from the left, 15.24 m/s, onset 3 s, 53.5 m \[T\].
+    pub gust: Gust,
+    /// Touchdown state.
+    pub initial: InitialConditions,
+    /// Thrust law.
+    pub thrust: ThrustSettings,
+    /// Brakes-on time and demand.
+    pub braking: BrakingSettings,
+    /// Directional control (axes, nose-wheel mode, failure, gains).
+    pub control: ControlSettings,
+    /// Tire models per gear.
+    pub tires: TireSettings,
+    /// Gear legs.
+    pub gear: GearSettings,
+    /// Brakes, wheels, antiskid.
+    pub brakes: BrakeSystem,
+    /// Integration step and controller rate.
+    pub integrator: IntegratorSettings,
+    /// Stop conditions.
+    pub stop: StopConditions,
+    /// Time-history recording.
+    pub recorder: RecorderSettings,
+    /// Metric definitions.
+    pub metrics: MetricSettings,
+}
+
+impl Default for Scenario {
+    fn default() -> Self {
+        Self::default_scenario()
+    }
+}
+
+fn component(path: &str, e: impl core::fmt::Display) -> ScenarioError {
+    ScenarioError::invalid(path, e.to_string())
+}
+
+impl Scenario {
+    /// The embedded default (the `rollout run` job): dry runway, constant gust from the left,
+    /// nose-wheel steering active with the differential brakes as stand-by, steering jam in
+    /// place at 5 s, stand-by after a fixed 250 ms latency; every other setting the reference.
+    pub fn default_scenario() -> Self {
+        Self {
+            name: "default".to_owned(),
+            aircraft: AircraftParams::default(),
+            environment: Environment::default(),
+            runway: Runway::Dry,
+            gust: Gust::default(),
+            initial: InitialConditions::default(),
+            thrust: ThrustSettings::default(),
+            braking: BrakingSettings::default(),
+            control: ControlSettings::default(),
+            tires: TireSettings::default(),
+            gear: GearSettings::default(),
+            brakes: BrakeSystem::default(),
+            integrator: IntegratorSettings::default(),
+            stop: StopConditions::default(),
+            recorder: RecorderSettings::default(),
+            metrics: MetricSettings::default(),
+        }
+    }
+
+    /// Parses RON text and validates the result.
+    ///
+    /// Syntax errors, unknown fields and wrong types come back as
+    /// [`ScenarioError::Parse`] with the line and column; out-of-range values as
+    /// [`ScenarioError::OutOfRange`] naming the field path.
+    pub fn from_ron(text: &str) -> Result<Self, ScenarioError> {
+        let scenario: Self = ron::from_str(text).map_err(|e| ScenarioError::Parse {
+            line: e.position.line,
+            column: e.position.col,
+            message: e.code.to_string(),
+        })?;
+        scenario.validate()?;
+        Ok(scenario)
+    }
+
+    /// The scenario as pretty RON (round-trips through [`from_ron`](Self::from_ron)).
+    pub fn to_ron(&self) -> String {
+        let config = ron::ser::PrettyConfig::new()
+            .depth_limit(8)
+            .struct_names(false)
+            .indentor("    ".to_owned());
+        // Serialising plain data with derived impls cannot fail.
+        ron::ser::to_string_pretty(self, config).unwrap_or_default()
+    }
+
+    /// Checks every field; the first offending one is returned with its path.
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        if self.name.is_empty() || self.name.len() > 100 {
+            return Err(ScenarioError::invalid("name", "must be 1 to 100 characters"));
+        }
+        self.aircraft.validate("aircraft")?;
+        self.environment.validate("environment")?;
+        if let Runway::Custom { friction, .. } = self.runway {
+            check_range("runway.friction", friction, 0.05, 1.2)?;
+        }
+        self.gust.validate("gust")?;
+
+        let i = &self.initial;
+        check_range("initial.speed_m_s", i.speed_m_s, 0.0, 100.0)?;
+        check_range("initial.sink_rate_m_s", i.sink_rate_m_s, 0.0, 3.0)?;
+        check_range("initial.heading_deg", i.heading_deg, -30.0, 30.0)?;
+        check_range("initial.lateral_offset_m", i.lateral_offset_m, -20.0, 20.0)?;
+
+        self.thrust.validate("thrust")?;
+        check_range("braking.brakes_on_s", self.braking.brakes_on_s, 0.0, 200.0)?;
+        check_range(
+            "braking.demand_pa",
+            self.braking.demand_pa,
+            0.0,
+            self.brakes.brake.max_pressure_pa,
+        )?;
+
+        let c = &self.control;
+        c.controller
+            .validate()
+            .map_err(|e| component("control.controller", e))?;
+        if let Failure::Steering { schedule, standby } = &c.failure {
+            schedule
+                .validate()
+                .map_err(|e| component("control.failure.schedule", e))?;
+            if let Some(r) = standby {
+                r.validate().map_err(|e| component("control.failure.standby", e))?;
+            }
+        }
+
+        check_range(
+            "tires.slip_speed_floor_m_s",
+            self.tires.slip_speed_floor_m_s,
+            0.05,
+            5.0,
+        )?;
+        self.gear.main.validate().map_err(|e| component("gear.main", e))?;
+        self.gear.nose.validate().map_err(|e| component("gear.nose", e))?;
+        let unsprung = 2.0 * self.gear.main.unsprung_mass_kg + self.gear.nose.unsprung_mass_kg;
+        if unsprung >= 0.5 * self.aircraft.mass_kg {
+            return Err(ScenarioError::invalid(
+                "aircraft.mass_kg",
+                format!("{} kg must exceed twice the unsprung gear mass {unsprung} kg", self.aircraft.mass_kg),
+            ));
+        }
+        if self.gear.nose.attachment_body_m[0] <= self.gear.main.attachment_body_m[0] {
+            return Err(ScenarioError::invalid(
+                "gear.nose.attachment_body_m",
+                "the nose gear must be ahead of the main gear",
+            ));
+        }
+
+        let b = &self.brakes;
+        b.brake.validate().map_err(|e| component("brakes.brake", e))?;
+        b.main_wheel.validate().map_err(|e| component("brakes.main_wheel", e))?;
+        b.nose_wheel.validate().map_err(|e| component("brakes.nose_wheel", e))?;
+        b.antiskid.validate().map_err(|e| component("brakes.antiskid", e))?;
+
+        self.integrator.validate("integrator")?;
+        let period = 1.0 / self.integrator.controller_rate_hz;
+        for (path, value) in [
+            ("control.controller.sample_time_s", c.controller.sample_time_s),
+            ("brakes.antiskid.sample_time_s", b.antiskid.sample_time_s),
+        ] {
+            if (value - period).abs() > 1e-9 * period {
+                return Err(ScenarioError::invalid(
+                    path,
+                    format!("{value} s must equal the controller period 1/integrator.controller_rate_hz = {period} s"),
+                ));
+            }
+        }
+
+        check_range("stop.speed_m_s", self.stop.speed_m_s, 0.0, 20.0)?;
+        check_range("stop.time_cap_s", self.stop.time_cap_s, 0.01, 600.0)?;
+        check_range("recorder.rate_hz", self.recorder.rate_hz, 0.0, 10_000.0)?;
+        if self.recorder.rate_hz > 0.0
+            && steps_per_period(self.integrator.step_s, self.recorder.rate_hz).is_none()
+        {
+            return Err(ScenarioError::invalid(
+                "recorder.rate_hz",
+                format!(
+                    "the recording period 1/{} s must be a whole number of integration steps of {} s",
+                    self.recorder.rate_hz, self.integrator.step_s
+                ),
+            ));
+        }
+        let m = &self.metrics;
+        check_range("metrics.corridor_half_width_m", m.corridor_half_width_m, 0.01, 50.0)?;
+        check_range("metrics.locked_slip_ratio", m.locked_slip_ratio, 0.5, 1.0)?;
+        check_range(
+            "metrics.locked_wheel_min_speed_m_s",
+            m.locked_wheel_min_speed_m_s,
+            0.0,
+            20.0,
+        )?;
+        check_range("metrics.spin_up_slip_ratio", m.spin_up_slip_ratio, 0.01, 0.5)
+    }
+}

@@ -1,0 +1,229 @@
+//! The simulator's typed state: one `Copy` struct per subsystem, composed into
+//! [`AircraftState`], each with the `Add`/`Mul<f64>` an integrator needs.
+
+use crate::rigid_body::RigidBodyState;
+use core::ops::{Add, Mul};
+use rollout_brakes::BrakeState;
+use rollout_control::{RudderActuatorState, SteeringActuatorState};
+use rollout_gear::GearLegState;
+
+/// A left/right pair of main-gear quantities.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct MainPair<T> {
+    /// Left main gear (body y < 0).
+    pub left: T,
+    /// Right main gear (body y > 0).
+    pub right: T,
+}
+
+impl<T> MainPair<T> {
+    /// A pair from its two members.
+    pub const fn new(left: T, right: T) -> Self {
+        Self { left, right }
+    }
+}
+
+impl<T: Add<Output = T>> Add for MainPair<T> {
+    type Output = Self;
+    #[inline]
+    fn add(self, o: Self) -> Self {
+        Self {
+            left: self.left + o.left,
+            right: self.right + o.right,
+        }
+    }
+}
+
+impl<T: Mul<f64, Output = T>> Mul<f64> for MainPair<T> {
+    type Output = Self;
+    #[inline]
+    fn mul(self, k: f64) -> Self {
+        Self {
+            left: self.left * k,
+            right: self.right * k,
+        }
+    }
+}
+
+/// Work and dissipated energy integrated alongside the state, J (for energy audits).
+///
+/// Dissipations are ≥ 0; `aero_j` and `thrust_j` are the signed work of those forces on the
+/// aircraft (aero is negative in calm air).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct WorkLedger {
+    /// Energy absorbed by the two main-wheel brakes, ∫T_b·ω dt.
+    pub brakes_j: f64,
+    /// Energy dissipated by tire slip at the three contacts, ∫−(F·v_slip) dt.
+    pub tire_slip_j: f64,
+    /// Energy dissipated by rolling resistance (main: moment·ω; nose: force·speed).
+    pub rolling_resistance_j: f64,
+    /// Energy dissipated in the gear legs (orifices, seal friction, tire damping, end stops,
+    /// gear walk).
+    pub gear_dissipation_j: f64,
+    /// Work of the aerodynamic forces and moments on the airframe.
+    pub aero_j: f64,
+    /// Work of the thrust.
+    pub thrust_j: f64,
+}
+
+impl Add for WorkLedger {
+    type Output = Self;
+    #[inline]
+    fn add(self, o: Self) -> Self {
+        Self {
+            brakes_j: self.brakes_j + o.brakes_j,
+            tire_slip_j: self.tire_slip_j + o.tire_slip_j,
+            rolling_resistance_j: self.rolling_resistance_j + o.rolling_resistance_j,
+            gear_dissipation_j: self.gear_dissipation_j + o.gear_dissipation_j,
+            aero_j: self.aero_j + o.aero_j,
+            thrust_j: self.thrust_j + o.thrust_j,
+        }
+    }
+}
+
+impl Mul<f64> for WorkLedger {
+    type Output = Self;
+    #[inline]
+    fn mul(self, k: f64) -> Self {
+        Self {
+            brakes_j: self.brakes_j * k,
+            tire_slip_j: self.tire_slip_j * k,
+            rolling_resistance_j: self.rolling_resistance_j * k,
+            gear_dissipation_j: self.gear_dissipation_j * k,
+            aero_j: self.aero_j * k,
+            thrust_j: self.thrust_j * k,
+        }
+    }
+}
+
+/// Slot for the per-tire tread states (heat and wear, `rollout-wear`'s `TreadState`), to be
+/// coupled by a later issue. Empty for now: it takes no space and no time in the integration.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct TreadSlot;
+
+impl Add for TreadSlot {
+    type Output = Self;
+    #[inline]
+    fn add(self, _: Self) -> Self {
+        Self
+    }
+}
+
+impl Mul<f64> for TreadSlot {
+    type Output = Self;
+    #[inline]
+    fn mul(self, _: f64) -> Self {
+        Self
+    }
+}
+
+/// The complete integrated state of the aircraft on the runway.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct AircraftState {
+    /// Rigid airframe.
+    pub body: RigidBodyState,
+    /// Nose gear leg (unsprung mass height and velocity).
+    pub nose_leg: GearLegState,
+    /// Main gear legs.
+    pub main_legs: MainPair<GearLegState>,
+    /// Main-wheel spin rates ω, rad/s (the nose wheel's spin is not a state: it rolls freely).
+    pub wheel_speed_rad_s: MainPair<f64>,
+    /// Main-wheel brake hydraulics.
+    pub brakes: MainPair<BrakeState>,
+    /// Rudder actuator.
+    pub rudder: RudderActuatorState,
+    /// Nose-wheel steering actuator.
+    pub steering: SteeringActuatorState,
+    /// Distance penetrated into the gust since its onset, s = ∫V dt, m.
+    pub gust_distance_m: f64,
+    /// Integrated work and dissipation.
+    pub work: WorkLedger,
+    /// Per-tire tread states (slot, see [`TreadSlot`]).
+    pub tread: TreadSlot,
+}
+
+impl Add for AircraftState {
+    type Output = Self;
+    #[inline]
+    fn add(self, o: Self) -> Self {
+        Self {
+            body: self.body + o.body,
+            nose_leg: self.nose_leg + o.nose_leg,
+            main_legs: self.main_legs + o.main_legs,
+            wheel_speed_rad_s: self.wheel_speed_rad_s + o.wheel_speed_rad_s,
+            brakes: self.brakes + o.brakes,
+            rudder: self.rudder + o.rudder,
+            steering: self.steering + o.steering,
+            gust_distance_m: self.gust_distance_m + o.gust_distance_m,
+            work: self.work + o.work,
+            tread: self.tread + o.tread,
+        }
+    }
+}
+
+impl Mul<f64> for AircraftState {
+    type Output = Self;
+    #[inline]
+    fn mul(self, k: f64) -> Self {
+        Self {
+            body: self.body * k,
+            nose_leg: self.nose_leg * k,
+            main_legs: self.main_legs * k,
+            wheel_speed_rad_s: self.wheel_speed_rad_s * k,
+            brakes: self.brakes * k,
+            rudder: self.rudder * k,
+            steering: self.steering * k,
+            gust_distance_m: self.gust_distance_m * k,
+            work: self.work * k,
+            tread: self.tread * k,
+        }
+    }
+}
+
+fn leg_finite(s: &GearLegState) -> bool {
+    s.axle_height_m.is_finite()
+        && s.axle_velocity_m_s.is_finite()
+        && s.walk_m.is_finite()
+        && s.walk_rate_m_s.is_finite()
+}
+
+impl AircraftState {
+    /// The first subsystem whose state is not finite, if any.
+    pub fn non_finite_subsystem(&self) -> Option<&'static str> {
+        if !self.body.is_finite() {
+            return Some("rigid body");
+        }
+        if !leg_finite(&self.nose_leg) {
+            return Some("nose gear leg");
+        }
+        if !leg_finite(&self.main_legs.left) {
+            return Some("left main gear leg");
+        }
+        if !leg_finite(&self.main_legs.right) {
+            return Some("right main gear leg");
+        }
+        if !self.wheel_speed_rad_s.left.is_finite() {
+            return Some("left main wheel");
+        }
+        if !self.wheel_speed_rad_s.right.is_finite() {
+            return Some("right main wheel");
+        }
+        let b = &self.brakes;
+        if !(b.left.pressure_pa.is_finite() && b.left.pressure_rate_pa_s.is_finite()) {
+            return Some("left brake");
+        }
+        if !(b.right.pressure_pa.is_finite() && b.right.pressure_rate_pa_s.is_finite()) {
+            return Some("right brake");
+        }
+        if !self.rudder.angle_rad.is_finite() {
+            return Some("rudder actuator");
+        }
+        if !(self.steering.angle_rad.is_finite() && self.steering.rate_rad_s.is_finite()) {
+            return Some("steering actuator");
+        }
+        if !self.gust_distance_m.is_finite() {
+            return Some("gust");
+        }
+        None
+    }
+}
