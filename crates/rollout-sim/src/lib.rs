@@ -12,10 +12,10 @@ mod integrator;
 mod metrics;
 mod model;
 mod recorder;
+mod rigid_body;
 mod scenario;
 mod sim;
 mod state;
-mod rigid_body;
 mod thrust;
 mod vec3;
 
@@ -32,12 +32,10 @@ pub use integrator::{
     rk4_step, steps_per_period, IntegrationMethod, IntegratorSettings, OdeState,
     CONTROLLER_RATE_HZ, REFERENCE_STEP_S,
 };
-pub use rigid_body::{rigid_body_derivative, Attitude, MassProperties, RigidBodyState};
-pub use thrust::{thrust_n, ThrustLevel, ThrustSettings, MAX_STATIC_THRUST_N, THRUST_DECAY_TIME_S};
-pub use vec3::Vec3;
-pub use metrics::{AxisMoments, AxisRatios, Authorities, PerWheel, Summary, Work};
+pub use metrics::{Authorities, AxisMoments, AxisRatios, PerWheel, Summary, Work};
 pub use model::{ContactOutput, HeldCommands, ModelOutputs, Vehicle};
 pub use recorder::{HistoryRecorder, NoObserver, Observer, Sample};
+pub use rigid_body::{rigid_body_derivative, Attitude, MassProperties, RigidBodyState};
 pub use scenario::{
     BrakeSystem, BrakingSettings, ControlSettings, Failure, GearSettings, InitialConditions,
     InitialGear, InitialWheelSpin, MetricSettings, NoseWheelMode, RecorderSettings, Runway,
@@ -47,3 +45,5 @@ pub use scenario::{
 };
 pub use sim::{simulate, simulate_observed, simulate_with_tires, static_wheel_loads_n, RunOutput};
 pub use state::{AircraftState, MainPair, TreadSlot, WorkLedger};
+pub use thrust::{thrust_n, ThrustLevel, ThrustSettings, MAX_STATIC_THRUST_N, THRUST_DECAY_TIME_S};
+pub use vec3::Vec3;

@@ -152,7 +152,10 @@ impl Work {
     /// Zero for an exact model and integration.
     pub fn residual_j(&self) -> f64 {
         (self.initial_energy_j - self.final_energy_j)
-            - (self.brakes_j + self.tire_slip_j + self.rolling_resistance_j + self.gear_dissipation_j
+            - (self.brakes_j
+                + self.tire_slip_j
+                + self.rolling_resistance_j
+                + self.gear_dissipation_j
                 - self.aero_j
                 - self.thrust_j)
     }

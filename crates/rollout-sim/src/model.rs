@@ -35,8 +35,8 @@ use crate::state::{AircraftState, MainPair, TreadSlot, WorkLedger};
 use crate::thrust::thrust_n;
 use crate::vec3::Vec3;
 use rollout_brakes::{
-    applied_brake_torque_nm, brake_torque_nm, pressure_derivative, wheel_acceleration,
-    BrakeParams, WheelParams,
+    applied_brake_torque_nm, brake_torque_nm, pressure_derivative, wheel_acceleration, BrakeParams,
+    WheelParams,
 };
 use rollout_control::{
     rudder_derivative, steering_derivative, ActuatorMode, RudderActuatorParams,
@@ -163,7 +163,13 @@ fn vec(a: [f64; 3]) -> Vec3 {
 
 impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
     #[inline]
-    fn leg_geometry(&self, att: &Attitude, s: &AircraftState, v_body: Vec3, params: &GearLegParams) -> LegGeometry {
+    fn leg_geometry(
+        &self,
+        att: &Attitude,
+        s: &AircraftState,
+        v_body: Vec3,
+        params: &GearLegParams,
+    ) -> LegGeometry {
         let r = vec(params.attachment_body_m);
         let pos = s.body.position_runway_m + att.body_to_runway(r);
         let vel_body = v_body + s.body.rates_body_rad_s.cross(r);
@@ -208,7 +214,11 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
         let mut v_centre_body = v_body + w.cross(centre);
         v_centre_body.x += out.walk_velocity_m_s;
         let v_heading = att.runway_to_heading(att.body_to_runway(v_centre_body));
-        let (sin_d, cos_d) = steer_rad.sin_cos();
+        let (sin_d, cos_d) = if lateral_sign == 0.0 {
+            steer_rad.sin_cos()
+        } else {
+            (0.0, 1.0) // main wheels are not steered
+        };
         let vx = cos_d * v_heading.x + sin_d * v_heading.y;
         let vy = -sin_d * v_heading.x + cos_d * v_heading.y;
         let alpha = v_heading.y.atan2(v_heading.x.abs()) - steer_rad;
@@ -258,6 +268,7 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
 
     /// The derivative of the whole state at time `t_s` under held commands, and the model's
     /// outputs at that point.
+    #[inline(always)]
     pub fn derivative(
         &self,
         t_s: f64,
@@ -278,7 +289,14 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
             0.0
         };
         let wind_body = att.runway_to_body(Vec3::new(0.0, gust, 0.0));
-        let aero = aero_forces(self.aircraft, self.env, v_body, wind_body, w, s.rudder.angle_rad);
+        let aero = aero_forces(
+            self.aircraft,
+            self.env,
+            v_body,
+            wind_body,
+            w,
+            s.rudder.angle_rad,
+        );
         let thrust = thrust_n(
             self.initial_thrust_n,
             self.thrust_decay_start_s,
@@ -305,14 +323,39 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
         let omega = s.wheel_speed_rad_s;
         let steer = s.steering.angle_rad;
         let (nose, nose_point, _, nose_rr_force) = self.contact(
-            self.nose_tire, &att, s, v_body, &geo[0], states[0], &leg_out[0], 0.0, steer, None,
+            self.nose_tire,
+            &att,
+            s,
+            v_body,
+            &geo[0],
+            states[0],
+            &leg_out[0],
+            0.0,
+            steer,
+            None,
         );
         let (mut left, left_point, left_roll, _) = self.contact(
-            self.main_tire, &att, s, v_body, &geo[1], states[1], &leg_out[1], -1.0, 0.0,
+            self.main_tire,
+            &att,
+            s,
+            v_body,
+            &geo[1],
+            states[1],
+            &leg_out[1],
+            -1.0,
+            0.0,
             Some((omega.left, re)),
         );
         let (mut right, right_point, right_roll, _) = self.contact(
-            self.main_tire, &att, s, v_body, &geo[2], states[2], &leg_out[2], 1.0, 0.0,
+            self.main_tire,
+            &att,
+            s,
+            v_body,
+            &geo[2],
+            states[2],
+            &leg_out[2],
+            1.0,
+            0.0,
             Some((omega.right, re)),
         );
         // Gear walk feeds the ground force back into the main legs: re-evaluate them.
@@ -336,7 +379,12 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
             wheel_acceleration(self.main_wheel, omega, ground, capacity, rolling)
         };
         let left_accel = wheel(&mut left, omega.left, s.brakes.left.pressure_pa, left_roll);
-        let right_accel = wheel(&mut right, omega.right, s.brakes.right.pressure_pa, right_roll);
+        let right_accel = wheel(
+            &mut right,
+            omega.right,
+            s.brakes.right.pressure_pa,
+            right_roll,
+        );
 
         // Actuators; a free-castering wheel trails into its velocity (α = 0).
         let caster = steer + nose.slip_angle_rad;
@@ -353,7 +401,11 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
         let mut force_body = aero.force_body_n;
         force_body.x += thrust;
         let mut moment = aero.moment_body_nm;
-        for (c, p) in [(&nose, nose_point), (&left, left_point), (&right, right_point)] {
+        for (c, p) in [
+            (&nose, nose_point),
+            (&left, left_point),
+            (&right, right_point),
+        ] {
             force_body = force_body + c.force_body_n;
             moment = moment + p.cross(c.force_body_n);
         }

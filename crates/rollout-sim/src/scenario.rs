@@ -14,7 +14,9 @@ use crate::integrator::{steps_per_period, IntegratorSettings};
 use crate::thrust::ThrustSettings;
 use rollout_brakes::AntiskidParams;
 use rollout_brakes::{BrakeParams, WheelParams};
-use rollout_control::{ControllerParams, EnabledAxes, FailureSchedule, Reconfiguration, SteeringFailureMode};
+use rollout_control::{
+    ControllerParams, EnabledAxes, FailureSchedule, Reconfiguration, SteeringFailureMode,
+};
 use rollout_gear::GearLegParams;
 use rollout_tire::{Surface, SurfaceCondition, TireModelKind};
 use serde::{Deserialize, Serialize};
@@ -63,7 +65,10 @@ impl Runway {
         match *self {
             Self::Dry => Surface::dry(),
             Self::Wet => Surface::wet(),
-            Self::Custom { condition, friction } => Surface::custom(condition, friction),
+            Self::Custom {
+                condition,
+                friction,
+            } => Surface::custom(condition, friction),
         }
     }
 }
@@ -252,8 +257,6 @@ pub struct BrakeSystem {
     pub brake: BrakeParams,
     /// Main wheel spin inertia and rolling radius.
     pub main_wheel: WheelParams,
-    /// Nose wheel rolling radius (its inertia is unused: its spin is not a state).
-    pub nose_wheel: WheelParams,
     /// Antiskid of each main wheel.
     pub antiskid: AntiskidParams,
 }
@@ -263,7 +266,6 @@ impl Default for BrakeSystem {
         Self {
             brake: BrakeParams::reference_main(),
             main_wheel: WheelParams::reference_main(),
-            nose_wheel: WheelParams::reference_nose(),
             antiskid: AntiskidParams::reference(),
         }
     }
@@ -445,7 +447,10 @@ impl Scenario {
     /// Checks every field; the first offending one is returned with its path.
     pub fn validate(&self) -> Result<(), ScenarioError> {
         if self.name.is_empty() || self.name.len() > 100 {
-            return Err(ScenarioError::invalid("name", "must be 1 to 100 characters"));
+            return Err(ScenarioError::invalid(
+                "name",
+                "must be 1 to 100 characters",
+            ));
         }
         self.aircraft.validate("aircraft")?;
         self.environment.validate("environment")?;
@@ -478,7 +483,8 @@ impl Scenario {
                 .validate()
                 .map_err(|e| component("control.failure.schedule", e))?;
             if let Some(r) = standby {
-                r.validate().map_err(|e| component("control.failure.standby", e))?;
+                r.validate()
+                    .map_err(|e| component("control.failure.standby", e))?;
             }
         }
 
@@ -488,13 +494,22 @@ impl Scenario {
             0.05,
             5.0,
         )?;
-        self.gear.main.validate().map_err(|e| component("gear.main", e))?;
-        self.gear.nose.validate().map_err(|e| component("gear.nose", e))?;
+        self.gear
+            .main
+            .validate()
+            .map_err(|e| component("gear.main", e))?;
+        self.gear
+            .nose
+            .validate()
+            .map_err(|e| component("gear.nose", e))?;
         let unsprung = 2.0 * self.gear.main.unsprung_mass_kg + self.gear.nose.unsprung_mass_kg;
         if unsprung >= 0.5 * self.aircraft.mass_kg {
             return Err(ScenarioError::invalid(
                 "aircraft.mass_kg",
-                format!("{} kg must exceed twice the unsprung gear mass {unsprung} kg", self.aircraft.mass_kg),
+                format!(
+                    "{} kg must exceed twice the unsprung gear mass {unsprung} kg",
+                    self.aircraft.mass_kg
+                ),
             ));
         }
         if self.gear.nose.attachment_body_m[0] <= self.gear.main.attachment_body_m[0] {
@@ -505,15 +520,23 @@ impl Scenario {
         }
 
         let b = &self.brakes;
-        b.brake.validate().map_err(|e| component("brakes.brake", e))?;
-        b.main_wheel.validate().map_err(|e| component("brakes.main_wheel", e))?;
-        b.nose_wheel.validate().map_err(|e| component("brakes.nose_wheel", e))?;
-        b.antiskid.validate().map_err(|e| component("brakes.antiskid", e))?;
+        b.brake
+            .validate()
+            .map_err(|e| component("brakes.brake", e))?;
+        b.main_wheel
+            .validate()
+            .map_err(|e| component("brakes.main_wheel", e))?;
+        b.antiskid
+            .validate()
+            .map_err(|e| component("brakes.antiskid", e))?;
 
         self.integrator.validate("integrator")?;
         let period = 1.0 / self.integrator.controller_rate_hz;
         for (path, value) in [
-            ("control.controller.sample_time_s", c.controller.sample_time_s),
+            (
+                "control.controller.sample_time_s",
+                c.controller.sample_time_s,
+            ),
             ("brakes.antiskid.sample_time_s", b.antiskid.sample_time_s),
         ] {
             if (value - period).abs() > 1e-9 * period {
@@ -539,7 +562,12 @@ impl Scenario {
             ));
         }
         let m = &self.metrics;
-        check_range("metrics.corridor_half_width_m", m.corridor_half_width_m, 0.01, 50.0)?;
+        check_range(
+            "metrics.corridor_half_width_m",
+            m.corridor_half_width_m,
+            0.01,
+            50.0,
+        )?;
         check_range("metrics.locked_slip_ratio", m.locked_slip_ratio, 0.5, 1.0)?;
         check_range(
             "metrics.locked_wheel_min_speed_m_s",
@@ -547,6 +575,11 @@ impl Scenario {
             0.0,
             20.0,
         )?;
-        check_range("metrics.spin_up_slip_ratio", m.spin_up_slip_ratio, 0.01, 0.5)
+        check_range(
+            "metrics.spin_up_slip_ratio",
+            m.spin_up_slip_ratio,
+            0.01,
+            0.5,
+        )
     }
 }

@@ -2,11 +2,12 @@
 //! with the discrete controllers sampled between steps, detecting events, accumulating the
 //! metrics and streaming decimated samples to an observer.
 
+use crate::aero::aero_forces;
 use crate::aero::rudder_authority_nm;
 use crate::error::{ScenarioError, SimError};
 use crate::events::{Event, EventKind, MainWheel, StopReason};
 use crate::integrator::{rk4_step, steps_per_period, IntegrationMethod};
-use crate::metrics::{AxisMoments, AxisRatios, Authorities, PerWheel, Summary, Work};
+use crate::metrics::{Authorities, AxisMoments, AxisRatios, PerWheel, Summary, Work};
 use crate::model::{HeldCommands, ModelOutputs, Vehicle};
 use crate::recorder::{HistoryRecorder, Observer, Sample};
 use crate::rigid_body::{Attitude, MassProperties, RigidBodyState};
@@ -14,9 +15,8 @@ use crate::scenario::{Failure, InitialGear, InitialWheelSpin, NoseWheelMode, Sce
 use crate::state::{AircraftState, MainPair, TreadSlot, WorkLedger};
 use crate::thrust::ThrustLevel;
 use crate::vec3::Vec3;
-use crate::aero::aero_forces;
-use rollout_brakes::{Antiskid, AntiskidInput, AntiskidOutput};
 use rollout_brakes::{project_brake_state, project_wheel_speed, BrakeState};
+use rollout_brakes::{Antiskid, AntiskidInput, AntiskidOutput};
 use rollout_control::{
     project_rudder, project_steering, ActuatorMode, Commands, DirectionalController, Measurements,
     RudderActuatorState, SteeringActuatorState,
@@ -131,7 +131,10 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
     let IntegrationMethod::Rk4 = sc.integrator.method;
     let h = sc.integrator.step_s;
     let ctrl_steps = steps_per_period(h, sc.integrator.controller_rate_hz).ok_or_else(|| {
-        ScenarioError::invalid("integrator.controller_rate_hz", "not a whole number of steps")
+        ScenarioError::invalid(
+            "integrator.controller_rate_hz",
+            "not a whole number of steps",
+        )
     })?;
     let ctrl_dt = ctrl_steps as f64 * h;
     let rec_steps = if sc.recorder.rate_hz > 0.0 {
@@ -146,7 +149,14 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
     let left_leg = right_leg.mirrored();
     let unsprung = 2.0 * right_leg.unsprung_mass_kg + sc.gear.nose.unsprung_mass_kg;
     let a = &sc.aircraft;
-    let mass = MassProperties::new(a.mass_kg, unsprung, a.ixx_kg_m2, a.iyy_kg_m2, a.izz_kg_m2, a.ixz_kg_m2);
+    let mass = MassProperties::new(
+        a.mass_kg,
+        unsprung,
+        a.ixx_kg_m2,
+        a.iyy_kg_m2,
+        a.izz_kg_m2,
+        a.ixz_kg_m2,
+    );
     let ctrl = &sc.control.controller;
     let gust_onset_s = sc.gust.onset_s().unwrap_or(f64::INFINITY);
     let mut vehicle = Vehicle {
@@ -197,7 +207,12 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
                 axle_velocity_m_s: -init.sink_rate_m_s,
                 ..GearLegState::default()
             };
-            (leg(en.axle_height_m), leg(em.axle_height_m), en.attachment_height_m, em.attachment_height_m)
+            (
+                leg(en.axle_height_m),
+                leg(em.axle_height_m),
+                en.attachment_height_m,
+                em.attachment_height_m,
+            )
         }
     };
     let (cg_height, pitch) = height_and_pitch(&sc.gear.nose, &right_leg, hn, hm);
@@ -232,7 +247,10 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
         ThrustLevel::DragAtTouchdown => {
             let att = Attitude::new(state.body.euler_rad);
             let v = att.runway_to_body(state.body.velocity_runway_m_s);
-            (-aero_forces(a, &sc.environment, v, Vec3::ZERO, Vec3::ZERO, 0.0).force_body_n.x).max(0.0)
+            (-aero_forces(a, &sc.environment, v, Vec3::ZERO, Vec3::ZERO, 0.0)
+                .force_body_n
+                .x)
+                .max(0.0)
         }
     };
 
@@ -245,8 +263,10 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
     let mut controller = DirectionalController::new(ctrl.clone(), axes, schedule, standby)
         .map_err(|e| ScenarioError::invalid("control", e.to_string()))?;
     let mut antiskid = MainPair::new(
-        Antiskid::new(sc.brakes.antiskid.clone()).map_err(|e| ScenarioError::invalid("brakes.antiskid", e.to_string()))?,
-        Antiskid::new(sc.brakes.antiskid.clone()).map_err(|e| ScenarioError::invalid("brakes.antiskid", e.to_string()))?,
+        Antiskid::new(sc.brakes.antiskid.clone())
+            .map_err(|e| ScenarioError::invalid("brakes.antiskid", e.to_string()))?,
+        Antiskid::new(sc.brakes.antiskid.clone())
+            .map_err(|e| ScenarioError::invalid("brakes.antiskid", e.to_string()))?,
     );
     let mut held = HeldCommands::default();
     let default_mode = if !axes.steering && sc.control.nose_wheel == NoseWheelMode::FreeCaster {
@@ -265,12 +285,24 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
     let authority = Authorities {
         steering_nm: mu * load_nose * sc.gear.nose.attachment_body_m[0],
         differential_brakes_nm: mu * load_main * ht_max,
-        rudder_at_touchdown_nm: rudder_authority_nm(a, &sc.environment, init.speed_m_s, ctrl.rudder_actuator.max_angle_rad),
+        rudder_at_touchdown_nm: rudder_authority_nm(
+            a,
+            &sc.environment,
+            init.speed_m_s,
+            ctrl.rudder_actuator.max_angle_rad,
+        ),
     };
-    let rudder_max = ctrl.rudder_actuator.max_angle_rad.abs().max(ctrl.rudder_actuator.min_angle_rad.abs());
+    let rudder_max = ctrl
+        .rudder_actuator
+        .max_angle_rad
+        .abs()
+        .max(ctrl.rudder_actuator.min_angle_rad.abs());
 
     // Trackers.
-    let mut lp = Loop { observer, events: Vec::new() };
+    let mut lp = Loop {
+        observer,
+        events: Vec::new(),
+    };
     lp.event(0.0, EventKind::Touchdown);
     let m = &sc.metrics;
     let mut wheels = MainPair::new(WheelTrack::default(), WheelTrack::default());
@@ -315,10 +347,14 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
         }
 
         // Discrete controllers (zero-order hold until the next sample).
-        if k % ctrl_steps == 0 {
+        if k.is_multiple_of(ctrl_steps) {
             let att = Attitude::new(state.body.euler_rad);
             let v_body = att.runway_to_body(state.body.velocity_runway_m_s);
-            let gust = if t >= gust_onset_s { sc.gust.lateral_wind_m_s(state.gust_distance_m) } else { 0.0 };
+            let gust = if t >= gust_onset_s {
+                sc.gust.lateral_wind_m_s(state.gust_distance_m)
+            } else {
+                0.0
+            };
             let airspeed = (v_body - att.runway_to_body(Vec3::new(0.0, gust, 0.0))).norm();
             let c = controller.update(&Measurements {
                 time_s: t,
@@ -348,7 +384,8 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
             };
             let ol = antiskid.left.update(&input(w.left, w.right, -dl), ctrl_dt);
             let or = antiskid.right.update(&input(w.right, w.left, dl), ctrl_dt);
-            held.pressure_command_pa = MainPair::new(ol.pressure_command_pa, or.pressure_command_pa);
+            held.pressure_command_pa =
+                MainPair::new(ol.pressure_command_pa, or.pressure_command_pa);
             skid_out = MainPair::new(Some(ol), Some(or));
             commands = Some(c);
             if !standby_seen && controller.standby_activation_time_s().is_some() {
@@ -358,7 +395,9 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
         }
 
         // One RK4 step; the outputs are those of the first stage, at (t, state).
-        let (mut next, out) = rk4_step(t, state, h, |tt, ss: &AircraftState| vehicle.derivative(tt, ss, &held));
+        let (mut next, out) = rk4_step(t, state, h, |tt, ss: &AircraftState| {
+            vehicle.derivative(tt, ss, &held)
+        });
         let db_active = commands.is_some_and(|c| c.active_axes.differential_brakes);
         initial_energy.get_or_insert(out.mechanical_energy_j);
 
@@ -388,8 +427,18 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
             }
         }
         for (wheel, track, c, p) in [
-            (MainWheel::Left, &mut wheels.left, &out.main.left, state.brakes.left.pressure_pa),
-            (MainWheel::Right, &mut wheels.right, &out.main.right, state.brakes.right.pressure_pa),
+            (
+                MainWheel::Left,
+                &mut wheels.left,
+                &out.main.left,
+                state.brakes.left.pressure_pa,
+            ),
+            (
+                MainWheel::Right,
+                &mut wheels.right,
+                &out.main.right,
+                state.brakes.right.pressure_pa,
+            ),
         ] {
             track.peak_pressure_pa = track.peak_pressure_pa.max(p);
             if !track.spun_up && c.load_n > 0.0 && c.slip_ratio < m.spin_up_slip_ratio {
@@ -404,7 +453,14 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
             }
             if locked != track.locked {
                 track.locked = locked;
-                lp.event(t, if locked { EventKind::WheelLocked { wheel } } else { EventKind::WheelUnlocked { wheel } });
+                lp.event(
+                    t,
+                    if locked {
+                        EventKind::WheelLocked { wheel }
+                    } else {
+                        EventKind::WheelUnlocked { wheel }
+                    },
+                );
             }
             if t >= brakes_on_s + 1.0 && ground_speed > 10.0 {
                 track.slip_sum += c.slip_ratio;
@@ -413,8 +469,16 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
         }
 
         // Recording.
-        if rec_steps.is_some_and(|n| k % n == 0) {
-            let s = make_sample(t, &state, &out, &held, commands.as_ref(), &skid_out, db_active);
+        if rec_steps.is_some_and(|n| k.is_multiple_of(n)) {
+            let s = make_sample(
+                t,
+                &state,
+                &out,
+                &held,
+                commands.as_ref(),
+                &skid_out,
+                db_active,
+            );
             lp.observer.sample(&s);
         }
 
@@ -424,7 +488,10 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
         next.brakes.left = project_brake_state(vehicle.brake, next.brakes.left);
         next.brakes.right = project_brake_state(vehicle.brake, next.brakes.right);
         if let Some(sub) = next.non_finite_subsystem() {
-            return Err(SimError::NonFinite { time_s: t + h, subsystem: sub });
+            return Err(SimError::NonFinite {
+                time_s: t + h,
+                subsystem: sub,
+            });
         }
         next.steering = project_steering(vehicle.steering, next.steering, held.steering_mode);
         next.rudder = project_rudder(vehicle.rudder, next.rudder);
@@ -450,16 +517,38 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
     max_lat = max_lat.max(y.abs());
     if rec_steps.is_some() {
         let db_active = commands.is_some_and(|c| c.active_axes.differential_brakes);
-        let s = make_sample(t_end, &state, &out, &held, commands.as_ref(), &skid_out, db_active);
+        let s = make_sample(
+            t_end,
+            &state,
+            &out,
+            &held,
+            commands.as_ref(),
+            &skid_out,
+            db_active,
+        );
         lp.observer.sample(&s);
     }
-    lp.event(t_end, EventKind::Stop { reason: stop_reason });
+    lp.event(
+        t_end,
+        EventKind::Stop {
+            reason: stop_reason,
+        },
+    );
 
     ratios.steering = peaks.steering_nm / authority.steering_nm;
     ratios.differential_brakes = peaks.differential_brakes_nm / authority.differential_brakes_nm;
     ratios.passive_brakes = peaks.passive_brakes_nm / authority.differential_brakes_nm;
-    let locked = PerWheel { left: wheels.left.locked_time_s, right: wheels.right.locked_time_s };
-    let mean = |w: &WheelTrack| if w.slip_count > 0 { w.slip_sum / w.slip_count as f64 } else { 0.0 };
+    let locked = PerWheel {
+        left: wheels.left.locked_time_s,
+        right: wheels.right.locked_time_s,
+    };
+    let mean = |w: &WheelTrack| {
+        if w.slip_count > 0 {
+            w.slip_sum / w.slip_count as f64
+        } else {
+            0.0
+        }
+    };
     let summary = Summary {
         scenario: sc.name.clone(),
         max_yaw_deg: max_yaw.to_degrees(),
@@ -478,11 +567,21 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
         peak_nondimensional_yaw_moment: ratios,
         authority,
         max_steering_deg: max_steer.to_degrees(),
-        peak_brake_pressure_pa: PerWheel { left: wheels.left.peak_pressure_pa, right: wheels.right.peak_pressure_pa },
-        mean_braking_slip: PerWheel { left: mean(&wheels.left), right: mean(&wheels.right) },
+        peak_brake_pressure_pa: PerWheel {
+            left: wheels.left.peak_pressure_pa,
+            right: wheels.right.peak_pressure_pa,
+        },
+        mean_braking_slip: PerWheel {
+            left: mean(&wheels.left),
+            right: mean(&wheels.right),
+        },
         failure_time_s: schedule.map(|f| f.time_s).filter(|_| failure_seen),
         standby_activation_time_s: controller.standby_activation_time_s(),
-        work: Work::new(initial_energy.unwrap_or(out.mechanical_energy_j), out.mechanical_energy_j, &state.work),
+        work: Work::new(
+            initial_energy.unwrap_or(out.mechanical_energy_j),
+            out.mechanical_energy_j,
+            &state.work,
+        ),
     };
     Ok((summary, state))
 }

@@ -12,6 +12,9 @@ pub const THRUST_DECAY_TIME_S: f64 = 0.25;
 /// Maximum static thrust of both engines at sea level, N \[S\] (upper bound of a fixed level).
 pub const MAX_STATIC_THRUST_N: f64 = 26_243.0;
 
+/// Decay exponent beyond which the thrust is taken as exactly zero (exp(−60) ≈ 9e-27) \[D\].
+const NEGLIGIBLE_DECAY_EXPONENT: f64 = 60.0;
+
 /// The thrust level held until the decay starts.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -66,8 +69,14 @@ impl ThrustSettings {
 #[inline]
 pub fn thrust_n(initial_n: f64, decay_start_s: f64, decay_time_s: f64, t_s: f64) -> f64 {
     if t_s < decay_start_s {
-        initial_n
+        return initial_n;
+    }
+    let x = (t_s - decay_start_s) / decay_time_s;
+    // exp(−x) < 1e-26 beyond x = 60: zero to within any physical resolution, and skipping
+    // the exponential keeps it out of the inner loop for the rest of the run.
+    if x > NEGLIGIBLE_DECAY_EXPONENT {
+        0.0
     } else {
-        initial_n * (-(t_s - decay_start_s) / decay_time_s).exp()
+        initial_n * (-x).exp()
     }
 }
