@@ -1,1 +1,140 @@
-//! End-to-end tests of `rollout run`.
+//! End-to-end tests of `rollout run`: the default job, its JSON metrics, the files it writes,
+//! and that a bad scenario writes nothing.
+
+use crate::common::{rollout, stderr, stdout, temp_dir};
+use serde_json::Value;
+
+fn json_run(args: &[&str]) -> Value {
+    let out = rollout(args);
+    assert!(out.status.success(), "{}", stderr(&out));
+    serde_json::from_str(stdout(&out).trim()).expect("one JSON object on stdout")
+}
+
+#[test]
+fn default_run_writes_every_output_and_prints_the_metrics() {
+    let dir = temp_dir("run-default");
+    let out_dir = dir.join("run");
+    let v = json_run(&["run", "--json", "--out", out_dir.to_str().unwrap()]);
+    for key in [
+        "max_yaw_deg",
+        "max_lateral_m",
+        "path_m",
+        "time_s",
+        "max_locked_wheel_time_s",
+    ] {
+        assert!(v[key].as_f64().is_some(), "{key} missing in {v}");
+    }
+    assert!(v["locked_wheel_time_s"]["left"].as_f64().is_some());
+    assert!(v["locked_wheel_time_s"]["right"].as_f64().is_some());
+    assert!(v["corridor_excursion"].as_bool().is_some());
+    // A landing at 50 m/s braked at λ* = 0.05 on a dry runway stops in a few hundred metres
+    // (MODEL.md §3; CAMPAIGNS.md's thesis runs: 737–739 m).
+    let path = v["path_m"].as_f64().unwrap();
+    assert!(path > 300.0 && path < 800.0, "path {path}");
+    for f in [
+        "time_history.csv",
+        "summary.json",
+        "events.txt",
+        "scenario.ron",
+        "trajectory.svg",
+        "yaw.svg",
+        "yaw_moments.svg",
+        "slip_ratios.svg",
+        "brake_pressures.svg",
+        "normal_loads.svg",
+        "steering.svg",
+    ] {
+        let p = out_dir.join(f);
+        assert!(p.is_file(), "{} missing", p.display());
+    }
+    let csv = std::fs::read_to_string(out_dir.join("time_history.csv")).unwrap();
+    let header = csv.lines().next().unwrap();
+    assert!(header.starts_with("time_s,x_m,y_m"), "{header}");
+    // 100 Hz over the run, plus the header
+    let rows = csv.lines().count() - 1;
+    let time = v["time_s"].as_f64().unwrap();
+    assert!(
+        (rows as f64 - time * 100.0).abs() < 3.0,
+        "{rows} rows for {time} s"
+    );
+    let events = std::fs::read_to_string(out_dir.join("events.txt")).unwrap();
+    assert!(
+        events.contains("brakes on") && events.contains("stand-by"),
+        "{events}"
+    );
+}
+
+#[test]
+fn printed_default_scenario_gives_the_same_metrics_as_the_default_run() {
+    let dir = temp_dir("run-roundtrip");
+    let printed = rollout(&["scenario", "default"]);
+    assert!(printed.status.success());
+    let file = dir.join("s.ron");
+    std::fs::write(&file, &printed.stdout).unwrap();
+    let a = json_run(&["run", "--json", "--out", dir.join("a").to_str().unwrap()]);
+    let b = json_run(&[
+        "run",
+        file.to_str().unwrap(),
+        "--json",
+        "--out",
+        dir.join("b").to_str().unwrap(),
+    ]);
+    assert_eq!(a, b);
+}
+
+#[test]
+fn readable_summary_and_event_log_without_json() {
+    let dir = temp_dir("run-text");
+    let ron = dir.join("short.ron");
+    std::fs::write(&ron, "(name: \"short\", stop: (time_cap_s: 3.0))").unwrap();
+    let out = rollout(&[
+        "run",
+        ron.to_str().unwrap(),
+        "--out",
+        dir.join("o").to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(
+        text.contains("max yaw angle") && text.contains("path"),
+        "{text}"
+    );
+    assert!(
+        text.contains("touchdown") && text.contains("time cap"),
+        "{text}"
+    );
+}
+
+#[test]
+fn bad_scenarios_exit_2_name_the_field_and_write_nothing() {
+    let dir = temp_dir("run-bad");
+    let cases = [
+        (
+            "unknown.ron",
+            "(gust: Constant((amplitude_m_s: 5.0, colour: 3.0)))",
+            "colour",
+        ),
+        ("type.ron", "(stop: (speed_m_s: \"slow\"))", "line 1"),
+        (
+            "range.ron",
+            "(gust: Constant((amplitude_m_s: 99.0)))",
+            "gust.amplitude_m_s",
+        ),
+    ];
+    for (name, text, needle) in cases {
+        let file = dir.join(name);
+        std::fs::write(&file, text).unwrap();
+        let out_dir = dir.join(format!("out-{name}"));
+        let out = rollout(&[
+            "run",
+            file.to_str().unwrap(),
+            "--out",
+            out_dir.to_str().unwrap(),
+        ]);
+        assert_eq!(out.status.code(), Some(2), "{name}: {}", stderr(&out));
+        assert!(stderr(&out).contains(needle), "{name}: {}", stderr(&out));
+        assert!(!out_dir.exists(), "{name}: output written");
+    }
+    let missing = rollout(&["run", dir.join("nope.ron").to_str().unwrap()]);
+    assert_eq!(missing.status.code(), Some(2));
+}

@@ -3,4 +3,7 @@
 mod aero;
 mod gust;
 mod integrator;
+mod physics;
 mod rigid_body;
+mod run;
+mod scenario;

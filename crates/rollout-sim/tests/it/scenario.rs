@@ -1,0 +1,110 @@
+//! Scenario RON round trip, defaults, and bad input naming the field.
+
+use rollout_sim::{Gust, GustSide, Runway, Scenario, ScenarioError};
+
+#[test]
+fn default_scenario_round_trips_through_ron() {
+    let s = Scenario::default_scenario();
+    let text = s.to_ron();
+    assert_eq!(Scenario::from_ron(&text).unwrap(), s);
+}
+
+#[test]
+fn empty_scenario_is_the_default_and_partial_files_override_only_what_they_name() {
+    assert_eq!(
+        Scenario::from_ron("()").unwrap(),
+        Scenario::default_scenario()
+    );
+    let s = Scenario::from_ron(
+        "(runway: Wet, gust: Bump((amplitude_m_s: 10.0, from: FromRight)), stop: (time_cap_s: 20.0))",
+    )
+    .unwrap();
+    assert_eq!(s.runway, Runway::Wet);
+    match &s.gust {
+        Gust::Bump(p) => {
+            assert!((p.amplitude_m_s - 10.0).abs() < 1e-12);
+            assert_eq!(p.from, GustSide::FromRight);
+            assert!(
+                (p.onset_s - 3.0).abs() < 1e-12,
+                "unnamed fields keep their defaults"
+            );
+        }
+        other => panic!("expected a bump gust, got {other:?}"),
+    }
+    assert!((s.stop.time_cap_s - 20.0).abs() < 1e-12);
+    assert!((s.stop.speed_m_s - 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn unknown_field_is_rejected_with_its_name_and_position() {
+    let err = Scenario::from_ron("(\n  gust: Constant((amplitude_m_s: 5.0, lenght_m: 50.0)),\n)")
+        .unwrap_err();
+    match &err {
+        ScenarioError::Parse { line, message, .. } => {
+            assert_eq!(*line, 2);
+            assert!(message.contains("lenght_m"), "{message}");
+        }
+        other => panic!("expected a parse error, got {other:?}"),
+    }
+}
+
+#[test]
+fn wrong_type_is_rejected_with_line_and_column() {
+    let err = Scenario::from_ron("(stop: (speed_m_s: \"fast\"))").unwrap_err();
+    assert!(
+        matches!(err, ScenarioError::Parse { line: 1, column, .. } if column > 1),
+        "{err}"
+    );
+}
+
+#[test]
+fn out_of_range_values_name_the_field_path_value_and_range() {
+    let cases = [
+        (
+            "(gust: Constant((amplitude_m_s: -3.0)))",
+            "gust.amplitude_m_s",
+        ),
+        ("(initial: (speed_m_s: 500.0))", "initial.speed_m_s"),
+        ("(aircraft: (aero: (c_drag: 2.0)))", "aircraft.aero.c_drag"),
+        (
+            "(metrics: (corridor_half_width_m: 0.0))",
+            "metrics.corridor_half_width_m",
+        ),
+        (
+            "(runway: Custom(condition: dry, friction: 3.0))",
+            "runway.friction",
+        ),
+        ("(integrator: (step_s: 0.1))", "integrator.step_s"),
+    ];
+    for (text, path) in cases {
+        let err = Scenario::from_ron(text).unwrap_err();
+        assert!(
+            matches!(err, ScenarioError::OutOfRange { .. }),
+            "{text}: {err}"
+        );
+        assert_eq!(err.path(), Some(path), "{text}: {err}");
+        assert!(err.to_string().contains(path), "{err}");
+    }
+}
+
+#[test]
+fn controller_period_must_match_the_integrator_and_the_antiskid() {
+    let err = Scenario::from_ron("(integrator: (controller_rate_hz: 500.0))").unwrap_err();
+    // 500 Hz is a whole number of 1e-4 s steps, but the controller's own sample time is 1 ms.
+    assert_eq!(
+        err.path(),
+        Some("control.controller.sample_time_s"),
+        "{err}"
+    );
+    let err = Scenario::from_ron("(integrator: (step_s: 0.0003))").unwrap_err();
+    assert_eq!(err.path(), Some("integrator.controller_rate_hz"), "{err}");
+}
+
+#[test]
+fn component_crate_rejections_name_the_struct() {
+    let mut s = Scenario::default_scenario();
+    s.brakes.brake.time_constant_s = -1.0;
+    let err = s.validate().unwrap_err();
+    assert_eq!(err.path(), Some("brakes.brake"), "{err}");
+    assert!(err.to_string().contains("time_constant_s"), "{err}");
+}
