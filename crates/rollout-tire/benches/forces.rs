@@ -12,13 +12,13 @@ use std::time::Instant;
 /// Contact states per table.
 const TABLE_LEN: usize = 1_024;
 /// Calls per timed batch.
-const CALLS_PER_BATCH: usize = 2_000_000;
+const CALLS_PER_BATCH: usize = 200_000;
 /// Timed batches per case; the fastest is reported (the least disturbed by the OS).
-const BATCHES: usize = 7;
+const BATCHES: usize = 50;
 
-/// A table of contact states: loads 5–25 kN, λ in (0, 0.3] (or 0), α in (0°, 8°] (or 0),
-/// alternating dry and wet.
-fn table(longitudinal: bool, lateral: bool) -> Vec<ContactInput> {
+/// A table of contact states: loads 5–25 kN, λ in (0, 0.3] (or 0), α in (0°, 8°] (or 0), on
+/// `surface`, or alternating dry and wet if `None`.
+fn table(longitudinal: bool, lateral: bool, surface: Option<Surface>) -> Vec<ContactInput> {
     (0..TABLE_LEN)
         .map(|i| {
             let f = (i as f64 + 0.5) / TABLE_LEN as f64;
@@ -31,11 +31,11 @@ fn table(longitudinal: bool, lateral: bool) -> Vec<ContactInput> {
                     0.0
                 },
                 speed_m_s: 40.0,
-                surface: if i % 2 == 0 {
+                surface: surface.unwrap_or(if i % 2 == 0 {
                     Surface::dry()
                 } else {
                     Surface::wet()
-                },
+                }),
             }
         })
         .collect()
@@ -61,22 +61,27 @@ fn main() {
     let mf = MagicFormula::thesis_main_gear();
     let nose = NoseCornering::thesis_nose_gear();
     let dugoff = Dugoff::thesis_main_gear();
-    let pure_x = table(true, false);
-    let pure_y = table(false, true);
-    let combined = table(true, true);
+    let pure_x = table(true, false, None);
+    let pure_y = table(false, true, None);
+    let combined = table(true, true, None);
+    let combined_dry = table(true, true, Some(Surface::dry()));
+    let combined_wet = table(true, true, Some(Surface::wet()));
     println!("rollout-tire forces(): ns per call (best of {BATCHES} x {CALLS_PER_BATCH} calls)");
+    println!("(pure λ, pure α and combined: dry and wet contact states alternating)");
     println!(
-        "{:<16} {:>12} {:>12} {:>12}",
-        "model", "pure λ", "pure α", "combined"
+        "{:<16} {:>10} {:>10} {:>10} {:>13} {:>13}",
+        "model", "pure λ", "pure α", "combined", "combined dry", "combined wet"
     );
     let models: [&dyn TireModel; 3] = [&mf, &nose, &dugoff];
     for m in models {
         println!(
-            "{:<16} {:>12.1} {:>12.1} {:>12.1}",
+            "{:<16} {:>10.1} {:>10.1} {:>10.1} {:>13.1} {:>13.1}",
             m.name(),
             time(m, &pure_x),
             time(m, &pure_y),
-            time(m, &combined)
+            time(m, &combined),
+            time(m, &combined_dry),
+            time(m, &combined_wet)
         );
     }
 }

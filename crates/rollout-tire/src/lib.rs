@@ -67,9 +67,9 @@
 //! # Design notes (where MODEL.md was silent)
 //!
 //! - **Combined slip** (Magic Formula): normalised similarity (Pacejka & Bakker) with slips
-//!   normalised by 1/(B·C) and the secant min(g(own slip), g(combined slip)); reduces exactly to
-//!   pure slip, bounded by max(D_x, D_y), monotone as §6.1 asks — derivation in
-//!   [`magic_formula`]. `peak_friction` is k·max(D_x, D_y).
+//!   normalised by the stiffness factors (w = B·slip) and the secant min(G(own slip),
+//!   G(combined slip)); reduces exactly to pure slip, bounded by max(D_x, D_y), monotone as §6.1
+//!   asks — derivation in [`magic_formula`]. `peak_friction` is k·max(D_x, D_y).
 //! - **Custom friction**: MF peak × μ/μ_ref with the slip stiffness kept (B → B/k); Dugoff and
 //!   nose law use μ directly; stiffnesses do not depend on the friction level.
 //! - **Nose stiffness at high load**: the fitted Cα(Fz) turns negative above 23.1 kN; it is held
@@ -84,22 +84,28 @@
 //! # Performance
 //!
 //! `cargo bench -p rollout-tire` (bench binary `benches/forces.rs`: release build, one core of
-//! this machine's Intel Xeon, calls through `&dyn TireModel`, best of 7 batches), ns per call:
+//! this machine's Intel Xeon shared with other jobs, calls through `&dyn TireModel`, best of 50
+//! batches of 200,000 calls over 1,024 varied contact states), ns per call:
 //!
-//! | model | pure λ | pure α | combined |
-//! |---|---|---|---|
-//! | Magic Formula | 77 | 68 | 168 |
-//! | nose cornering | 30 | 47 | 47 |
-//! | Dugoff | 13 | 18 | 27 |
+//! | model | pure λ | pure α | combined (dry/wet mixed) | combined dry | combined wet |
+//! |---|---|---|---|---|---|
+//! | Magic Formula | 38 | 39 | 84 | 97 | 72 |
+//! | nose cornering | 29 | 46 | 46 | 45 | 48 |
+//! | Dugoff | 12 | 17 | 26 | 26 | 26 |
 //!
-//! The combined-slip Magic Formula (four curve evaluations, each two `atan` and one `sin`)
-//! does not yet meet the 100 ns target.
+//! The combined-slip Magic Formula meets the issue's ≤ 100 ns target (for scale: a full
+//! MF 6.1 evaluation in MFeval.jl takes about 860 ns). It costs three curve evaluations on dry
+//! (the dry longitudinal secant can rise, so the own-slip value is needed) and two on wet. With
+//! the libm `atan`/`sin` and `hypot` it took 168 ns; the crate's branch-free polynomial
+//! `atan`/`sin` (accurate to ~1e-15, checked against the standard library by the tests) and the
+//! skipped own-slip evaluation brought it under the target.
 
 pub mod conformance;
 mod contact;
 pub mod dugoff;
 mod error;
 pub mod magic_formula;
+mod math;
 mod model;
 pub mod nose;
 mod surface;

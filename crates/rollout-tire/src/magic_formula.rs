@@ -16,32 +16,39 @@
 //! # Combined slip: normalised similarity with a monotone secant
 //!
 //! The thesis gives pure-slip curves only. Combined slip follows the similarity idea of
-//! Pacejka & Bakker (Pacejka, *Tire and Vehicle Dynamics*, 3rd ed., §4.3.2), with the slips
-//! normalised as in the brush model by the slip at which the linear force reaches the peak,
-//! λc = D/(B·C·D) = 1/(B_x·C_x) and αc = 1/(B_y·C_y):
+//! Pacejka & Bakker (Pacejka, *Tire and Vehicle Dynamics*, 3rd ed., §4.3.2): each curve is
+//! evaluated at the magnitude of the combined normalised slip and the force is shared along
+//! the slip direction. The slips are normalised by the stiffness factors, w_x = B_x·|λ| and
+//! w_y = B_y·|α| — the Magic Formula's own argument, so equal w means the same point of each
+//! curve's shape. (The brush model's normalisation by D/K = 1/(B·C) differs from this only by
+//! the factor C, which is 1.31–1.35 for all four Table 2.1 sets.) With ρ = √(w_x² + w_y²) and
+//! Y(w) = D·sin(C·atan(w − E·(w − atan w))) the curve as a function of w:
 //!
-//! ρ = √((λ/λc)² + (α/αc)²),  u_x = ρ·λc ≥ |λ|,  u_y = ρ·αc ≥ |α|,
+//! μx = sgn(λ)·w_x·min(G_x(w_x), G_x(ρ)),  μy = sgn(α)·w_y·min(G_y(w_y), G_y(ρ)),
 //!
-//! μx = λ·min(g_x(|λ|), g_x(u_x)),  μy = α·min(g_y(|α|), g_y(u_y)),
-//!
-//! where g(u) = y(u)/u is the secant of the pure-slip curve (g(0) = B·C·D). Plain similarity
-//! uses g(u_x) alone; taking the minimum with the secant at the own slip is what keeps the
+//! where G(w) = Y(w)/w is the secant of the pure-slip curve. Plain similarity uses G(ρ) alone,
+//! μx = Y_x(ρ)·w_x/ρ. Taking the minimum with the secant at the own slip is what keeps the
 //! three properties MODEL.md §6.1 asks for, even for the dry longitudinal curve whose E = −4
 //! makes it convex near the origin (its secant rises by 4.9 % up to λ ≈ 0.06):
 //!
-//! - **exact reduction**: with α = 0, u_x = |λ| and μx = λ·g_x(|λ|) = y_x(λ) (the code returns
-//!   the pure curve bit for bit when the other slip is exactly zero);
-//! - **friction bound**: |μx| ≤ (|λ|/u_x)·y_x(u_x) = (s_x/ρ)·y_x(u_x) ≤ (s_x/ρ)·D_x and
-//!   likewise for y, so √(μx² + μy²) ≤ max(D_x, D_y), the model's `peak_friction`;
-//! - **monotonicity**: at fixed λ, u_x grows with |α|; g_x rises to a single maximum and then
-//!   falls (true of every Table 2.1 set, checked by the tests), so min(g_x(|λ|), g_x(u_x)) can
-//!   only stay or fall: |Fx| is non-increasing in |α|, and |Fy| in |λ| by the same argument.
+//! - **exact reduction**: with α = 0, ρ = w_x and μx = sgn(λ)·Y_x(w_x) = y_x(λ) (the code
+//!   returns the pure curve bit for bit when the other slip is exactly zero);
+//! - **friction bound**: |μx| ≤ (w_x/ρ)·Y_x(ρ) ≤ (w_x/ρ)·D_x and likewise for y, so
+//!   √(μx² + μy²) ≤ max(D_x, D_y), the model's `peak_friction`;
+//! - **monotonicity**: at fixed λ, ρ grows with |α|; G_x rises to a single maximum and then
+//!   falls (checked by the tests for every Table 2.1 set, and over the whole valid range of C
+//!   and E), so min(G_x(w_x), G_x(ρ)) can only stay or fall: |Fx| is non-increasing in |α|,
+//!   and |Fy| in |λ| by the same argument.
 //!
-//! In the linear range both secants equal the slip stiffness, so small combined slips
-//! superpose (μx ≈ B_xC_xD_x·λ, μy ≈ B_yC_yD_y·α) as they do in the brush model.
+//! When the secant cannot rise at all (E ≥ −1 − C²/2, see
+//! [`MfCoefficients::secant_can_rise`]; three of the four Table 2.1 sets) the minimum is always
+//! G(ρ) and the own-slip evaluation is skipped. In the linear range both secants equal the
+//! slip stiffness, so small combined slips superpose (μx ≈ B_xC_xD_x·λ, μy ≈ B_yC_yD_y·α) as
+//! they do in the brush model.
 
 use crate::contact::DEFAULT_ROLLING_RESISTANCE;
 use crate::error::check_range;
+use crate::math::{atan_nonneg, sin_0_pi};
 use crate::{ContactInput, Surface, SurfaceCondition, TireError, TireForces, TireModel};
 use serde::{Deserialize, Serialize};
 
@@ -54,6 +61,11 @@ pub const MF_D_RANGE: (f64, f64) = (0.0, 2.0);
 /// Allowed range of the curvature factor E, [-]: [−10, 1] \[E\]. E ≤ 1 keeps the argument of
 /// the outer atan increasing in x, so the curve has a single peak.
 pub const MF_E_RANGE: (f64, f64) = (-10.0, 1.0);
+
+/// Smallest friction level k = μ/μ_ref the Magic Formula evaluates, [-]: 1e-9 \[E\]. Below it
+/// the slip forces (≤ k·D·Fz, micronewtons) are returned as zero, which keeps the scaled
+/// stiffness factor B/k finite.
+pub const MIN_FRICTION_SCALE: f64 = 1e-9;
 
 /// Largest allowed rolling-resistance coefficient, [-]: 0.2 \[E\] (ten times the default).
 pub const MAX_ROLLING_RESISTANCE: f64 = 0.2;
@@ -136,10 +148,46 @@ impl MfCoefficients {
     }
 
     /// The pure-slip friction coefficient y(x), odd in x.
+    ///
+    /// ```
+    /// use rollout_tire::MfCoefficients;
+    /// let c = MfCoefficients::thesis_dry_longitudinal();
+    /// assert!((c.value(-0.05) + c.value(0.05)).abs() < 1e-15);
+    /// ```
     #[inline]
     pub fn value(&self, x: f64) -> f64 {
-        let bx = self.b * x;
-        self.d * (self.c * (bx - self.e * (bx - bx.atan())).atan()).sin()
+        self.value_at_bx(self.b * x.abs()).copysign(x)
+    }
+
+    /// y as a function of w = B·x ≥ 0: D·sin(C·atan(w − E·(w − atan w))).
+    ///
+    /// Evaluated with inlined Cephes `atan`/`sin` (private module `math`; they agree with the
+    /// standard library to a few ulps). For valid coefficients (E ≤ 1, C < 2) the inner
+    /// argument is ≥ 0 and the outer angle lies in [0, π); the clamps only keep invalid
+    /// coefficients inside the kernels' range.
+    #[inline]
+    fn value_at_bx(&self, w: f64) -> f64 {
+        let z = w - self.e * (w - atan_nonneg(w));
+        let theta = (self.c * atan_nonneg(z.max(0.0))).clamp(0.0, std::f64::consts::PI);
+        self.d * sin_0_pi(theta)
+    }
+
+    /// Whether the secant g(x) = y(x)/x can rise anywhere: true iff E < −1 − C²/2.
+    ///
+    /// Near the origin g = B·C·D·(1 − (Bx)²·((1 + E)/3 + C²/6) + O(x⁴)), so g starts rising
+    /// exactly when E < −1 − C²/2 (the dry longitudinal curve, E = −4). For E at or above
+    /// that bound g is non-increasing on all of x > 0 — checked numerically over the whole
+    /// valid range of C and E by the tests — and the combined-slip method skips the own-slip
+    /// evaluation, whose secant can then never be the smaller one.
+    ///
+    /// ```
+    /// use rollout_tire::MfCoefficients;
+    /// assert!(MfCoefficients::thesis_dry_longitudinal().secant_can_rise());
+    /// assert!(!MfCoefficients::thesis_dry_lateral().secant_can_rise());
+    /// ```
+    #[inline]
+    pub fn secant_can_rise(&self) -> bool {
+        self.e < -1.0 - 0.5 * self.c * self.c
     }
 
     /// The large-slip asymptote y_s = D·sin(πC/2).
@@ -171,16 +219,6 @@ impl MfCoefficients {
             b: self.b / k,
             d: self.d * k,
             ..*self
-        }
-    }
-
-    /// Secant g(u) = y(u)/u for u ≥ 0, with its limit B·C·D at u = 0.
-    #[inline]
-    fn secant(&self, u: f64) -> f64 {
-        if u > 0.0 {
-            self.value(u) / u
-        } else {
-            self.slope_at_origin()
         }
     }
 }
@@ -300,7 +338,7 @@ impl MagicFormula {
         slip_angle_rad: f64,
     ) -> (f64, f64) {
         let k = surface.friction.max(0.0) / surface.condition.reference_friction();
-        if k.is_nan() || k <= 0.0 {
+        if k.is_nan() || k < MIN_FRICTION_SCALE {
             return (0.0, 0.0);
         }
         let curves = self.curves(surface.condition);
@@ -314,7 +352,7 @@ impl MagicFormula {
 }
 
 /// Combined-slip (μx, μy) of two curves by the normalised similarity with a monotone secant
-/// (see the module docs).
+/// (see the module docs), in the normalised slips w_x = B_x·|λ|, w_y = B_y·|α|.
 #[inline]
 fn combined(lon: &MfCoefficients, lat: &MfCoefficients, lambda: f64, alpha: f64) -> (f64, f64) {
     if alpha == 0.0 {
@@ -323,13 +361,34 @@ fn combined(lon: &MfCoefficients, lat: &MfCoefficients, lambda: f64, alpha: f64)
     if lambda == 0.0 {
         return (0.0, lat.value(alpha));
     }
-    let bc_x = lon.b * lon.c;
-    let bc_y = lat.b * lat.c;
-    let (abs_l, abs_a) = (lambda.abs(), alpha.abs());
-    let rho = (abs_l * bc_x).hypot(abs_a * bc_y);
-    let g_x = lon.secant(abs_l).min(lon.secant(rho / bc_x));
-    let g_y = lat.secant(abs_a).min(lat.secant(rho / bc_y));
-    (lambda * g_x, alpha * g_y)
+    let w_x = lon.b * lambda.abs();
+    let w_y = lat.b * alpha.abs();
+    // w ≤ B/k·π/2 ≤ 1e13 (k ≥ MIN_FRICTION_SCALE): the squares cannot overflow, so the plain
+    // square root replaces the slower libm `hypot`.
+    let rho = (w_x * w_x + w_y * w_y).sqrt();
+    let inv_rho = 1.0 / rho;
+    let mu_x = combined_component(lon, w_x, rho, inv_rho);
+    let mu_y = combined_component(lat, w_y, rho, inv_rho);
+    (mu_x.copysign(lambda), mu_y.copysign(alpha))
+}
+
+/// One component of the combined-slip friction coefficient, as a magnitude: w·min(g(w), g(ρ))
+/// in the normalised slips (see the module docs).
+#[inline]
+fn combined_component(curve: &MfCoefficients, w: f64, rho: f64, inv_rho: f64) -> f64 {
+    let comb = curve.value_at_bx(rho);
+    if !curve.secant_can_rise() {
+        // g non-increasing: min(g(w), g(ρ)) = g(ρ) since ρ ≥ w — plain similarity.
+        return comb * w * inv_rho;
+    }
+    let own = curve.value_at_bx(w);
+    // g(ρ) ≤ g(w) ⇔ y(ρ)·w ≤ y(w)·ρ (no division). With the combined secant μ = y(ρ)·w/ρ
+    // (similarity); with the own secant μ = y(w) (the pure-slip value).
+    if comb * w <= own * rho {
+        comb * w * inv_rho
+    } else {
+        own
+    }
 }
 
 impl TireModel for MagicFormula {

@@ -181,3 +181,57 @@ fn magic_formula_monotonicity_on_a_dense_grid() {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(5_000))]
+
+    #[test]
+    fn curve_matches_the_standard_library_formula(
+        b in 0.5..=30.0_f64, c in 0.1..=1.99_f64, d in 0.05..=1.5_f64, e in -10.0..=1.0_f64,
+        x in prop_oneof![-2.0..=2.0_f64, -1e4..=1e4_f64],
+    ) {
+        // The crate evaluates atan/sin with its own polynomials; the oracle uses std's.
+        let curve = rollout_tire::MfCoefficients { b, c, d, e };
+        prop_assert!(curve.validate().is_ok());
+        let expected = crate::mf_oracle(b, c, d, e, x);
+        prop_assert!((curve.value(x) - expected).abs() <= 1e-13 * d, "{} vs {expected}", curve.value(x));
+    }
+}
+
+#[test]
+fn secant_never_rises_when_e_is_above_the_threshold() {
+    // MfCoefficients::secant_can_rise: for E ≥ −1 − C²/2 the secant y(x)/x is non-increasing
+    // on x > 0, over the whole valid range of C (B and D only scale x and y). Checked on a
+    // grid of (C, E) and a geometric grid of B·x up to 4e3, with std's atan/sin.
+    for i in 0..=24 {
+        let c = 0.1 + 1.89 * i as f64 / 24.0;
+        let threshold = -1.0 - 0.5 * c * c;
+        for j in 0..=24 {
+            let e = threshold + (1.0 - threshold) * j as f64 / 24.0;
+            let curve = rollout_tire::MfCoefficients {
+                b: 1.0,
+                c,
+                d: 1.0,
+                e,
+            };
+            assert!(!curve.secant_can_rise());
+            let mut previous = f64::INFINITY;
+            for k in 1..2_500 {
+                let w = 0.05 * (1.004_f64.powi(k) - 1.0);
+                let g = crate::mf_oracle(1.0, c, 1.0, e, w) / w;
+                assert!(g <= previous * (1.0 + 1e-12), "C {c}, E {e}, w {w}");
+                previous = g;
+            }
+        }
+        // Just below the threshold the secant does rise near the origin.
+        let curve = rollout_tire::MfCoefficients {
+            b: 1.0,
+            c,
+            d: 1.0,
+            e: threshold - 0.5,
+        };
+        assert!(curve.secant_can_rise());
+        let g = |w: f64| crate::mf_oracle(1.0, c, 1.0, threshold - 0.5, w) / w;
+        assert!(g(0.05) > g(0.01), "C {c}");
+    }
+}
