@@ -18,6 +18,8 @@
 //!
 //! Only the `rollout` binary does file I/O; everything here is pure library code.
 
+pub mod life;
+
 pub use rollout_brakes as brakes;
 pub use rollout_control as control;
 pub use rollout_gear as gear;

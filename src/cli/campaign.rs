@@ -3,7 +3,8 @@
 //! it (CSV and Markdown) with its SVG figures into `<out>/<campaign>/`.
 
 mod directional;
-mod health;
+mod prognostics;
+mod wear;
 
 use super::CliError;
 use clap::ValueEnum;
@@ -97,9 +98,9 @@ pub fn run(args: Args) -> Result<(), CliError> {
             Which::Commands => directional::commands(&ctx)?,
             Which::Latency => directional::latency(&ctx)?,
             Which::LatencyRequirement => directional::latency_requirement(&ctx)?,
-            Which::Wear => health::wear(&ctx)?,
-            Which::Phm => health::phm(&ctx)?,
-            Which::Life => health::life(&ctx)?,
+            Which::Wear => wear::wear(&ctx)?,
+            Which::Phm => prognostics::phm(&ctx)?,
+            Which::Life => prognostics::life(&ctx)?,
             Which::All => {}
         }
     }

@@ -5,6 +5,7 @@
 
 mod aero;
 mod aircraft;
+pub mod campaign;
 mod error;
 mod events;
 mod gust;

@@ -1,15 +1,8 @@
-//! The tire-health campaigns C5–C7 (being built under issues 8 and 9).
+//! The prognostics campaigns C6 (PHM verification) and C7 (remaining useful life), being built
+//! under issue 9.
 
 use super::Context;
 use crate::cli::CliError;
-
-/// C5: tire heat and wear per scenario.
-pub fn wear(ctx: &Context) -> Result<(), CliError> {
-    Err(CliError::failed(format!(
-        "campaign `wear` is not built yet (issue 8); it will write to {}",
-        ctx.campaign_dir("wear").display()
-    )))
-}
 
 /// C6: PHM estimate against the physical simulation.
 pub fn phm(ctx: &Context) -> Result<(), CliError> {

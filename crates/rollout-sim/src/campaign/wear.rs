@@ -1,0 +1,1 @@
+//! Tire heat and wear campaign C5 (issue 8).
