@@ -30,8 +30,16 @@ pub struct AeroOutput {
     pub rudder_yaw_moment_nm: f64,
     /// Airspeed |V_a|, m/s.
     pub airspeed_m_s: f64,
-    /// Sideslip angle β = asin(V_a,y/|V_a|), rad (0 at zero airspeed).
-    pub sideslip_rad: f64,
+    /// sin β = V_a,y/|V_a| (0 at zero airspeed); β itself is [`AeroOutput::sideslip_rad`].
+    pub sin_sideslip: f64,
+}
+
+impl AeroOutput {
+    /// Sideslip angle β = asin(V_a,y/|V_a|), rad (computed on demand: the model needs only
+    /// sin β).
+    pub fn sideslip_rad(&self) -> f64 {
+        self.sin_sideslip.clamp(-1.0, 1.0).asin()
+    }
 }
 
 /// Aerodynamic forces for body velocity `velocity_body_m_s` (relative to the ground), wind
@@ -83,17 +91,13 @@ pub fn aero_forces(
     let yaw =
         s * b * (c.c_n_beta * q_sin_beta + c.c_n_r * q_rate * rates_body_rad_s.z) + rudder_yaw;
 
-    let sideslip_rad = if va_mag > 0.0 {
-        (va.y / va_mag).clamp(-1.0, 1.0).asin()
-    } else {
-        0.0
-    };
+    let sin_sideslip = if va_mag > 0.0 { va.y / va_mag } else { 0.0 };
     AeroOutput {
         force_body_n: Vec3::new(fx, fy, fz),
         moment_body_nm: Vec3::new(roll, pitch, yaw),
         rudder_yaw_moment_nm: rudder_yaw,
         airspeed_m_s: va_mag,
-        sideslip_rad,
+        sin_sideslip,
     }
 }
 

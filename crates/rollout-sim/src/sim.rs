@@ -608,7 +608,7 @@ fn make_sample(
         ground_speed_m_s: o.ground_speed_m_s,
         longitudinal_speed_m_s: v_body.x,
         airspeed_m_s: o.aero.airspeed_m_s,
-        sideslip_deg: o.aero.sideslip_rad.to_degrees(),
+        sideslip_deg: o.aero.sideslip_rad().to_degrees(),
         gust_m_s: o.gust_m_s,
         yaw_deg: b.euler_rad.z.to_degrees(),
         pitch_deg: b.euler_rad.y.to_degrees(),

@@ -30,7 +30,7 @@ fn calm_air_gives_lift_drag_and_pitch_only() {
     );
     assert_abs_diff_eq!(out.force_body_n.y, 0.0, epsilon = 1e-12);
     assert_abs_diff_eq!(out.moment_body_nm.z, 0.0, epsilon = 1e-12);
-    assert_abs_diff_eq!(out.sideslip_rad, 0.0, epsilon = 1e-12);
+    assert_abs_diff_eq!(out.sideslip_rad(), 0.0, epsilon = 1e-12);
 }
 
 #[test]
@@ -48,7 +48,7 @@ fn gust_from_the_left_pushes_right_and_yaws_nose_left() {
     let va = (u * u + w * w).sqrt();
     let q = 0.5 * RHO * va * va;
     let sin_beta = -w / va;
-    assert_relative_eq!(out.sideslip_rad, sin_beta.asin(), max_relative = 1e-12);
+    assert_relative_eq!(out.sideslip_rad(), sin_beta.asin(), max_relative = 1e-12);
     assert_relative_eq!(
         out.force_body_n.y,
         q * S * -0.626 * sin_beta,
