@@ -112,6 +112,7 @@
 
 mod aero;
 mod aircraft;
+pub mod calibration;
 pub mod campaign;
 mod error;
 mod events;
@@ -131,6 +132,7 @@ pub use aero::{aero_forces, rudder_authority_nm, AeroOutput};
 pub use aircraft::{
     AeroCoefficients, AircraftParams, Environment, SEA_LEVEL_DENSITY_KG_M3, STANDARD_GRAVITY_M_S2,
 };
+pub use calibration::Calibration;
 pub use error::{ScenarioError, SimError};
 pub use events::{Event, EventKind, MainWheel, StopReason};
 pub use gust::{

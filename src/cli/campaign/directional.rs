@@ -1,36 +1,547 @@
-//! The directional-control campaigns C1–C4 (being built under issue 7).
+//! The directional-control campaigns C1–C4 (`rollout campaign authority|commands|latency|
+//! latency-requirement`): run the library campaigns of `rollout_sim::campaign::directional` on
+//! the calibrated reference scenario with a progress bar, print each table, and write its CSV,
+//! Markdown and SVG figures into `<out>/<campaign>/`.
 
 use super::Context;
+use crate::cli::output::OutputDir;
+use crate::cli::plot::{bar_panels_svg, panels_svg, BarChart, LineChart, Series};
+use crate::cli::table::Table;
 use crate::cli::CliError;
+use indicatif::{ProgressBar, ProgressStyle};
+use rollout_sim::calibration::calibration_table_markdown;
+use rollout_sim::campaign::directional::{
+    self as dir, AxisConfig, CampaignRun, Condition, FailureCase, LatencyBound, RunwayCase,
+    LOCKED_WHEEL_THRESHOLD_S,
+};
+use rollout_sim::{rudder_authority_nm, Sample, Scenario, Summary};
+
+/// Metric columns shared by every campaign CSV (units in the names).
+const METRIC_COLUMNS: [&str; 14] = [
+    "max_yaw_deg",
+    "max_lateral_m",
+    "path_m",
+    "time_s",
+    "locked_wheel_time_s",
+    "corridor_excursion",
+    "stop_reason",
+    "max_steering_deg",
+    "peak_rudder_moment_nm",
+    "peak_steering_moment_nm",
+    "peak_differential_brake_moment_nm",
+    "peak_passive_brake_moment_nm",
+    "peak_steering_moment_ratio",
+    "peak_differential_brake_moment_ratio",
+];
+
+fn metric_cells(s: &Summary) -> Vec<String> {
+    let m = &s.peak_yaw_moment;
+    let r = &s.peak_nondimensional_yaw_moment;
+    vec![
+        format!("{:.3}", s.max_yaw_deg),
+        format!("{:.3}", s.max_lateral_m),
+        format!("{:.1}", s.path_m),
+        format!("{:.2}", s.time_s),
+        format!("{:.3}", s.max_locked_wheel_time_s),
+        s.corridor_excursion.to_string(),
+        format!("{:?}", s.stop_reason),
+        format!("{:.2}", s.max_steering_deg),
+        format!("{:.0}", m.rudder_nm),
+        format!("{:.0}", m.steering_nm),
+        format!("{:.0}", m.differential_brakes_nm),
+        format!("{:.0}", m.passive_brakes_nm),
+        format!("{:.3}", r.steering),
+        format!("{:.3}", r.differential_brakes),
+    ]
+}
+
+/// The CSV table of a list of runs (`runway,gust,config[,latency_ms]` then the metrics).
+fn runs_table(runs: &[CampaignRun], with_latency: bool) -> Table {
+    let mut header: Vec<&str> = vec!["runway", "gust", "config"];
+    if with_latency {
+        header.push("latency_ms");
+    }
+    header.extend(METRIC_COLUMNS);
+    let mut t = Table::new(header);
+    for r in runs {
+        let mut row = vec![
+            r.condition.runway.name().to_owned(),
+            r.condition.gust.name().to_owned(),
+            r.config.name().to_owned(),
+        ];
+        if with_latency {
+            row.push(latency_label(r.failure));
+        }
+        row.extend(metric_cells(&r.summary));
+        t.push(row);
+    }
+    t
+}
+
+fn latency_label(f: FailureCase) -> String {
+    f.latency_ms()
+        .map_or_else(|| "none".to_owned(), |ms| format!("{ms:.0}"))
+}
+
+/// The short Markdown table of the report (the thesis's columns).
+fn report_table(runs: &[CampaignRun], with_latency: bool) -> Table {
+    let mut header = vec!["runway", "gust", "config"];
+    if with_latency {
+        header.push("latency [ms]");
+    }
+    header.extend([
+        "max yaw [deg]",
+        "max lateral [m]",
+        "path [m]",
+        "time [s]",
+        "locked wheel [s]",
+        "M_DB/M_DB,max",
+        "corridor",
+    ]);
+    let mut t = Table::new(header);
+    for r in runs {
+        let s = &r.summary;
+        let mut row = vec![
+            r.condition.runway.name().to_owned(),
+            r.condition.gust.name().to_owned(),
+            r.config.name().to_owned(),
+        ];
+        if with_latency {
+            row.push(latency_label(r.failure));
+        }
+        row.extend([
+            format!("{:.2}", s.max_yaw_deg),
+            format!("{:.2}", s.max_lateral_m),
+            format!("{:.0}", s.path_m),
+            format!("{:.1}", s.time_s),
+            format!("{:.2}", s.max_locked_wheel_time_s),
+            format!(
+                "{:.2}",
+                s.peak_nondimensional_yaw_moment.differential_brakes
+            ),
+            if s.corridor_excursion {
+                "left".to_owned()
+            } else {
+                "kept".to_owned()
+            },
+        ]);
+        t.push(row);
+    }
+    t
+}
+
+fn progress_bar(len: usize, what: &str) -> ProgressBar {
+    let bar = ProgressBar::new(len as u64);
+    if let Ok(style) =
+        ProgressStyle::with_template("{msg:>22} [{bar:30}] {pos}/{len} runs {elapsed}")
+    {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar.set_message(what.to_owned());
+    bar
+}
+
+/// Runs `f` with a progress bar of `len` ticks.
+fn with_progress<R>(
+    len: usize,
+    what: &str,
+    f: impl FnOnce(&(dyn Fn() + Sync)) -> Result<R, rollout_sim::SimError>,
+) -> Result<R, CliError> {
+    let bar = progress_bar(len, what);
+    let tick = || bar.inc(1);
+    let out = f(&tick).map_err(|e| CliError::failed(format!("campaign `{what}`: {e}")));
+    bar.finish_and_clear();
+    out
+}
+
+fn condition_title(c: Condition) -> String {
+    format!("{} runway, {} gust", c.runway.name(), c.gust.name())
+}
+
+fn points(h: &[Sample], f: impl Fn(&Sample) -> (f64, f64)) -> Vec<(f64, f64)> {
+    h.iter().map(f).collect()
+}
+
+/// Trajectory panel: y against x, one series per run, with the corridor.
+fn trajectory_chart(
+    title: String,
+    runs: &[&CampaignRun],
+    label: impl Fn(&CampaignRun) -> String,
+) -> LineChart {
+    let mut chart = LineChart::new(title, "x [m]", "y [m]");
+    let mut x_max: f64 = 0.0;
+    let mut half: f64 = 1.0;
+    for (i, r) in runs.iter().enumerate() {
+        x_max = x_max.max(r.summary.path_m);
+        half = r.summary.corridor_half_width_m;
+        chart = chart
+            .with(Series::line(label(r), points(&r.history, |s| (s.x_m, s.y_m))).with_color(i));
+    }
+    for sign in [1.0, -1.0] {
+        let name = if sign > 0.0 { "corridor" } else { "corridor " };
+        chart = chart.with(
+            Series::dashed(name, vec![(0.0, sign * half), (x_max, sign * half)]).with_color(6),
+        );
+    }
+    chart
+}
+
+fn write_tables(out: &mut OutputDir, name: &str, csv: &Table, md: &Table) -> Result<(), CliError> {
+    out.write(&format!("{name}.csv"), csv.to_csv())?;
+    out.write(&format!("{name}.md"), md.to_markdown())?;
+    Ok(())
+}
+
+fn commit(out: OutputDir) -> Result<(), CliError> {
+    let target = out.target().to_path_buf();
+    let files = out.commit()?;
+    eprintln!("wrote {} files to {}", files.len(), target.display());
+    Ok(())
+}
 
 /// C1: command-axis authority.
 pub fn authority(ctx: &Context) -> Result<(), CliError> {
-    Err(CliError::failed(format!(
-        "campaign `authority` is not built yet (issue 7); it will write to {}",
-        ctx.campaign_dir("authority").display()
-    )))
+    let base = Scenario::default_scenario();
+    let runs = with_progress(dir::AUTHORITY_RUNS, "authority", |p| {
+        dir::authority(&base, p)
+    })?;
+    let csv = runs_table(&runs, false);
+    let md = report_table(&runs, false);
+    println!(
+        "C1 — command-axis authority (all three axes active)\n{}",
+        md.to_text()
+    );
+
+    let mut charts = Vec::new();
+    for r in &runs {
+        let a = &r.summary.authority;
+        let abs =
+            |f: fn(&Sample) -> f64| points(&r.history, |s| (s.longitudinal_speed_m_s, f(s).abs()));
+        let v_max = r
+            .history
+            .iter()
+            .map(|s| s.longitudinal_speed_m_s)
+            .fold(0.0, f64::max);
+        let rudder_line: Vec<(f64, f64)> = (0..=50)
+            .map(|i| {
+                let v = v_max * f64::from(i) / 50.0;
+                (
+                    v,
+                    rudder_authority_nm(
+                        &base.aircraft,
+                        &base.environment,
+                        v,
+                        base.control.controller.rudder_actuator.max_angle_rad,
+                    ),
+                )
+            })
+            .collect();
+        charts.push(
+            LineChart::new(
+                condition_title(r.condition),
+                "longitudinal speed [m/s]",
+                "|yaw moment| [N·m]",
+            )
+            .with(Series::line("rudder", abs(|s| s.yaw_moment_rudder_nm)).with_color(0))
+            .with(Series::line("steering", abs(|s| s.yaw_moment_steering_nm)).with_color(1))
+            .with(
+                Series::line(
+                    "differential brakes",
+                    abs(|s| s.yaw_moment_differential_brakes_nm),
+                )
+                .with_color(2),
+            )
+            .with(Series::dashed("rudder max (parabola)", rudder_line).with_color(0))
+            .with(
+                Series::dashed(
+                    format!("steering max {:.0} N·m", a.steering_nm),
+                    vec![(0.0, a.steering_nm), (v_max, a.steering_nm)],
+                )
+                .with_color(1),
+            )
+            .with(
+                Series::dashed(
+                    format!("DB max {:.0} N·m", a.differential_brakes_nm),
+                    vec![
+                        (0.0, a.differential_brakes_nm),
+                        (v_max, a.differential_brakes_nm),
+                    ],
+                )
+                .with_color(2),
+            ),
+        );
+    }
+    let mut out = OutputDir::create(&ctx.campaign_dir("authority"))?;
+    write_tables(&mut out, "authority", &csv, &md)?;
+    out.write("authority_yaw_moment_vs_speed.svg", panels_svg(&charts, 2)?)?;
+    commit(out)
 }
 
-/// C2: single command axes.
+/// C2: single command axes (thesis Table 3.1), plus the calibration table.
 pub fn commands(ctx: &Context) -> Result<(), CliError> {
-    Err(CliError::failed(format!(
-        "campaign `commands` is not built yet (issue 7); it will write to {}",
-        ctx.campaign_dir("commands").display()
-    )))
+    let base = Scenario::default_scenario();
+    let runs = with_progress(dir::COMMANDS_RUNS, "commands", |p| dir::commands(&base, p))?;
+    let csv = runs_table(&runs, false);
+    let md = report_table(&runs, false);
+    println!(
+        "C2 — single and combined command axes (R capped at 20 s)\n{}",
+        md.to_text()
+    );
+    let calibration: Vec<Summary> = runs
+        .iter()
+        .filter(|r| r.condition == Condition::CALIBRATION)
+        .map(|r| r.summary.clone())
+        .collect();
+    let cal = calibration_table_markdown(&calibration);
+    println!("Calibration condition (dry runway, bump gust) against thesis Table 3.1\n{cal}");
+
+    let mut trajectories = Vec::new();
+    let mut moments = Vec::new();
+    for c in Condition::ALL {
+        let these: Vec<&CampaignRun> = runs.iter().filter(|r| r.condition == c).collect();
+        trajectories.push(trajectory_chart(condition_title(c), &these, |r| {
+            r.config.name().to_owned()
+        }));
+        let mut chart = LineChart::new(
+            condition_title(c),
+            "longitudinal speed [m/s]",
+            "|control yaw moment| [N·m]",
+        );
+        for (i, r) in these.iter().enumerate() {
+            chart = chart.with(
+                Series::line(
+                    r.config.name(),
+                    points(&r.history, |s| {
+                        (
+                            s.longitudinal_speed_m_s,
+                            (s.yaw_moment_rudder_nm
+                                + s.yaw_moment_steering_nm
+                                + s.yaw_moment_differential_brakes_nm
+                                + s.yaw_moment_passive_brakes_nm)
+                                .abs(),
+                        )
+                    }),
+                )
+                .with_color(i),
+            );
+        }
+        moments.push(chart);
+    }
+    let mut out = OutputDir::create(&ctx.campaign_dir("commands"))?;
+    write_tables(&mut out, "commands", &csv, &md)?;
+    out.write("calibration.md", &cal)?;
+    out.write("commands_trajectories.svg", panels_svg(&trajectories, 2)?)?;
+    out.write("commands_yaw_moment_vs_speed.svg", panels_svg(&moments, 2)?)?;
+    commit(out)
 }
 
 /// C3: failure transients against latency.
 pub fn latency(ctx: &Context) -> Result<(), CliError> {
-    Err(CliError::failed(format!(
-        "campaign `latency` is not built yet (issue 7); it will write to {}",
-        ctx.campaign_dir("latency").display()
-    )))
+    let base = Scenario::default_scenario();
+    let runs = with_progress(dir::LATENCY_RUNS, "latency", |p| dir::latency(&base, p))?;
+    let csv = runs_table(&runs, true);
+    let md = report_table(&runs, true);
+    println!(
+        "C3 — steering jam at t_f, stand-by differential brakes after t_l (constant gust)\n{}",
+        md.to_text()
+    );
+    let mut steering = Vec::new();
+    let mut moment = Vec::new();
+    let mut traj = Vec::new();
+    let mut bars = Vec::new();
+    for runway in RunwayCase::ALL {
+        let these: Vec<&CampaignRun> = runs
+            .iter()
+            .filter(|r| r.condition.runway == runway)
+            .collect();
+        let title = format!("{} runway, constant gust", runway.name());
+        let label = |r: &CampaignRun| match r.failure.latency_ms() {
+            None => "no failure".to_owned(),
+            Some(ms) => format!("t_l = {ms:.0} ms"),
+        };
+        let mut s_chart = LineChart::new(title.clone(), "time [s]", "steering angle [deg]");
+        let mut m_chart = LineChart::new(
+            title.clone(),
+            "time [s]",
+            "differential-brake yaw moment [N·m]",
+        );
+        for (i, r) in these.iter().enumerate() {
+            s_chart = s_chart.with(
+                Series::line(label(r), points(&r.history, |s| (s.time_s, s.steering_deg)))
+                    .with_color(i),
+            );
+            m_chart = m_chart.with(
+                Series::line(
+                    label(r),
+                    points(&r.history, |s| {
+                        (s.time_s, s.yaw_moment_differential_brakes_nm)
+                    }),
+                )
+                .with_color(i),
+            );
+        }
+        steering.push(s_chart);
+        moment.push(m_chart);
+        traj.push(trajectory_chart(title.clone(), &these, label));
+        let failed: Vec<&&CampaignRun> = these
+            .iter()
+            .filter(|r| r.failure != FailureCase::None)
+            .collect();
+        bars.push(BarChart {
+            title,
+            x_label: "latency [ms]".to_owned(),
+            y_label: "ratio [-] / time [s]".to_owned(),
+            categories: failed.iter().map(|r| latency_label(r.failure)).collect(),
+            groups: vec![
+                (
+                    "peak M_DB/M_DB,max [-]".to_owned(),
+                    failed
+                        .iter()
+                        .map(|r| r.summary.peak_nondimensional_yaw_moment.differential_brakes)
+                        .collect(),
+                ),
+                (
+                    "locked-wheel time [s]".to_owned(),
+                    failed
+                        .iter()
+                        .map(|r| r.summary.max_locked_wheel_time_s)
+                        .collect(),
+                ),
+            ],
+        });
+    }
+    let mut out = OutputDir::create(&ctx.campaign_dir("latency"))?;
+    write_tables(&mut out, "latency", &csv, &md)?;
+    out.write("latency_steering_angle.svg", panels_svg(&steering, 2)?)?;
+    out.write("latency_yaw_moment.svg", panels_svg(&moment, 2)?)?;
+    out.write("latency_trajectories.svg", panels_svg(&traj, 2)?)?;
+    out.write("latency_moment_and_locked_time.svg", bar_panels_svg(&bars)?)?;
+    commit(out)
 }
 
 /// C4: the latency requirement.
 pub fn latency_requirement(ctx: &Context) -> Result<(), CliError> {
-    Err(CliError::failed(format!(
-        "campaign `latency-requirement` is not built yet (issue 7); it will write to {}",
-        ctx.campaign_dir("latency-requirement").display()
-    )))
+    let base = Scenario::default_scenario();
+    let threshold = LOCKED_WHEEL_THRESHOLD_S;
+    let criterion = dir::latency_criterion_text(&base, threshold);
+    let reqs = with_progress(
+        2 * dir::latency_requirement_max_runs(),
+        "latency-requirement",
+        |p| dir::latency_requirement(&base, threshold, p),
+    )?;
+    let mut md = Table::new([
+        "runway",
+        "gust",
+        "admissible latency [ms]",
+        "first inadmissible [ms]",
+        "runs",
+    ]);
+    let mut summary = Table::new([
+        "runway",
+        "gust",
+        "config",
+        "admissible_latency_ms",
+        "first_inadmissible_latency_ms",
+        "locked_wheel_threshold_s",
+        "corridor_half_width_m",
+        "runs",
+    ]);
+    let mut csv_header = vec!["runway", "gust", "config", "latency_ms", "admissible"];
+    csv_header.extend(METRIC_COLUMNS);
+    let mut csv = Table::new(csv_header);
+    let mut charts = Vec::new();
+    for r in &reqs {
+        let (ok, bad) = match r.bound {
+            LatencyBound::None => ("none".to_owned(), "0".to_owned()),
+            LatencyBound::Found {
+                admissible_s,
+                inadmissible_s,
+            } => (
+                format!("{:.0}", admissible_s * 1e3),
+                format!("{:.0}", inadmissible_s * 1e3),
+            ),
+            LatencyBound::AtLeast { upper_s } => {
+                (format!("≥ {:.0}", upper_s * 1e3), "—".to_owned())
+            }
+        };
+        summary.push([
+            r.runway.name().to_owned(),
+            "constant".to_owned(),
+            AxisConfig::S.name().to_owned(),
+            ok.replace("≥ ", ">="),
+            bad.replace('—', ""),
+            format!("{threshold}"),
+            format!("{}", base.metrics.corridor_half_width_m),
+            r.evaluations.len().to_string(),
+        ]);
+        md.push([
+            r.runway.name().to_owned(),
+            "constant".to_owned(),
+            ok,
+            bad,
+            r.evaluations.len().to_string(),
+        ]);
+        let mut sorted = r.evaluations.clone();
+        sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for (t, admissible, s) in &sorted {
+            let mut row = vec![
+                r.runway.name().to_owned(),
+                "constant".to_owned(),
+                AxisConfig::S.name().to_owned(),
+                format!("{:.0}", t * 1e3),
+                admissible.to_string(),
+            ];
+            row.extend(metric_cells(s));
+            csv.push(row);
+        }
+        charts.push(
+            LineChart::new(
+                format!("{} runway, constant gust", r.runway.name()),
+                "stand-by latency [ms]",
+                "max lateral [m] / locked time [s]",
+            )
+            .with(Series::markers(
+                "max |y| [m]",
+                sorted
+                    .iter()
+                    .map(|(t, _, s)| (t * 1e3, s.max_lateral_m))
+                    .collect(),
+            ))
+            .with(Series::markers(
+                "locked-wheel time [s]",
+                sorted
+                    .iter()
+                    .map(|(t, _, s)| (t * 1e3, s.max_locked_wheel_time_s))
+                    .collect(),
+            ))
+            .with(Series::dashed(
+                "corridor half-width [m]",
+                vec![
+                    (0.0, base.metrics.corridor_half_width_m),
+                    (
+                        dir::LATENCY_SEARCH_MAX_S * 1e3,
+                        base.metrics.corridor_half_width_m,
+                    ),
+                ],
+            ))
+            .with(Series::dashed(
+                "locked-time threshold [s]",
+                vec![
+                    (0.0, threshold),
+                    (dir::LATENCY_SEARCH_MAX_S * 1e3, threshold),
+                ],
+            )),
+        );
+    }
+    let text = format!("Criterion: {criterion}.\n\n{}", md.to_markdown());
+    println!(
+        "C4 — latency requirement\nCriterion: {criterion}.\n{}",
+        md.to_text()
+    );
+    let mut out = OutputDir::create(&ctx.campaign_dir("latency-requirement"))?;
+    out.write("latency_requirement.csv", summary.to_csv())?;
+    out.write("latency_requirement.md", text)?;
+    out.write("latency_requirement_evaluations.csv", csv.to_csv())?;
+    out.write("latency_requirement_search.svg", panels_svg(&charts, 2)?)?;
+    commit(out)
 }
