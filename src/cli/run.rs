@@ -1,13 +1,14 @@
 //! `rollout run [SCENARIO.ron] [--out DIR] [--json]`: simulate one landing roll-out (the
 //! embedded default scenario without a file), print the summary and the event log, and write
 //! the time history (CSV), the summary (JSON), the event log, the scenario used and the plots
-//! (SVG) into DIR. Nothing is written when the scenario is invalid or the run fails.
+//! (SVG, including the per-tire tread temperature, heat flux, worn volume and wear rate) into
+//! DIR. Nothing is written when the scenario is invalid or the run fails.
 
 use super::output::OutputDir;
 use super::plot::{panels_svg, LineChart, Series};
 use super::table::Table;
 use super::CliError;
-use rollout::sim::{simulate, RunOutput, Sample, Scenario, SimError};
+use rollout::sim::{simulate, RunOutput, Sample, Scenario, SimError, CM3_PER_M3};
 use std::path::{Path, PathBuf};
 
 /// Arguments of `rollout run`.
@@ -154,6 +155,22 @@ fn summary_table(out: &RunOutput) -> Table {
     ];
     for (a, b, c) in rows {
         t.push([a.to_owned(), b, c.to_owned()]);
+    }
+    // Tread heat and wear per tire (when the scenario's tread model is on).
+    if let Some(tires) = &s.tires {
+        for (name, w) in tires.named() {
+            t.push([
+                format!("{name} tire: worn volume / peak surface temperature / flat spot"),
+                format!(
+                    "{:.3} / {:.1} (at {:.3} s) / {:.4}",
+                    w.worn_volume_m3 * CM3_PER_M3,
+                    w.peak_surface_temp_c,
+                    w.peak_surface_time_s,
+                    w.flat_spot_depth_m * 1e3
+                ),
+                "cm³ / °C / mm".to_owned(),
+            ]);
+        }
     }
     t
 }
@@ -307,6 +324,48 @@ fn plots(out: &RunOutput, corridor_m: f64) -> Result<Vec<(&'static str, String)>
             "command",
             series(h, t, |s| s.steering_command_deg),
         ));
+    let per_tire = |title: &str, y_label: &str, f: [fn(&Sample) -> f64; 3]| {
+        ["nose", "left main", "right main"].iter().zip(f).fold(
+            LineChart::new(title, "time [s]", y_label),
+            |chart, (name, f)| chart.with(Series::line(*name, series(h, t, f))),
+        )
+    };
+    let temperatures = per_tire(
+        "Tread surface temperature",
+        "temperature [°C]",
+        [
+            |s| s.tread_temp_nose_c,
+            |s| s.tread_temp_left_c,
+            |s| s.tread_temp_right_c,
+        ],
+    );
+    let heat_flux = per_tire(
+        "Heat flux into the tread",
+        "heat flux [kW/m²]",
+        [
+            |s| s.heat_flux_nose_w_m2 / 1e3,
+            |s| s.heat_flux_left_w_m2 / 1e3,
+            |s| s.heat_flux_right_w_m2 / 1e3,
+        ],
+    );
+    let worn = per_tire(
+        "Worn tread volume",
+        "worn volume [cm³]",
+        [
+            |s| s.worn_volume_nose_cm3,
+            |s| s.worn_volume_left_cm3,
+            |s| s.worn_volume_right_cm3,
+        ],
+    );
+    let wear_rate = per_tire(
+        "Tread wear rate",
+        "wear rate [cm³/s]",
+        [
+            |s| s.wear_rate_nose_cm3_s,
+            |s| s.wear_rate_left_cm3_s,
+            |s| s.wear_rate_right_cm3_s,
+        ],
+    );
     Ok(vec![
         ("trajectory.svg", trajectory.to_svg()?),
         ("yaw.svg", yaw.to_svg()?),
@@ -319,5 +378,9 @@ fn plots(out: &RunOutput, corridor_m: f64) -> Result<Vec<(&'static str, String)>
             "overview.svg",
             panels_svg(&[yaw, slips, pressures, loads], 2)?,
         ),
+        ("tread_temperatures.svg", temperatures.to_svg()?),
+        ("heat_flux.svg", heat_flux.to_svg()?),
+        ("worn_volume.svg", worn.to_svg()?),
+        ("wear_rate.svg", wear_rate.to_svg()?),
     ])
 }

@@ -126,6 +126,7 @@ mod scenario;
 mod sim;
 mod state;
 mod thrust;
+mod tread;
 mod vec3;
 
 pub use aero::{aero_forces, rudder_authority_nm, AeroOutput};
@@ -154,6 +155,9 @@ pub use scenario::{
     TIME_CAP_S, TOUCHDOWN_SPEED_M_S,
 };
 pub use sim::{simulate, simulate_observed, simulate_with_tires, static_wheel_loads_n, RunOutput};
-pub use state::{AircraftState, MainPair, TreadSlot, WorkLedger};
+pub use state::{AircraftState, MainPair, WorkLedger};
 pub use thrust::{thrust_n, ThrustLevel, ThrustSettings, MAX_STATIC_THRUST_N, THRUST_DECAY_TIME_S};
+pub use tread::{
+    PerTire, TireWear, TreadRates, TreadSettings, Treads, AMBIENT_ISA_C, CM3_PER_M3, KELVIN_AT_0_C,
+};
 pub use vec3::Vec3;

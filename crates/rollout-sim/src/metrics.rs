@@ -3,6 +3,7 @@
 
 use crate::events::StopReason;
 use crate::state::WorkLedger;
+use crate::tread::{PerTire, TireWear};
 use serde::Serialize;
 
 /// A value per main wheel.
@@ -111,6 +112,9 @@ pub struct Summary {
     pub standby_activation_time_s: Option<f64>,
     /// Integrated work and dissipation, J.
     pub work: Work,
+    /// Tread heat and wear per tire (peak temperatures, worn volume, flat spot, friction work,
+    /// heat into the tire); `None` when the scenario's tread model is off.
+    pub tires: Option<PerTire<TireWear>>,
 }
 
 /// Integrated work and dissipation, J (see the crate docs' energy audit).

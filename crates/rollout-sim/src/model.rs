@@ -22,7 +22,8 @@
 //!    brake pressure lag; rudder and steering actuators (`rollout-control`);
 //! 7. aerodynamics and thrust; gravity on the sprung mass; the rigid-body derivative;
 //! 8. the work ledger (powers of brakes, tire slip, rolling resistance, gear dissipation,
-//!    aerodynamics and thrust).
+//!    aerodynamics and thrust);
+//! 9. the tread heat and wear derivative of each tire (`rollout-wear`, see `crate::tread`).
 //!
 //! No allocation, no dynamic dispatch other than the two tire-model calls (static dispatch
 //! when the models are concrete types), no hashing.
@@ -31,8 +32,9 @@ use crate::aero::{aero_forces, AeroOutput};
 use crate::aircraft::{AircraftParams, Environment};
 use crate::gust::Gust;
 use crate::rigid_body::{rigid_body_derivative, Attitude, MassProperties};
-use crate::state::{AircraftState, MainPair, TreadSlot, WorkLedger};
+use crate::state::{AircraftState, MainPair, WorkLedger};
 use crate::thrust::thrust_n;
+use crate::tread::{PerTire, TreadCoupling, TreadRates, Treads};
 use crate::vec3::Vec3;
 use rollout_brakes::{
     applied_brake_torque_nm, brake_torque_nm, pressure_derivative, wheel_acceleration, BrakeParams,
@@ -124,6 +126,8 @@ pub struct ModelOutputs {
     /// masses' kinetic and potential energy, elastic energy stored in the legs, main-wheel
     /// spin energy, J.
     pub mechanical_energy_j: f64,
+    /// Tread heat and wear rates per tire (zero when the tread model is off).
+    pub tread: PerTire<TreadRates>,
 }
 
 /// The aircraft model of one scenario, with everything precomputed that does not change
@@ -148,6 +152,8 @@ pub struct Vehicle<'a, M: ?Sized, N: ?Sized> {
     pub(crate) thrust_decay_start_s: f64,
     pub(crate) thrust_decay_time_s: f64,
     pub(crate) gust_onset_s: f64,
+    /// Tread heat and wear model (`None` = off).
+    pub(crate) tread: Option<TreadCoupling<'a>>,
 }
 
 /// Kinematics of one leg's attachment point and contact geometry.
@@ -386,6 +392,41 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
             right_roll,
         );
 
+        // Tread heat and wear (crate::tread): actual slip velocities, Fx without rolling
+        // resistance; the nose wheel rolls freely (no longitudinal slip).
+        let (tread_d, tread_rates) = match &self.tread {
+            Some(tc) => {
+                let (dn, rn) = tc.tire(tc.nose, &s.tread.nose, &nose, 0.0, 0.0);
+                let (dl, rl) = tc.tire(
+                    tc.main,
+                    &s.tread.main.left,
+                    &left,
+                    left.rolling_speed_m_s - omega.left * re,
+                    left.fx_n,
+                );
+                let (dr, rr) = tc.tire(
+                    tc.main,
+                    &s.tread.main.right,
+                    &right,
+                    right.rolling_speed_m_s - omega.right * re,
+                    right.fx_n,
+                );
+                (
+                    Treads {
+                        nose: dn,
+                        main: MainPair::new(dl, dr),
+                    },
+                    PerTire {
+                        nose: rn,
+                        left: rl,
+                        right: rr,
+                    },
+                )
+            }
+            // Treads::initial(0) is the zero vector: the states stay where they are.
+            None => (Treads::initial(0.0), PerTire::default()),
+        };
+
         // Actuators; a free-castering wheel trails into its velocity (α = 0).
         let caster = steer + nose.slip_angle_rad;
         let steering_d = steering_derivative(
@@ -467,7 +508,7 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
             steering: steering_d,
             gust_distance_m: if gust_on { ground_speed } else { 0.0 },
             work,
-            tread: TreadSlot,
+            tread: tread_d,
         };
         let outputs = ModelOutputs {
             steering_yaw_moment_nm: nose_point.x * nose.force_body_n.y
@@ -481,6 +522,7 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
             ground_speed_m_s: ground_speed,
             caster_angle_rad: caster,
             mechanical_energy_j: energy,
+            tread: tread_rates,
         };
         (derivative, outputs)
     }

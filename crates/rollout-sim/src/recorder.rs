@@ -135,6 +135,36 @@ sample! {
     yaw_moment_aero_nm,
     /// 1 while the differential-brake axis is active, else 0.
     differential_brakes_active,
+    /// Nose tread surface (heated-layer) temperature, °C.
+    tread_temp_nose_c,
+    /// Left main tread surface temperature, °C.
+    tread_temp_left_c,
+    /// Right main tread surface temperature, °C.
+    tread_temp_right_c,
+    /// Nose tread bulk temperature, °C.
+    tread_bulk_temp_nose_c,
+    /// Left main tread bulk temperature, °C.
+    tread_bulk_temp_left_c,
+    /// Right main tread bulk temperature, °C.
+    tread_bulk_temp_right_c,
+    /// Heat flux into the nose tread's heated area, W/m².
+    heat_flux_nose_w_m2,
+    /// Heat flux into the left main tread's heated area, W/m².
+    heat_flux_left_w_m2,
+    /// Heat flux into the right main tread's heated area, W/m².
+    heat_flux_right_w_m2,
+    /// Nose tire worn volume, cm³.
+    worn_volume_nose_cm3,
+    /// Left main tire worn volume, cm³.
+    worn_volume_left_cm3,
+    /// Right main tire worn volume, cm³.
+    worn_volume_right_cm3,
+    /// Nose tire wear rate, cm³/s.
+    wear_rate_nose_cm3_s,
+    /// Left main tire wear rate, cm³/s.
+    wear_rate_left_cm3_s,
+    /// Right main tire wear rate, cm³/s.
+    wear_rate_right_cm3_s,
 }
 
 /// Receives the run as it happens: decimated samples and events.

@@ -12,6 +12,7 @@ use crate::error::{check_range, ScenarioError};
 use crate::gust::Gust;
 use crate::integrator::{steps_per_period, IntegratorSettings};
 use crate::thrust::ThrustSettings;
+use crate::tread::TreadSettings;
 use rollout_brakes::AntiskidParams;
 use rollout_brakes::{BrakeParams, WheelParams};
 use rollout_control::{
@@ -382,6 +383,8 @@ pub struct Scenario {
     pub recorder: RecorderSettings,
     /// Metric definitions.
     pub metrics: MetricSettings,
+    /// Tread heat and wear of the three tires (on by default, ambient 15 °C).
+    pub tread: TreadSettings,
 }
 
 impl Default for Scenario {
@@ -416,6 +419,7 @@ impl Scenario {
             stop: StopConditions::default(),
             recorder: RecorderSettings::default(),
             metrics: MetricSettings::default(),
+            tread: TreadSettings::default(),
         }
     }
 
@@ -580,6 +584,7 @@ impl Scenario {
             m.spin_up_slip_ratio,
             0.01,
             0.5,
-        )
+        )?;
+        self.tread.validate("tread")
     }
 }

@@ -12,8 +12,9 @@ use crate::model::{HeldCommands, ModelOutputs, Vehicle};
 use crate::recorder::{HistoryRecorder, Observer, Sample};
 use crate::rigid_body::{Attitude, MassProperties, RigidBodyState};
 use crate::scenario::{Failure, InitialGear, InitialWheelSpin, NoseWheelMode, Scenario};
-use crate::state::{AircraftState, MainPair, TreadSlot, WorkLedger};
+use crate::state::{AircraftState, MainPair, WorkLedger};
 use crate::thrust::ThrustLevel;
+use crate::tread::{TreadCoupling, TreadTracker, Treads, CM3_PER_M3, KELVIN_AT_0_C};
 use crate::vec3::Vec3;
 use rollout_brakes::{project_brake_state, project_wheel_speed, BrakeState};
 use rollout_brakes::{Antiskid, AntiskidInput, AntiskidOutput};
@@ -179,6 +180,11 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
         thrust_decay_start_s: sc.braking.brakes_on_s,
         thrust_decay_time_s: sc.thrust.decay_time_s,
         gust_onset_s,
+        tread: sc.tread.enabled.then_some(TreadCoupling {
+            main: &sc.tread.main,
+            nose: &sc.tread.nose,
+            ambient_k: sc.tread.ambient_k(),
+        }),
     };
 
     // Touchdown state.
@@ -240,7 +246,7 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
         steering: SteeringActuatorState::default(),
         gust_distance_m: 0.0,
         work: WorkLedger::default(),
-        tread: TreadSlot,
+        tread: Treads::initial(sc.tread.ambient_k()),
     };
     vehicle.initial_thrust_n = match sc.thrust.level {
         ThrustLevel::Newtons(t) => t,
@@ -319,6 +325,7 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
     let mut standby_seen = false;
     let mut initial_energy: Option<f64> = None;
     let brakes_on_s = sc.braking.brakes_on_s;
+    let mut tread_tracker = TreadTracker::new(&state.tread);
 
     let mut k: u64 = 0;
     let stop_reason;
@@ -497,6 +504,9 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
         next.rudder = project_rudder(vehicle.rudder, next.rudder);
         state = next;
         k += 1;
+        if sc.tread.enabled {
+            tread_tracker.update(k as f64 * h, &state.tread);
+        }
 
         let t_next = k as f64 * h;
         if state.body.ground_speed_m_s() < sc.stop.speed_m_s {
@@ -582,6 +592,10 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
             out.mechanical_energy_j,
             &state.work,
         ),
+        tires: sc
+            .tread
+            .enabled
+            .then(|| tread_tracker.summary(&state.tread, &sc.tread)),
     };
     Ok((summary, state))
 }
@@ -655,5 +669,20 @@ fn make_sample(
         yaw_moment_passive_brakes_nm: if db_active { 0.0 } else { brake_moment },
         yaw_moment_aero_nm: o.aero.moment_body_nm.z,
         differential_brakes_active: if db_active { 1.0 } else { 0.0 },
+        tread_temp_nose_c: s.tread.nose.surface_temp_k - KELVIN_AT_0_C,
+        tread_temp_left_c: s.tread.main.left.surface_temp_k - KELVIN_AT_0_C,
+        tread_temp_right_c: s.tread.main.right.surface_temp_k - KELVIN_AT_0_C,
+        tread_bulk_temp_nose_c: s.tread.nose.bulk_temp_k - KELVIN_AT_0_C,
+        tread_bulk_temp_left_c: s.tread.main.left.bulk_temp_k - KELVIN_AT_0_C,
+        tread_bulk_temp_right_c: s.tread.main.right.bulk_temp_k - KELVIN_AT_0_C,
+        heat_flux_nose_w_m2: o.tread.nose.heat_flux_w_m2,
+        heat_flux_left_w_m2: o.tread.left.heat_flux_w_m2,
+        heat_flux_right_w_m2: o.tread.right.heat_flux_w_m2,
+        worn_volume_nose_cm3: s.tread.nose.worn_volume_m3 * CM3_PER_M3,
+        worn_volume_left_cm3: s.tread.main.left.worn_volume_m3 * CM3_PER_M3,
+        worn_volume_right_cm3: s.tread.main.right.worn_volume_m3 * CM3_PER_M3,
+        wear_rate_nose_cm3_s: o.tread.nose.wear_rate_m3_s * CM3_PER_M3,
+        wear_rate_left_cm3_s: o.tread.left.wear_rate_m3_s * CM3_PER_M3,
+        wear_rate_right_cm3_s: o.tread.right.wear_rate_m3_s * CM3_PER_M3,
     }
 }

@@ -2,6 +2,7 @@
 //! [`AircraftState`], each with the `Add`/`Mul<f64>` an integrator needs.
 
 use crate::rigid_body::RigidBodyState;
+use crate::tread::Treads;
 use core::ops::{Add, Mul};
 use rollout_brakes::BrakeState;
 use rollout_control::{RudderActuatorState, SteeringActuatorState};
@@ -96,27 +97,6 @@ impl Mul<f64> for WorkLedger {
     }
 }
 
-/// Slot for the per-tire tread states (heat and wear, `rollout-wear`'s `TreadState`), to be
-/// coupled by a later issue. Empty for now: it takes no space and no time in the integration.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
-pub struct TreadSlot;
-
-impl Add for TreadSlot {
-    type Output = Self;
-    #[inline]
-    fn add(self, _: Self) -> Self {
-        Self
-    }
-}
-
-impl Mul<f64> for TreadSlot {
-    type Output = Self;
-    #[inline]
-    fn mul(self, _: f64) -> Self {
-        Self
-    }
-}
-
 /// The complete integrated state of the aircraft on the runway.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct AircraftState {
@@ -138,8 +118,8 @@ pub struct AircraftState {
     pub gust_distance_m: f64,
     /// Integrated work and dissipation.
     pub work: WorkLedger,
-    /// Per-tire tread states (slot, see [`TreadSlot`]).
-    pub tread: TreadSlot,
+    /// Per-tire tread heat and wear states (`rollout-wear`, see [`crate::Treads`]).
+    pub tread: Treads,
 }
 
 impl Add for AircraftState {
@@ -223,6 +203,9 @@ impl AircraftState {
         }
         if !self.gust_distance_m.is_finite() {
             return Some("gust");
+        }
+        if !self.tread.is_finite() {
+            return Some("tire tread");
         }
         None
     }

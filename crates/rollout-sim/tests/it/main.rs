@@ -7,3 +7,4 @@ mod physics;
 mod rigid_body;
 mod run;
 mod scenario;
+mod tread;

@@ -1,0 +1,292 @@
+//! Coupling of the tread heat and wear model (`rollout-wear`) into the simulator: the scenario
+//! settings, the per-tire tread states integrated inside the RK4 with the rest of
+//! [`AircraftState`](crate::AircraftState), the contact samples built in the derivative, and
+//! the running peaks that end up in the summary.
+//!
+//! Per derivative evaluation, each of the three tires gets a [`ContactSample`] from its
+//! contact: normal load Fz and tire deflection from the gear leg, Vx the wheel-centre speed
+//! along the wheel heading, the *actual* slip velocities Vsx = Vx − ω·Re (= λ·Vx above the
+//! slip-speed floor) and Vsy = the wheel-centre velocity across the wheel heading
+//! (= Vx·tan α), the tire model's Fx (without rolling resistance) and Fy, λ, and the ambient
+//! temperature of the scenario. [`rollout_wear::evaluate`] gives the tread derivative and the
+//! recorded rates (heat flux, wear rate). With the actual slip velocities the friction work
+//! ∫(|Fx·Vsx| + |Fy·Vsy|)dt of the three tires is the tire-slip dissipation of the work ledger
+//! whenever the force opposes the slip.
+//!
+//! The nose wheel's spin is not a simulator state (it is taken as rolling freely, λ = 0), so
+//! its longitudinal slip and its touchdown spin-up are not modelled: the nose tread heats and
+//! wears from lateral slip only (docs/wear.md, "Coupling").
+
+use crate::error::{check_range, ScenarioError};
+use crate::model::ContactOutput;
+use crate::state::MainPair;
+use core::ops::{Add, Mul};
+use rollout_wear::{evaluate, ContactSample, PeakTracker, TreadParams, TreadState};
+use serde::{Deserialize, Serialize};
+
+/// Kelvin at 0 °C.
+pub const KELVIN_AT_0_C: f64 = 273.15;
+/// Default ambient (air, runway and initial tread) temperature, °C \[S\] (ISA sea level).
+pub const AMBIENT_ISA_C: f64 = 15.0;
+/// Cubic centimetres per cubic metre.
+pub const CM3_PER_M3: f64 = 1.0e6;
+
+/// Tread heat and wear settings of a scenario.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TreadSettings {
+    /// Integrate the tread heat and wear of the three tires. Default `true`. Off, the tread
+    /// states stay at their initial values, the summary has no tire metrics and the run is
+    /// about 15 % faster (for campaigns that need only the directional metrics).
+    pub enabled: bool,
+    /// Ambient temperature (air, runway surface and the initial tread temperature), °C.
+    /// Default 15 \[S\] (ISA sea level). Allowed −50–50.
+    pub ambient_c: f64,
+    /// Tread of each main tire. Default `TreadParams::reference_main()` (22x5.75-12) \[S\]\[E\].
+    pub main: TreadParams,
+    /// Tread of the nose tire. Default `TreadParams::reference_nose()` (16x4.4) \[S\]\[E\].
+    pub nose: TreadParams,
+}
+
+impl Default for TreadSettings {
+    fn default() -> Self {
+        Self {
+            enabled: true,
+            ambient_c: AMBIENT_ISA_C,
+            main: TreadParams::reference_main(),
+            nose: TreadParams::reference_nose(),
+        }
+    }
+}
+
+impl TreadSettings {
+    /// Ambient temperature, K.
+    pub fn ambient_k(&self) -> f64 {
+        self.ambient_c + KELVIN_AT_0_C
+    }
+
+    /// Checks the ambient range and both tread parameter sets; `path` is the field path.
+    pub fn validate(&self, path: &str) -> Result<(), ScenarioError> {
+        check_range(&format!("{path}.ambient_c"), self.ambient_c, -50.0, 50.0)?;
+        self.main
+            .validate()
+            .map_err(|e| ScenarioError::invalid(format!("{path}.main"), e.to_string()))?;
+        self.nose
+            .validate()
+            .map_err(|e| ScenarioError::invalid(format!("{path}.nose"), e.to_string()))
+    }
+}
+
+/// The tread states of the three tires, integrated with the aircraft state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Treads {
+    /// Nose tire.
+    pub nose: TreadState,
+    /// Main tires.
+    pub main: MainPair<TreadState>,
+}
+
+impl Treads {
+    /// Three fresh, cold treads at `ambient_k`.
+    ///
+    /// ```
+    /// use rollout_sim::Treads;
+    /// let t = Treads::initial(288.15);
+    /// assert!((t.main.left.surface_temp_k - 288.15).abs() < 1e-12);
+    /// ```
+    pub fn initial(ambient_k: f64) -> Self {
+        let s = TreadState::initial(ambient_k);
+        Self {
+            nose: s,
+            main: MainPair::new(s, s),
+        }
+    }
+
+    /// `true` when every tread state is finite.
+    pub fn is_finite(&self) -> bool {
+        self.nose.is_finite() && self.main.left.is_finite() && self.main.right.is_finite()
+    }
+}
+
+impl Default for Treads {
+    /// Cold treads at the ISA ambient temperature.
+    fn default() -> Self {
+        Self::initial(AMBIENT_ISA_C + KELVIN_AT_0_C)
+    }
+}
+
+impl Add for Treads {
+    type Output = Self;
+    #[inline]
+    fn add(self, o: Self) -> Self {
+        Self {
+            nose: self.nose + o.nose,
+            main: self.main + o.main,
+        }
+    }
+}
+
+impl Mul<f64> for Treads {
+    type Output = Self;
+    #[inline]
+    fn mul(self, k: f64) -> Self {
+        Self {
+            nose: self.nose * k,
+            main: self.main * k,
+        }
+    }
+}
+
+/// The rates of one tread at one evaluation, for the recorder.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct TreadRates {
+    /// Frictional power at the contact |Fx·Vsx| + |Fy·Vsy|, W.
+    pub friction_power_w: f64,
+    /// Heat flow into the tire η·Q̇, W.
+    pub heat_into_tire_w: f64,
+    /// Mean heat flux into the heated area, W/m².
+    pub heat_flux_w_m2: f64,
+    /// Volumetric wear rate, m³/s.
+    pub wear_rate_m3_s: f64,
+}
+
+/// The tread model of a run: parameters per gear and the ambient temperature.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct TreadCoupling<'a> {
+    pub(crate) main: &'a TreadParams,
+    pub(crate) nose: &'a TreadParams,
+    pub(crate) ambient_k: f64,
+}
+
+impl TreadCoupling<'_> {
+    /// Derivative and rates of one tread from its contact and longitudinal slip velocity.
+    #[inline]
+    pub(crate) fn tire(
+        &self,
+        params: &TreadParams,
+        state: &TreadState,
+        c: &ContactOutput,
+        slip_velocity_x_m_s: f64,
+        force_x_n: f64,
+    ) -> (TreadState, TreadRates) {
+        let sample = ContactSample {
+            load_n: c.load_n,
+            deflection_m: c.deflection_m,
+            rolling_speed_m_s: c.rolling_speed_m_s,
+            slip_velocity_x_m_s,
+            slip_velocity_y_m_s: c.lateral_speed_m_s,
+            force_x_n,
+            force_y_n: c.fy_n,
+            slip_ratio: c.slip_ratio,
+            ambient_k: self.ambient_k,
+        };
+        let e = evaluate(params, state, &sample);
+        (
+            e.derivative,
+            TreadRates {
+                friction_power_w: e.friction_power_w,
+                heat_into_tire_w: e.heat_into_tire_w,
+                heat_flux_w_m2: e.heat_flux_w_m2,
+                wear_rate_m3_s: e.wear_rate_m3_s,
+            },
+        )
+    }
+}
+
+/// A value per tire: nose and the two mains.
+#[derive(Clone, Copy, Debug, PartialEq, Default, Serialize)]
+pub struct PerTire<T> {
+    /// Nose tire.
+    pub nose: T,
+    /// Left main tire.
+    pub left: T,
+    /// Right main tire.
+    pub right: T,
+}
+
+impl<T> PerTire<T> {
+    /// The three values in the order nose, left, right, with their names.
+    pub fn named(&self) -> [(&'static str, &T); 3] {
+        [
+            ("nose", &self.nose),
+            ("left", &self.left),
+            ("right", &self.right),
+        ]
+    }
+}
+
+/// Heat and wear of one tire over one roll-out (summary metrics).
+#[derive(Clone, Copy, Debug, PartialEq, Default, Serialize)]
+pub struct TireWear {
+    /// Peak tread-surface (heated layer) temperature, °C.
+    pub peak_surface_temp_c: f64,
+    /// When the surface peak occurred, s.
+    pub peak_surface_time_s: f64,
+    /// Peak bulk tread temperature, °C.
+    pub peak_bulk_temp_c: f64,
+    /// Worn volume, m³.
+    pub worn_volume_m3: f64,
+    /// Flat-spot depth from locked-wheel skids, m.
+    pub flat_spot_depth_m: f64,
+    /// Frictional work at the contact, J.
+    pub friction_work_j: f64,
+    /// Heat that entered the tread, J.
+    pub heat_into_tire_j: f64,
+    /// Distance slid at the contact, m.
+    pub sliding_distance_m: f64,
+    /// Worn volume as a fraction of the tire's critical volume (tread down to the groove
+    /// bottoms), \[-\].
+    pub worn_fraction_of_critical: f64,
+}
+
+/// Running peaks of the three treads (updated after every step).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct TreadTracker {
+    peaks: [PeakTracker; 3],
+    peak_time_s: [f64; 3],
+}
+
+impl TreadTracker {
+    pub(crate) fn new(t: &Treads) -> Self {
+        Self {
+            peaks: [
+                PeakTracker::new(&t.nose),
+                PeakTracker::new(&t.main.left),
+                PeakTracker::new(&t.main.right),
+            ],
+            peak_time_s: [0.0; 3],
+        }
+    }
+
+    #[inline]
+    pub(crate) fn update(&mut self, time_s: f64, t: &Treads) {
+        for (i, s) in [&t.nose, &t.main.left, &t.main.right]
+            .into_iter()
+            .enumerate()
+        {
+            if s.surface_temp_k > self.peaks[i].surface_k {
+                self.peak_time_s[i] = time_s;
+            }
+            self.peaks[i].update(s);
+        }
+    }
+
+    pub(crate) fn summary(&self, t: &Treads, settings: &TreadSettings) -> PerTire<TireWear> {
+        let one = |i: usize, s: &TreadState, p: &TreadParams| TireWear {
+            peak_surface_temp_c: self.peaks[i].surface_k - KELVIN_AT_0_C,
+            peak_surface_time_s: self.peak_time_s[i],
+            peak_bulk_temp_c: self.peaks[i].bulk_k - KELVIN_AT_0_C,
+            worn_volume_m3: s.worn_volume_m3,
+            flat_spot_depth_m: s.flat_spot_depth_m,
+            friction_work_j: s.friction_work_j,
+            heat_into_tire_j: s.heat_into_tire_j,
+            sliding_distance_m: s.sliding_distance_m,
+            worn_fraction_of_critical: s.worn_volume_m3 / p.critical_volume_m3(),
+        };
+        PerTire {
+            nose: one(0, &t.nose, &settings.nose),
+            left: one(1, &t.main.left, &settings.main),
+            right: one(2, &t.main.right, &settings.main),
+        }
+    }
+}
