@@ -3,7 +3,7 @@
 //! # Architecture invariant
 //!
 //! This is the only crate that composes the focused crates (`rollout-tire`, `rollout-gear`,
-//! `rollout-brakes`, `rollout-control`; `rollout-wear` has a slot, see below). It knows the
+//! `rollout-brakes`, `rollout-control`, `rollout-wear`). It knows the
 //! rigid airframe, the ground-roll aerodynamics, gusts, thrust, scenarios (RON), the
 //! integrator, events, the recorder and the metrics. It must never know files, terminals or
 //! plots: it returns values ([`RunOutput`], [`Summary`], [`Sample`]s) and typed errors
@@ -33,7 +33,7 @@
 //! position and velocity in the runway frame, Euler angles 3-2-1, body rates), three gear legs
 //! (unsprung-mass heights and velocities), two main-wheel spins, two brake pressures, rudder
 //! and steering actuators, the distance penetrated into the gust, the integrated work terms
-//! ([`WorkLedger`]) and a slot for the tires' tread states ([`TreadSlot`]).
+//! ([`WorkLedger`]) and the three tires' tread heat and wear states ([`Treads`]).
 //!
 //! - Airframe ([`rigid_body_derivative`]): M·r̈ = F in the runway frame with M = diag(m, m,
 //!   m − Σm_unsprung) (the unsprung masses ride with the airframe horizontally and on their
@@ -58,6 +58,13 @@
 //!   +Δλ).
 //! - Controllers: the directional controller and both antiskids are sampled at 1 kHz
 //!   between steps; their outputs are held (zero-order hold) across the RK4 stages.
+//! - Tread heat and wear (`rollout-wear`, MODEL.md §10; docs/wear.md "Coupling"): each tire's
+//!   `TreadState` advances inside the RK4 with the rest of the state, its derivative
+//!   `rollout_wear::evaluate` fed by the contact (Fz, deflection, Vx, actual slip velocities
+//!   Vsx = Vx − ωRe and Vsy, Fx, Fy, λ, `tread.ambient_c`); nothing reads it back, so it does
+//!   not change the dynamics. The nose wheel has no longitudinal slip (its spin is not a
+//!   state): it heats and wears from lateral slip only. [`Summary::tires`] gives per tire the
+//!   peak temperatures, worn volume, flat spot, friction work and heat into the tire.
 //! - Integration ([`rk4_step`]): fixed-step classical RK4, h = 1e-4 s \[T\]; bit-for-bit
 //!   deterministic (fixed operation order, no parallelism inside a run). The integrator is its
 //!   own module, so another mode can be added beside it without touching the reference.
