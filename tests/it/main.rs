@@ -4,6 +4,7 @@ mod common;
 
 mod brakes;
 mod campaign;
+mod campaign_wear;
 mod gear;
 mod life;
 mod run;

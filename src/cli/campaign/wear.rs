@@ -1,12 +1,290 @@
-//! The tire heat and wear campaign C5 (being built under issue 8).
+//! The tire heat and wear campaign C5 (`rollout campaign wear`): runs
+//! `rollout_sim::campaign::wear` on the reference scenario with a progress bar, prints the
+//! table of worn volume, peak temperature and flat spot per tire per scenario, and writes
+//! `wear.csv`, `wear.md` and the figures into `<out>/wear/`.
+//!
+//! Figures, one set per runway: tread-surface temperature per tire (full run, and a zoomed
+//! panel of the first 0.5 s with the touchdown spin-up peak), heat flux into the tread (full
+//! and zoomed), worn-volume histories and wear rates; plus a bar chart of the worn volume.
 
 use super::Context;
+use crate::cli::output::OutputDir;
+use crate::cli::plot::{bar_panels_svg, panels_svg, BarChart, LineChart, Series};
+use crate::cli::table::Table;
 use crate::cli::CliError;
+use indicatif::{ProgressBar, ProgressStyle};
+use rollout_sim::campaign::directional::RunwayCase;
+use rollout_sim::campaign::wear::{
+    self as c5, WearRow, WearRun, WearScenario, FAILURE_LATENCY_S, WEAR_RUNS,
+};
+use rollout_sim::{Sample, Scenario};
+
+/// End of the zoomed spin-up panels, s.
+const ZOOM_END_S: f64 = 0.5;
+/// Point spacing of the zoomed panels, s (the histories hold every 0.1 ms step there).
+const ZOOM_SPACING_S: f64 = 5e-4;
+/// Point spacing of the full-run panels, s.
+const FULL_SPACING_S: f64 = 1e-2;
+/// Point spacing of the full-run panels inside the first second (keeps the spin-up peak), s.
+const FULL_EARLY_SPACING_S: f64 = 1e-3;
+
+fn progress_bar(len: usize) -> ProgressBar {
+    let bar = ProgressBar::new(len as u64);
+    if let Ok(style) =
+        ProgressStyle::with_template("{msg:>22} [{bar:30}] {pos}/{len} runs {elapsed}")
+    {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar.set_message("wear");
+    bar
+}
+
+/// The full CSV table (every column of [`WearRow::COLUMNS`]).
+fn csv_table(rows: &[WearRow]) -> Table {
+    let mut t = Table::new(WearRow::COLUMNS);
+    for r in rows {
+        let mut cells: Vec<String> = r.labels().iter().map(|s| (*s).to_owned()).collect();
+        cells.extend(r.values().iter().map(|v| format!("{v:.6}")));
+        t.push(cells);
+    }
+    t
+}
+
+/// The report table (Markdown and printed).
+fn report_table(rows: &[WearRow]) -> Table {
+    let mut t = Table::new([
+        "runway",
+        "scenario",
+        "tire",
+        "worn [cm³]",
+        "peak T [°C]",
+        "at [s]",
+        "flat spot [mm]",
+        "heat in [kJ]",
+        "slid [m]",
+        "locked [s]",
+    ]);
+    for r in rows {
+        t.push([
+            r.runway.to_owned(),
+            r.scenario.to_owned(),
+            r.tire.to_owned(),
+            format!("{:.3}", r.worn_volume_cm3),
+            format!("{:.1}", r.peak_temperature_c),
+            format!("{:.3}", r.peak_time_s),
+            format!("{:.4}", r.flat_spot_depth_mm),
+            format!("{:.1}", r.heat_into_tire_kj),
+            format!("{:.1}", r.sliding_distance_m),
+            format!("{:.3}", r.locked_time_s),
+        ]);
+    }
+    t
+}
+
+/// Points of `f` thinned to one per `spacing` (the first and last always kept), up to `t_end`.
+fn thinned(
+    h: &[Sample],
+    t_end: f64,
+    spacing: impl Fn(f64) -> f64,
+    f: fn(&Sample) -> f64,
+) -> Vec<(f64, f64)> {
+    let mut pts = Vec::new();
+    let mut last = f64::NEG_INFINITY;
+    for (i, s) in h.iter().enumerate() {
+        if s.time_s > t_end {
+            break;
+        }
+        if i == 0 || i + 1 == h.len() || s.time_s - last >= spacing(s.time_s) - 1e-9 {
+            pts.push((s.time_s, f(s)));
+            last = s.time_s;
+        }
+    }
+    pts
+}
+
+fn full(h: &[Sample], f: fn(&Sample) -> f64) -> Vec<(f64, f64)> {
+    thinned(
+        h,
+        f64::INFINITY,
+        |t| {
+            if t < 1.0 {
+                FULL_EARLY_SPACING_S
+            } else {
+                FULL_SPACING_S
+            }
+        },
+        f,
+    )
+}
+
+fn zoom(h: &[Sample], f: fn(&Sample) -> f64) -> Vec<(f64, f64)> {
+    thinned(h, ZOOM_END_S, |_| ZOOM_SPACING_S, f)
+}
+
+/// A channel of one tire.
+type Channel = fn(&Sample) -> f64;
+
+/// (tire label, temperature, heat flux kW/m², worn volume, wear rate mm³/s).
+const TIRES: [(&str, [Channel; 4]); 3] = [
+    (
+        "nose",
+        [
+            |s| s.tread_temp_nose_c,
+            |s| s.heat_flux_nose_w_m2 / 1e3,
+            |s| s.worn_volume_nose_cm3,
+            |s| s.wear_rate_nose_cm3_s * 1e3,
+        ],
+    ),
+    (
+        "left main",
+        [
+            |s| s.tread_temp_left_c,
+            |s| s.heat_flux_left_w_m2 / 1e3,
+            |s| s.worn_volume_left_cm3,
+            |s| s.wear_rate_left_cm3_s * 1e3,
+        ],
+    ),
+    (
+        "right main",
+        [
+            |s| s.tread_temp_right_c,
+            |s| s.heat_flux_right_w_m2 / 1e3,
+            |s| s.worn_volume_right_cm3,
+            |s| s.wear_rate_right_cm3_s * 1e3,
+        ],
+    ),
+];
+
+/// (file stem, quantity title, y label, channel index, with a zoomed spin-up panel).
+const FIGURES: [(&str, &str, &str, usize, bool); 4] = [
+    (
+        "temperature",
+        "tread surface temperature",
+        "temperature [°C]",
+        0,
+        true,
+    ),
+    (
+        "heat_flux",
+        "heat flux into the tread",
+        "heat flux [kW/m²]",
+        1,
+        true,
+    ),
+    ("worn_volume", "worn volume", "worn volume [cm³]", 2, false),
+    ("rate", "wear rate", "wear rate [mm³/s]", 3, false),
+];
+
+/// One figure for one runway: a panel per tire (and its zoom), a series per scenario.
+fn figure(
+    runs: &[&WearRun],
+    runway: RunwayCase,
+    (title, y_label, channel, with_zoom): (&str, &str, usize, bool),
+) -> Result<String, CliError> {
+    let mut charts = Vec::new();
+    for (tire, channels) in TIRES {
+        let f = channels[channel];
+        let mut whole = LineChart::new(
+            format!("{tire} tire {title}, {} runway", runway.name()),
+            "time [s]",
+            y_label,
+        );
+        // The nose wheel's spin is not simulated: it has no touchdown spin-up.
+        let what = if tire == "nose" {
+            "no spin-up modelled"
+        } else {
+            "touchdown spin-up"
+        };
+        let mut spin_up = LineChart::new(
+            format!("{tire} tire {title}: first {ZOOM_END_S} s ({what})"),
+            "time [s]",
+            y_label,
+        )
+        .x_range(0.0, ZOOM_END_S);
+        for (i, r) in runs.iter().enumerate() {
+            let label = r.case.scenario.name();
+            whole = whole.with(Series::line(label, full(&r.history, f)).with_color(i));
+            spin_up = spin_up.with(Series::line(label, zoom(&r.history, f)).with_color(i));
+        }
+        charts.push(whole);
+        if with_zoom {
+            charts.push(spin_up);
+        }
+    }
+    panels_svg(&charts, if with_zoom { 2 } else { 1 })
+}
 
 /// C5: tire heat and wear per scenario.
 pub fn wear(ctx: &Context) -> Result<(), CliError> {
-    Err(CliError::failed(format!(
-        "campaign `wear` is not built yet (issue 8); it will write to {}",
-        ctx.campaign_dir("wear").display()
-    )))
+    let base = Scenario::default_scenario();
+    let bar = progress_bar(WEAR_RUNS);
+    let tick = || bar.inc(1);
+    let runs = c5::wear(&base, &tick);
+    bar.finish_and_clear();
+    let runs = runs.map_err(|e| CliError::failed(format!("campaign `wear`: {e}")))?;
+    let rows = c5::rows(&runs);
+    let report = report_table(&rows);
+    println!(
+        "C5 — tire heat and wear per scenario (steering failure: jam at {:.0} s, stand-by after {FAILURE_LATENCY_S} s)\n{}",
+        failure_time_s(&base),
+        report.to_text()
+    );
+    for r in &runs {
+        println!(
+            "{:>3} {:<22} total worn {:.3} cm³, path {:.0} m, max lateral {:.2} m",
+            r.case.runway.name(),
+            r.case.scenario.name(),
+            c5::total_worn_volume_cm3(r),
+            r.summary.path_m,
+            r.summary.max_lateral_m
+        );
+    }
+
+    let mut out = OutputDir::create(&ctx.campaign_dir("wear"))?;
+    out.write("wear.csv", csv_table(&rows).to_csv())?;
+    out.write("wear.md", report.to_markdown())?;
+    for runway in RunwayCase::ALL {
+        let these: Vec<&WearRun> = runs.iter().filter(|r| r.case.runway == runway).collect();
+        for (stem, title, y_label, channel, with_zoom) in FIGURES {
+            out.write(
+                &format!("wear_{stem}_{}.svg", runway.name()),
+                figure(&these, runway, (title, y_label, channel, with_zoom))?,
+            )?;
+        }
+    }
+    let bars: Vec<BarChart> = RunwayCase::ALL
+        .iter()
+        .map(|&runway| BarChart {
+            title: format!("Worn volume per tire, {} runway", runway.name()),
+            x_label: "scenario".to_owned(),
+            y_label: "worn volume [cm³]".to_owned(),
+            categories: WearScenario::ALL
+                .iter()
+                .map(|s| s.name().to_owned())
+                .collect(),
+            groups: ["nose", "left", "right"]
+                .iter()
+                .map(|&tire| {
+                    let values = rows
+                        .iter()
+                        .filter(|r| r.runway == runway.name() && r.tire == tire)
+                        .map(|r| r.worn_volume_cm3)
+                        .collect();
+                    (tire.to_owned(), values)
+                })
+                .collect(),
+        })
+        .collect();
+    out.write("wear_volume_bars.svg", bar_panels_svg(&bars)?)?;
+    let target = out.target().to_path_buf();
+    let files = out.commit()?;
+    eprintln!("wrote {} files to {}", files.len(), target.display());
+    Ok(())
+}
+
+fn failure_time_s(base: &Scenario) -> f64 {
+    match &base.control.failure {
+        rollout_sim::Failure::Steering { schedule, .. } => schedule.time_s,
+        rollout_sim::Failure::None => rollout_sim::FAILURE_TIME_S,
+    }
 }

@@ -1,6 +1,7 @@
 //! Integration tests of `rollout-sim` (one test binary per crate).
 
 mod aero;
+mod campaign_wear;
 mod gust;
 mod integrator;
 mod physics;

@@ -196,3 +196,39 @@ fn tread_settings_are_validated_with_their_path() {
         Err(ScenarioError::Parse { .. })
     ));
 }
+
+#[test]
+fn hard_over_steering_failure_with_1s_latency_wears_more_than_no_failure() {
+    // A hard-over (runaway at the actuator's rate limit) at 5 s in the constant gust, with the
+    // stand-by differential brakes 1 s late, slews the nose wheel away from the angle that
+    // held the aircraft: the nose tire side-slips at growing slip angles, the aircraft yaws
+    // and drifts, and the mains side-slip and then brake differentially to recover. More
+    // sliding at higher loads means more Archard wear (k·Fn·s/H) than in the same run without
+    // the failure.
+    //
+    // The version of this check uses the C5 failure, a jam *in place* (MODEL.md
+    // §8.1): with the present (uncalibrated) parameters it does NOT hold — the jammed angle
+    // keeps countering the gust, the aircraft crabs into the wind (less side force to carry)
+    // and the antiskid keeps the stand-by braking at λ* ± Δλ without locking, so the three
+    // tires wear 2 % less (docs/wear.md, "Coupling"). It is reported, not asserted.
+    use rollout_control::{FailureSchedule, Reconfiguration, SteeringFailureMode};
+    let mut s = Scenario::default_scenario(); // dry, constant gust
+    s.recorder.rate_hz = 0.0;
+    s.control.failure = Failure::None;
+    let total = |out: &RunOutput| {
+        let t = out.summary.tires.unwrap();
+        t.nose.worn_volume_m3 + t.left.worn_volume_m3 + t.right.worn_volume_m3
+    };
+    let healthy = total(&simulate(&s).unwrap());
+    s.control.failure = Failure::Steering {
+        schedule: FailureSchedule {
+            time_s: 5.0,
+            mode: SteeringFailureMode::Runaway {
+                rate_rad_s: s.control.controller.steering_actuator.rate_limit_rad_s,
+            },
+        },
+        standby: Some(Reconfiguration::FixedLatency { latency_s: 1.0 }),
+    };
+    let failed = total(&simulate(&s).unwrap());
+    assert!(failed > healthy, "failure {failed} m³ against {healthy} m³");
+}
