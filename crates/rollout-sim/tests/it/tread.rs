@@ -99,9 +99,12 @@ fn friction_work_of_the_three_tires_is_the_ledger_tire_slip_dissipation() {
 #[test]
 fn main_wheel_spin_up_dissipates_half_j_omega_squared() {
     // A wheel spun up from rest by the ground at constant speed V dissipates ½·J·(V/Re)² in
-    // slip (the same again goes into its spin): MODEL.md §10's 24 kJ. The spin-up takes
-    // ≈ 0.2 s, while the speed is still within 0.5 % of the touchdown speed; brakes come on
-    // at 2.5 s, so at 0.5 s only rolling-resistance slip (a few joules) has been added.
+    // slip (the same again goes into its spin): MODEL.md §10's 24 kJ. In the simulator the
+    // spin-up takes ≈ 0.2 s; two small effects of opposite sign stay inside 2 %: the speed
+    // falls by < 1 % meanwhile (−2 % at most on (V/Re)²), and the slipping contact also
+    // carries the rolling-resistance moment c_rr·Fz·Re (≈ +2–3 %: c_rr·Fz ≈ 100–160 N over a
+    // mean slip speed of ≈ 25 m/s for 0.2 s). Brakes come on at 2.5 s, so at 0.5 s only
+    // rolling-resistance slip of a free-rolling wheel (a few joules) has been added.
     let mut s = calm(Runway::Dry);
     s.stop.time_cap_s = 0.5;
     let out = simulate(&s).unwrap();
