@@ -1,14 +1,385 @@
-//! `rollout life` (being built under issue 9).
+//! `rollout life [--mix FILE] [--checks-every N] [--seed S] [--dispersions K] [--out DIR]
+//! [--json]`: simulates a jet life (the library's [`rollout::life`]) and prints and writes the
+//! worn volume against landings with the RUL and its band, the RUL for the operator's mix and a
+//! dry- and a wet-climate operator (simulation and PHM), and the RUL at successive maintenance
+//! checks. Nothing is written when an input is invalid or a simulation fails.
 
+use super::output::OutputDir;
+use super::plot::{LineChart, Series};
+use super::table::Table;
 use super::CliError;
+use indicatif::{ProgressBar, ProgressStyle};
+use rollout::life::{
+    jet_life, simulate_conditions, LifeConfig, LifeError, LifeReport, DEFAULT_CHECKS_EVERY,
+    DEFAULT_DISPERSED_RUNS, DEFAULT_SEED,
+};
+use rollout::phm::LandingMix;
+use std::path::{Path, PathBuf};
 
 /// Arguments of `rollout life`.
 #[derive(Debug, clap::Args)]
-pub struct Args {}
+pub struct Args {
+    /// Landing-condition mix (RON), e.g. `(shares: [(condition: "dry-calm", share: 0.7),
+    /// (condition: "wet-calm", share: 0.3)])`; shares ≥ 0 summing to 1, condition names
+    /// `<dry|wet>-<calm|bump|constant>[-steering-failure]`. Default: the CAMPAIGNS.md C7 mix.
+    #[arg(long)]
+    pub mix: Option<PathBuf>,
+    /// Landings between two tread-depth checks (particle-filter updates).
+    #[arg(long, default_value_t = DEFAULT_CHECKS_EVERY)]
+    pub checks_every: u64,
+    /// Seed of every random draw (dispersions, landing sequence, gauge noise, Monte Carlo).
+    #[arg(long, default_value_t = DEFAULT_SEED)]
+    pub seed: u64,
+    /// Dispersed simulations per condition class besides the nominal one (touchdown speed and
+    /// gust amplitude scatter); 0 = nominal runs only.
+    #[arg(long, default_value_t = DEFAULT_DISPERSED_RUNS)]
+    pub dispersions: usize,
+    /// Output folder.
+    #[arg(long, default_value = "out/life")]
+    pub out: PathBuf,
+    /// Print the RUL figures as one JSON object on stdout (instead of the tables).
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Reads and validates a mix file (exit code 2 on any problem with it).
+pub fn load_mix(path: &Path) -> Result<LandingMix, CliError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| CliError::input(format!("cannot read {}: {e}", path.display())))?;
+    let mix: LandingMix =
+        ron::from_str(&text).map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
+    mix.validate()
+        .map_err(|e| CliError::input(format!("{}: invalid mix: {e}", path.display())))?;
+    Ok(mix)
+}
+
+/// Maps a library error to the exit code: bad settings are input errors, the rest failures.
+pub(crate) fn life_error(e: LifeError) -> CliError {
+    match e {
+        LifeError::OutOfRange { .. } | LifeError::Phm(_) => CliError::input(e),
+        other => CliError::failed(other),
+    }
+}
+
+/// A progress bar on stderr (hidden when stderr is not a terminal).
+pub(crate) fn progress_bar(len: usize, message: &'static str) -> ProgressBar {
+    let bar = ProgressBar::new(len as u64);
+    if let Ok(style) =
+        ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} landings, {elapsed}")
+    {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar.set_message(message);
+    bar
+}
+
+/// Simulates the landings and builds the life, with a progress bar.
+pub(crate) fn compute(config: &LifeConfig) -> Result<LifeReport, CliError> {
+    config.validate().map_err(life_error)?;
+    let bar = progress_bar(config.simulation_count(), "simulating");
+    let landings = simulate_conditions(config, &|_| bar.inc(1)).map_err(life_error)?;
+    bar.finish_and_clear();
+    jet_life(config, &landings).map_err(life_error)
+}
 
 /// Runs `rollout life`.
-pub fn run(_args: Args) -> Result<(), CliError> {
-    Err(CliError::failed(
-        "`rollout life` is not built yet (issue 9)",
-    ))
+pub fn run(args: Args) -> Result<(), CliError> {
+    let mix = match &args.mix {
+        Some(path) => load_mix(path)?,
+        None => LandingMix::c7_default(),
+    };
+    let mut config = LifeConfig::reference();
+    config.mix = mix;
+    config.checks_every = args.checks_every;
+    config.seed = args.seed;
+    config.dispersion.runs = args.dispersions;
+    let report = compute(&config)?;
+
+    let mut dir = OutputDir::create(&args.out)?;
+    write_life(&mut dir, &report)?;
+    let written = dir.commit()?;
+    if args.json {
+        let line = serde_json::to_string(&json_summary(&report))
+            .map_err(|e| CliError::failed(format!("summary: {e}")))?;
+        println!("{line}");
+    } else {
+        print!("{}", text_report(&report));
+        println!("\nWrote {} files to {}", written.len(), args.out.display());
+    }
+    Ok(())
+}
+
+/// The `--json` object: the RUL of the operator's mix at the top level, then the details.
+pub(crate) fn json_summary(r: &LifeReport) -> serde_json::Value {
+    let p = r.primary();
+    serde_json::json!({
+        "rul_landings_mean": p.simulation.mean,
+        "rul_landings_p05": p.simulation.p05,
+        "rul_landings_p95": p.simulation.p95,
+        "rul_landings_std_dev": p.simulation.std_dev,
+        "rul_landings_expected": p.simulation.expected_landings,
+        "landings_to_removal": r.landings_to_removal(),
+        "removals": r.removals,
+        "critical_volume_m3": r.critical_volume_m3,
+        "phm": p.phm,
+        "operators": r.operators,
+        "conditions": r.conditions,
+        "checks": r.checks,
+        "check_metrics": r.check_metrics,
+    })
+}
+
+fn cm3(v: f64) -> String {
+    format!("{:.3}", v * 1e6)
+}
+
+fn conditions_table(r: &LifeReport) -> Table {
+    let mut t = Table::new([
+        "condition",
+        "runs",
+        "simulated wear mean [cm³]",
+        "simulated wear std [cm³]",
+        "PHM wear mean [cm³]",
+        "PHM error [%]",
+    ]);
+    for c in &r.conditions {
+        t.push([
+            c.condition.to_string(),
+            c.runs.to_string(),
+            cm3(c.simulated_mean_m3),
+            cm3(c.simulated_std_dev_m3),
+            cm3(c.phm_mean_m3),
+            format!("{:+.1}", c.phm_error_pct),
+        ]);
+    }
+    t
+}
+
+fn rul_table(r: &LifeReport) -> Table {
+    let mut t = Table::new([
+        "operator",
+        "source",
+        "expected [landings]",
+        "mean [landings]",
+        "std [landings]",
+        "p05 [landings]",
+        "p50 [landings]",
+        "p95 [landings]",
+        "PHM vs simulation [%]",
+    ]);
+    for o in &r.operators {
+        for (source, f, err) in [
+            ("simulation", &o.simulation, String::new()),
+            ("PHM", &o.phm, format!("{:+.1}", o.phm_error_pct)),
+        ] {
+            t.push([
+                o.operator.clone(),
+                source.to_owned(),
+                format!("{:.1}", f.expected_landings),
+                format!("{:.1}", f.mean),
+                format!("{:.1}", f.std_dev),
+                format!("{:.0}", f.p05),
+                format!("{:.0}", f.p50),
+                format!("{:.0}", f.p95),
+                err,
+            ]);
+        }
+    }
+    t
+}
+
+fn checks_table(r: &LifeReport) -> Table {
+    let mut t = Table::new([
+        "check",
+        "landing",
+        "tread depth read [mm]",
+        "true worn [cm³]",
+        "filter worn [cm³]",
+        "rate [cm³/landing]",
+        "rate p05",
+        "rate p95",
+        "RUL mean [landings]",
+        "RUL p05",
+        "RUL p95",
+        "true RUL [landings]",
+    ]);
+    for c in &r.checks {
+        t.push([
+            c.check.to_string(),
+            c.landing.to_string(),
+            format!("{:.3}", c.measured_depth_m * 1e3),
+            format!("{:.1}", c.true_worn_m3 * 1e6),
+            format!("{:.1}", c.worn_mean_m3 * 1e6),
+            cm3(c.rate_mean_m3),
+            cm3(c.rate_p05_m3),
+            cm3(c.rate_p95_m3),
+            format!("{:.1}", c.rul_mean),
+            format!("{:.0}", c.rul_p05),
+            format!("{:.0}", c.rul_p95),
+            format!("{:.0}", c.true_rul),
+        ]);
+    }
+    t
+}
+
+fn sequence_csv(r: &LifeReport) -> String {
+    let mut t = Table::new([
+        "landing",
+        "tire_life",
+        "condition",
+        "worn_m3",
+        "worn_pct_of_critical",
+        "phm_worn_m3",
+        "phm_worn_pct_of_critical",
+    ]);
+    for p in &r.sequence {
+        t.push([
+            p.landing.to_string(),
+            p.tire_life.to_string(),
+            p.condition.to_string(),
+            format!("{:e}", p.worn_m3),
+            format!("{:.3}", 100.0 * p.worn_m3 / r.critical_volume_m3),
+            format!("{:e}", p.phm_worn_m3),
+            format!("{:.3}", 100.0 * p.phm_worn_m3 / r.critical_volume_m3),
+        ]);
+    }
+    t.to_csv()
+}
+
+/// The printed report.
+pub(crate) fn text_report(r: &LifeReport) -> String {
+    let p = r.primary();
+    let mut s = format!(
+        "Jet life: main tire, critical volume {:.0} cm³; RUL of a new tire (operator's mix) \
+         {:.1} landings (90 % band {:.0}–{:.0}); simulated sequence: removal after {} landings\n\n",
+        r.critical_volume_m3 * 1e6,
+        p.simulation.mean,
+        p.simulation.p05,
+        p.simulation.p95,
+        r.landings_to_removal()
+    );
+    s += "Wear per landing and main tire, by condition\n";
+    s += &conditions_table(r).to_text();
+    s += "\nRUL of a new tire [landings]: simulation and on-board PHM\n";
+    s += &rul_table(r).to_text();
+    s += &format!(
+        "\nRUL at successive maintenance checks (every {} landings)\n",
+        r.config.checks_every
+    );
+    s += &checks_table(r).to_text();
+    if let Some(m) = &r.check_metrics {
+        s += &format!(
+            "Prognostic metrics (α = {}, λ = {}): horizon {}, α–λ {}, RA {:.3}, CRA {:.3}, \
+             convergence {:.1}\n",
+            rollout::life::METRIC_ALPHA,
+            rollout::life::METRIC_LAMBDA,
+            m.prognostic_horizon
+                .map_or_else(|| "not reached".to_owned(), |h| format!("{h:.0} landings")),
+            if m.alpha_lambda { "met" } else { "missed" },
+            m.relative_accuracy,
+            m.cumulative_relative_accuracy,
+            m.convergence
+        );
+    }
+    s
+}
+
+/// Writes every table and figure of a jet life into `dir`.
+pub(crate) fn write_life(dir: &mut OutputDir, r: &LifeReport) -> Result<(), CliError> {
+    let json = serde_json::to_string_pretty(&json_summary(r))
+        .map_err(|e| CliError::failed(format!("life report: {e}")))?;
+    dir.write("life.json", format!("{json}\n"))?;
+    for (name, t) in [
+        ("conditions", conditions_table(r)),
+        ("rul", rul_table(r)),
+        ("checks", checks_table(r)),
+    ] {
+        dir.write(&format!("{name}.csv"), t.to_csv())?;
+        dir.write(&format!("{name}.md"), t.to_markdown())?;
+    }
+    dir.write("worn_volume.csv", sequence_csv(r))?;
+    dir.write("worn_volume.svg", worn_chart(r).to_svg()?)?;
+    dir.write("checks.svg", checks_chart(r).to_svg()?)?;
+    dir.write("rul_distribution.svg", distribution_chart(r).to_svg()?)?;
+    Ok(())
+}
+
+fn worn_chart(r: &LifeReport) -> LineChart {
+    let pct = |v: f64| 100.0 * v / r.critical_volume_m3;
+    let mut sim = vec![(0.0, 0.0)];
+    let mut phm = vec![(0.0, 0.0)];
+    for p in &r.sequence {
+        sim.push((p.landing as f64, pct(p.worn_m3)));
+        phm.push((p.landing as f64, pct(p.phm_worn_m3)));
+        if r.removals.contains(&p.landing) {
+            sim.push((p.landing as f64, 0.0));
+            phm.push((p.landing as f64, 0.0));
+        }
+    }
+    let end = r.sequence.last().map_or(1.0, |p| p.landing as f64);
+    let f = &r.primary().simulation;
+    let vertical = |x: f64| vec![(x, 0.0), (x, 110.0)];
+    LineChart::new(
+        "Worn volume of a main tire against landings, with the RUL of a new tire",
+        "landings",
+        "worn volume [% of the critical volume]",
+    )
+    .with(Series::line("simulation (tire replaced at 100 %)", sim).with_color(0))
+    .with(Series::line("on-board PHM estimate", phm).with_color(1))
+    .with(Series::dashed("critical volume", vec![(0.0, 100.0), (end, 100.0)]).with_color(6))
+    .with(Series::dashed("RUL mean (Monte Carlo)", vertical(f.mean)).with_color(2))
+    .with(Series::dashed("RUL 5 % / 95 %", vertical(f.p05)).with_color(3))
+    .with(Series::dashed("", vertical(f.p95)).with_color(3))
+    .y_range(0.0, 110.0)
+}
+
+fn checks_chart(r: &LifeReport) -> LineChart {
+    let eol = r.landings_to_removal() as f64;
+    let alpha = rollout::life::METRIC_ALPHA;
+    let pts = |f: &dyn Fn(&rollout::life::CheckRow) -> f64| -> Vec<(f64, f64)> {
+        r.checks.iter().map(|c| (c.landing as f64, f(c))).collect()
+    };
+    LineChart::new(
+        "RUL re-estimated at maintenance checks (particle filter on tread depth)",
+        "landings flown on the tire",
+        "RUL [landings]",
+    )
+    .with(Series::line("true RUL of the sequence", vec![(0.0, eol), (eol, 0.0)]).with_color(6))
+    .with(
+        Series::dashed(
+            format!("±{:.0} % of the true RUL", alpha * 100.0),
+            vec![(0.0, (1.0 + alpha) * eol), (eol, 0.0)],
+        )
+        .with_color(4),
+    )
+    .with(Series::dashed("", vec![(0.0, (1.0 - alpha) * eol), (eol, 0.0)]).with_color(4))
+    .with(Series::line("filter RUL mean", pts(&|c| c.rul_mean)).with_color(0))
+    .with(Series::markers("", pts(&|c| c.rul_mean)).with_color(0))
+    .with(Series::dashed("filter RUL 5 % / 95 %", pts(&|c| c.rul_p05)).with_color(5))
+    .with(Series::dashed("", pts(&|c| c.rul_p95)).with_color(5))
+}
+
+fn cdf(landings: &[u64]) -> Vec<(f64, f64)> {
+    let mut v: Vec<f64> = landings.iter().map(|&n| n as f64).collect();
+    v.sort_by(f64::total_cmp);
+    let n = v.len().max(1) as f64;
+    v.iter()
+        .enumerate()
+        .map(|(i, &x)| (x, (i as f64 + 1.0) / n))
+        .collect()
+}
+
+fn distribution_chart(r: &LifeReport) -> LineChart {
+    let f = &r.primary().simulation;
+    let vertical = |x: f64| vec![(x, 0.0), (x, 1.0)];
+    LineChart::new(
+        "RUL of a new tire: distribution over landing sequences (operator's mix)",
+        "landings to removal",
+        "cumulative probability [-]",
+    )
+    .with(Series::line("simulation", cdf(&r.distribution_simulation)).with_color(0))
+    .with(Series::line("on-board PHM", cdf(&r.distribution_phm)).with_color(1))
+    .with(Series::dashed("simulation 5 % / 95 %", vertical(f.p05)).with_color(3))
+    .with(Series::dashed("", vertical(f.p95)).with_color(3))
+    .y_range(0.0, 1.0)
 }

@@ -1,1 +1,352 @@
-//! End-to-end tests of `rollout life`.
+//! The jet life: `rollout life` end to end (the RUL object, its figures, bad mix files), and the
+//! library composition against physics — the flight-data record's spin-up energy, the PHM model
+//! against the physical simulation per C5 scenario (campaign C6), the C5 scenario definitions,
+//! renewal theory and seeded reproducibility of the life.
+
+use crate::common::{rollout, stderr, stdout, temp_dir};
+use rollout::life::{
+    condition_scenario, jet_life, phm_error_bound_pct, simulate_conditions, verify_phm, Dispersion,
+    LandingOutcome, LifeConfig, LifeError, FLIGHT_DATA_RATE_HZ, LIFE_CONDITIONS,
+    PHM_MAX_OVERPREDICTION_PCT,
+};
+use rollout::phm::{LandingCondition, LandingMix};
+use rollout::sim::{Failure, Gust, Runway};
+use serde_json::Value;
+use std::sync::OnceLock;
+
+/// The seven nominal C5 landings, simulated once for every library test of this module.
+fn nominal_landings() -> &'static [LandingOutcome] {
+    static LANDINGS: OnceLock<Vec<LandingOutcome>> = OnceLock::new();
+    LANDINGS.get_or_init(|| {
+        let mut config = LifeConfig::reference();
+        config.dispersion = Dispersion::none();
+        simulate_conditions(&config, &|_| {}).expect("the nominal C5 landings simulate")
+    })
+}
+
+#[test]
+fn c5_scenarios_follow_the_campaign_definitions() {
+    for c in LIFE_CONDITIONS {
+        let s = condition_scenario(c);
+        assert!(s.validate().is_ok(), "{}", s.name);
+        assert_eq!(s.name, format!("c5-{c}"));
+        // Flight data at ≥ 1 kHz to resolve the spin-up (docs/phm.md).
+        assert!(s.recorder.rate_hz >= 1000.0 && s.recorder.rate_hz >= FLIGHT_DATA_RATE_HZ);
+        let dry = matches!(s.runway, Runway::Dry);
+        assert_eq!(dry, c.to_string().starts_with("dry"), "{}", s.name);
+        match (&s.gust, c.to_string().split('-').nth(1).unwrap()) {
+            (Gust::None, "calm") => {}
+            (Gust::Bump(p), "bump") | (Gust::Constant(p), "constant") => {
+                // U_de = 50 ft/s = 15.24 m/s (MODEL.md §4).
+                assert!((p.amplitude_m_s - 15.24).abs() < 1e-9);
+            }
+            (g, name) => panic!("{}: gust {g:?} for class {name}", s.name),
+        }
+        match (&s.control.failure, c.steering_failure) {
+            (Failure::None, false) => {}
+            (Failure::Steering { schedule, standby }, true) => {
+                // t_f = 5 s (MODEL.md §8.1), the thesis's longest latency t_l = 1 s.
+                assert!((schedule.time_s - 5.0).abs() < 1e-12);
+                assert!(matches!(
+                    standby,
+                    Some(rollout::control::Reconfiguration::FixedLatency { latency_s })
+                        if (latency_s - 1.0).abs() < 1e-12
+                ));
+            }
+            (f, _) => panic!("{}: failure {f:?}", s.name),
+        }
+    }
+}
+
+#[test]
+fn flight_data_record_captures_the_spin_up_energy() {
+    // A wheel spun up from rest by tire friction at (nearly) constant ground speed dissipates in
+    // the slip exactly the kinetic energy it gains: ½·J·(V/Re)² = ½·1.2·(50/0.25)² = 24.0 kJ per
+    // main tire (MODEL.md §10 [D]). The PHM's friction work over the spin-up, computed from the
+    // 1 kHz record, must find it.
+    let expected_j = 0.5 * 1.2 * (50.0_f64 / 0.25).powi(2);
+    let calm = &nominal_landings()[0];
+    assert_eq!(calm.condition, LandingCondition::DRY_CALM);
+    for e in [&calm.phm_left, &calm.phm_right] {
+        let w = e.spin_up_friction_work_j;
+        assert!(
+            (w - expected_j).abs() < 0.05 * expected_j,
+            "spin-up friction work {w:.0} J, expected ≈ {expected_j:.0} J"
+        );
+    }
+}
+
+#[test]
+fn phm_estimate_matches_the_physical_simulation_per_c5_scenario() {
+    let rows = verify_phm(nominal_landings());
+    assert_eq!(rows.len(), 2 * LIFE_CONDITIONS.len());
+    let report: Vec<String> = rows
+        .iter()
+        .map(|r| {
+            format!(
+                "{} {}: sim {:.3} cm³, PHM {:.3} cm³, {:+.1} %",
+                r.scenario,
+                r.tire,
+                r.simulated_worn_m3 * 1e6,
+                r.phm_worn_m3 * 1e6,
+                r.error_pct
+            )
+        })
+        .collect();
+    for r in &rows {
+        // The PHM model omits only wear-increasing effects (lateral slip, thermal softening):
+        // it may not over-predict beyond the ground-speed/wheel-centre-speed difference.
+        assert!(
+            r.error_pct <= PHM_MAX_OVERPREDICTION_PCT,
+            "{} {} over-predicts:\n{report:#?}",
+            r.scenario,
+            r.tire
+        );
+        // A landing wears a few cm³ at most from a main tire (MODEL.md §10): the comparison is
+        // between physically sized volumes, not two zeros.
+        assert!(
+            r.simulated_worn_m3 > 0.1e-6 && r.simulated_worn_m3 < 50e-6,
+            "{report:#?}"
+        );
+        // Constant crosswind (bound `None`): the main tires run at slip angles the PHM cannot
+        // see, so it under-predicts (checked above) by an amount reported in C6, not bounded.
+        if let Some(bound) = phm_error_bound_pct(r.condition) {
+            assert!(
+                r.error_pct.abs() <= bound && r.within_bound() == Some(true),
+                "{} {} outside ±{bound} %:\n{report:#?}",
+                r.scenario,
+                r.tire
+            );
+        }
+    }
+}
+
+#[test]
+fn jet_life_follows_renewal_theory_and_is_reproducible() {
+    let landings = nominal_landings();
+    let config = LifeConfig::reference();
+    let a = jet_life(&config, landings).expect("life");
+    let b = jet_life(&config, landings).expect("life");
+    assert_eq!(a, b, "identical seeds must give identical lives");
+    let mut other = config.clone();
+    other.seed = 2;
+    let c = jet_life(&other, landings).expect("life");
+    assert_ne!(
+        a.removals, c.removals,
+        "another seed draws another sequence"
+    );
+
+    // Renewal theory: E[N] = V_crit/E[ΔV] + E[ΔV²]/(2E[ΔV]²); the overshoot is ≤ ½·(1 + CV²)
+    // landing, so the Monte Carlo mean sits within 1 landing + 4 standard errors of V_crit/E[ΔV].
+    let p = a.primary();
+    let se = p.simulation.std_dev / (config.monte_carlo_samples as f64).sqrt();
+    assert!(
+        (p.simulation.mean - p.simulation.expected_landings).abs() < 1.0 + 4.0 * se,
+        "{p:?}"
+    );
+    // E[ΔV] of the mix computed by hand from the per-class means.
+    let mean_wear: f64 = config
+        .mix
+        .shares
+        .iter()
+        .map(|s| {
+            let c = a
+                .conditions
+                .iter()
+                .find(|c| c.condition == s.condition)
+                .unwrap();
+            s.share * c.simulated_mean_m3
+        })
+        .sum();
+    assert!(
+        (p.simulation.expected_landings - a.critical_volume_m3 / mean_wear).abs() < 1e-6,
+        "{p:?}"
+    );
+    // V_crit = 2π·R·w_tread·d_groove = 2π·0.2795·0.11·0.0065 m³ (MODEL.md §10).
+    let v_crit = 2.0 * std::f64::consts::PI * 0.2795 * 0.11 * 0.0065;
+    assert!((a.critical_volume_m3 - v_crit).abs() < 1e-3 * v_crit);
+
+    // The sequence: each removal at the first landing where the worn volume reaches V_crit.
+    for (i, &n) in a.removals.iter().enumerate() {
+        let at = &a.sequence[(n - 1) as usize];
+        assert!(at.worn_m3 >= a.critical_volume_m3, "removal {i}");
+        let before = &a.sequence[(n - 2) as usize];
+        assert!(
+            before.worn_m3 < a.critical_volume_m3,
+            "removal {i} one landing late"
+        );
+    }
+    // A single sequence is one draw of the Monte Carlo law.
+    let n = a.landings_to_removal() as f64;
+    assert!((n - p.simulation.mean).abs() < 4.0 * p.simulation.std_dev.max(1.0));
+
+    // Checks every 25 landings before the removal, with the RUL band around the mean.
+    assert_eq!(a.checks.len() as u64, (a.landings_to_removal() - 1) / 25);
+    for c in &a.checks {
+        assert!(c.rul_p05 <= c.rul_mean && c.rul_mean <= c.rul_p95, "{c:?}");
+        assert!((c.true_rul - (n - c.landing as f64)).abs() < 1e-9);
+    }
+    // The band tightens as checks accumulate (fewer landings left to predict, more data).
+    let width = |c: &rollout::life::CheckRow| c.rul_p95 - c.rul_p05;
+    assert!(width(a.checks.last().unwrap()) < 0.5 * width(&a.checks[0]));
+}
+
+#[test]
+fn a_mix_naming_an_unsimulated_condition_is_an_error() {
+    let config = LifeConfig::reference();
+    let only_calm: Vec<LandingOutcome> = nominal_landings()
+        .iter()
+        .filter(|l| l.condition == LandingCondition::DRY_CALM)
+        .cloned()
+        .collect();
+    let err = jet_life(&config, &only_calm);
+    assert!(
+        matches!(&err, Err(LifeError::MissingCondition { condition }) if condition == "dry-bump"),
+        "{err:?}"
+    );
+    let mut bad = config;
+    bad.mix = LandingMix { shares: Vec::new() };
+    assert!(matches!(
+        jet_life(&bad, nominal_landings()),
+        Err(LifeError::Phm(rollout::phm::PhmError::EmptyMix))
+    ));
+}
+
+fn life_json(args: &[&str]) -> Value {
+    let out = rollout(args);
+    assert!(out.status.success(), "{}", stderr(&out));
+    serde_json::from_str(stdout(&out).trim()).expect("one JSON object on stdout")
+}
+
+#[test]
+fn life_json_prints_the_rul_with_its_band_and_writes_the_figures() {
+    let dir = temp_dir("life-json").join("life");
+    let v = life_json(&[
+        "life",
+        "--json",
+        "--dispersions",
+        "0",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    let get = |k: &str| {
+        v[k].as_f64()
+            .unwrap_or_else(|| panic!("{k} missing in {v}"))
+    };
+    let (mean, p05, p95) = (
+        get("rul_landings_mean"),
+        get("rul_landings_p05"),
+        get("rul_landings_p95"),
+    );
+    let removal = get("landings_to_removal");
+    assert!(p05 <= mean && mean <= p95, "{p05} {mean} {p95}");
+    // A business-jet main tire lasts a few hundred landings (MODEL.md §10: ≈ 250–400).
+    assert!(p05 > 100.0 && p95 < 1000.0, "RUL band {p05}–{p95} landings");
+    assert!(
+        removal > 100.0 && removal < 1000.0,
+        "removal after {removal}"
+    );
+    // Wet runways wear more per landing (same λ* over a longer roll-out): a wet-climate
+    // operator changes tires sooner than a dry-climate one.
+    let ops = v["operators"].as_array().expect("operators");
+    let rul = |name: &str| {
+        ops.iter().find(|o| o["operator"] == name).unwrap()["simulation"]["mean"]
+            .as_f64()
+            .unwrap()
+    };
+    assert!(rul("dry-climate") > rul("wet-climate"), "{ops:?}");
+    assert!(v["phm"]["mean"].as_f64().is_some());
+    for f in [
+        "life.json",
+        "conditions.csv",
+        "conditions.md",
+        "rul.csv",
+        "rul.md",
+        "checks.csv",
+        "checks.md",
+        "checks.svg",
+        "worn_volume.csv",
+        "worn_volume.svg",
+        "rul_distribution.svg",
+    ] {
+        assert!(dir.join(f).is_file(), "{f} missing");
+    }
+    let checks = std::fs::read_to_string(dir.join("checks.csv")).unwrap();
+    assert_eq!(
+        checks.lines().count() - 1,
+        ((removal as u64 - 1) / 25) as usize,
+        "one row per check every 25 landings before the removal"
+    );
+    let svg = std::fs::read_to_string(dir.join("worn_volume.svg")).unwrap();
+    assert!(svg.starts_with("<svg") || svg.starts_with("<?xml"));
+}
+
+/// `rollout life --mix FILE` with a bad file: exit 2, the message names the problem, nothing
+/// is written.
+fn assert_bad_mix(name: &str, contents: &str, needle: &str) {
+    let dir = temp_dir(&format!("life-bad-{name}"));
+    let mix = dir.join("mix.ron");
+    std::fs::write(&mix, contents).unwrap();
+    let out_dir = dir.join("out");
+    let out = rollout(&[
+        "life",
+        "--mix",
+        mix.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{name}: {}", stderr(&out));
+    let err = stderr(&out);
+    assert!(err.contains(needle), "{name}: `{needle}` not in: {err}");
+    assert_eq!(
+        err.trim().lines().count(),
+        1,
+        "{name}: one-line error: {err}"
+    );
+    assert!(!out_dir.exists(), "{name}: nothing may be written");
+}
+
+#[test]
+fn bad_mix_files_are_rejected_with_the_offending_name() {
+    assert_bad_mix(
+        "sum",
+        r#"(shares: [(condition: "dry-calm", share: 0.6), (condition: "wet-calm", share: 0.3)])"#,
+        "shares sum to 0.89",
+    );
+    assert_bad_mix(
+        "negative",
+        r#"(shares: [(condition: "dry-calm", share: 1.2), (condition: "wet-calm", share: -0.2)])"#,
+        "wet-calm",
+    );
+    assert_bad_mix(
+        "unknown-name",
+        r#"(shares: [(condition: "dry-icy", share: 1.0)])"#,
+        "dry-icy",
+    );
+    assert_bad_mix(
+        "unknown-field",
+        r#"(shares: [(condition: "dry-calm", share: 1.0, weight: 2.0)])"#,
+        "weight",
+    );
+    assert_bad_mix(
+        "duplicate",
+        r#"(shares: [(condition: "dry-calm", share: 0.5), (condition: "dry-calm", share: 0.5)])"#,
+        "dry-calm",
+    );
+}
+
+#[test]
+fn bad_life_settings_are_input_errors() {
+    let dir = temp_dir("life-bad-checks");
+    let out_dir = dir.join("out");
+    let out = rollout(&[
+        "life",
+        "--checks-every",
+        "0",
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("checks_every"), "{}", stderr(&out));
+    assert!(!out_dir.exists());
+}

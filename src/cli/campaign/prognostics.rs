@@ -1,21 +1,121 @@
-//! The prognostics campaigns C6 (PHM verification) and C7 (remaining useful life), being built
-//! under issue 9.
+//! The prognostics campaigns: C6 (the on-board PHM estimate against the physical simulation per
+//! C5 scenario and main tire, thesis Table 4.5) and C7 (the jet life with its RUL figures,
+//! thesis Figs 4.28–4.32 and Table 4.6), both computed by [`rollout::life`].
 
 use super::Context;
+use crate::cli::life::{compute, life_error, progress_bar, text_report, write_life};
+use crate::cli::output::OutputDir;
+use crate::cli::plot::{bar_panels_svg, BarChart};
+use crate::cli::table::Table;
 use crate::cli::CliError;
+use rollout::life::{
+    simulate_conditions, verify_phm, Dispersion, LifeConfig, PhmVerificationRow,
+    PHM_ERROR_BOUND_PCT,
+};
 
 /// C6: PHM estimate against the physical simulation.
 pub fn phm(ctx: &Context) -> Result<(), CliError> {
-    Err(CliError::failed(format!(
-        "campaign `phm` is not built yet (issue 9); it will write to {}",
+    let mut config = LifeConfig::reference();
+    config.dispersion = Dispersion::none();
+    let bar = progress_bar(config.simulation_count(), "campaign phm");
+    let landings = simulate_conditions(&config, &|_| bar.inc(1)).map_err(life_error)?;
+    bar.finish_and_clear();
+    let rows = verify_phm(&landings);
+
+    let table = phm_table(&rows);
+    let mut dir = OutputDir::create(&ctx.campaign_dir("phm"))?;
+    dir.write("phm.csv", table.to_csv())?;
+    dir.write("phm.md", table.to_markdown())?;
+    dir.write("phm.svg", phm_chart(&rows)?)?;
+    let written = dir.commit()?;
+    println!(
+        "C6: on-board PHM worn volume against the physical simulation (bound ±{PHM_ERROR_BOUND_PCT} % \
+         in calm air and bump gusts)"
+    );
+    println!("{}", table.to_text());
+    println!(
+        "Wrote {} files to {}",
+        written.len(),
         ctx.campaign_dir("phm").display()
-    )))
+    );
+    Ok(())
+}
+
+fn phm_table(rows: &[PhmVerificationRow]) -> Table {
+    let mut t = Table::new([
+        "scenario",
+        "tire",
+        "simulated worn volume [cm³]",
+        "PHM worn volume [cm³]",
+        "PHM friction work [kJ]",
+        "error [%]",
+        "within bound",
+    ]);
+    for r in rows {
+        t.push([
+            r.scenario.clone(),
+            r.tire.to_owned(),
+            format!("{:.3}", r.simulated_worn_m3 * 1e6),
+            format!("{:.3}", r.phm_worn_m3 * 1e6),
+            format!("{:.1}", r.phm_friction_work_j / 1e3),
+            format!("{:+.1}", r.error_pct),
+            match r.within_bound() {
+                Some(true) => "yes",
+                Some(false) => "no",
+                None => "not bounded (lateral slip)",
+            }
+            .to_owned(),
+        ]);
+    }
+    t
+}
+
+fn phm_chart(rows: &[PhmVerificationRow]) -> Result<String, CliError> {
+    let categories: Vec<String> = rows
+        .iter()
+        .map(|r| format!("{} {}", r.condition, r.tire))
+        .collect();
+    let volumes = BarChart {
+        title: "Worn volume per landing: simulation and on-board PHM".to_owned(),
+        x_label: "C5 scenario, main tire".to_owned(),
+        y_label: "worn volume [cm³]".to_owned(),
+        categories: categories.clone(),
+        groups: vec![
+            (
+                "simulation".to_owned(),
+                rows.iter().map(|r| r.simulated_worn_m3 * 1e6).collect(),
+            ),
+            (
+                "PHM".to_owned(),
+                rows.iter().map(|r| r.phm_worn_m3 * 1e6).collect(),
+            ),
+        ],
+    };
+    let errors = BarChart {
+        title: format!("PHM error (bound ±{PHM_ERROR_BOUND_PCT} %)"),
+        x_label: "C5 scenario, main tire".to_owned(),
+        y_label: "error [%]".to_owned(),
+        categories,
+        groups: vec![(
+            "(PHM − simulation)/simulation".to_owned(),
+            rows.iter().map(|r| r.error_pct).collect(),
+        )],
+    };
+    bar_panels_svg(&[volumes, errors])
 }
 
 /// C7: remaining useful life.
 pub fn life(ctx: &Context) -> Result<(), CliError> {
-    Err(CliError::failed(format!(
-        "campaign `life` is not built yet (issue 9); it will write to {}",
+    let report = compute(&LifeConfig::reference())?;
+    let mut dir = OutputDir::create(&ctx.campaign_dir("life"))?;
+    write_life(&mut dir, &report)?;
+    let written = dir.commit()?;
+    println!("C7: remaining useful life over a jet life (CAMPAIGNS.md default mix)");
+    print!("{}", text_report(&report));
+    println!(
+        "Wrote {} files to {}",
+        written.len(),
         ctx.campaign_dir("life").display()
-    )))
+    );
+    Ok(())
 }

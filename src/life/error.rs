@@ -1,0 +1,69 @@
+//! Errors of the jet-life composition: a failed simulation, a PHM/RUL input error, or a bad
+//! setting, each with its data.
+
+use crate::phm::PhmError;
+use crate::sim::SimError;
+use thiserror::Error;
+
+/// Everything that can go wrong while composing the simulator with the PHM model.
+#[derive(Debug, Error)]
+#[non_exhaustive]
+pub enum LifeError {
+    /// A landing simulation failed (invalid scenario or numerical failure).
+    #[error("simulation `{scenario}`: {source}")]
+    Simulation {
+        /// Scenario name.
+        scenario: String,
+        /// The simulator's error.
+        #[source]
+        source: SimError,
+    },
+    /// The PHM model or the prognosis rejected its input (mix, wear table, record, filter).
+    #[error(transparent)]
+    Phm(#[from] PhmError),
+    /// A setting of the composition is outside its allowed range.
+    #[error("{name} = {value} is outside the allowed range [{min}, {max}]")]
+    OutOfRange {
+        /// Setting name.
+        name: &'static str,
+        /// Offending value.
+        value: f64,
+        /// Smallest allowed value.
+        min: f64,
+        /// Largest allowed value.
+        max: f64,
+    },
+    /// The PHM estimate lacks a tire of the record (cannot happen with the recorder's records).
+    #[error("the PHM estimate has no tire `{tire}`")]
+    MissingTire {
+        /// Tire name.
+        tire: &'static str,
+    },
+    /// The wear of a condition named by a mix was not simulated.
+    #[error("no simulated landing of condition `{condition}`")]
+    MissingCondition {
+        /// Condition name.
+        condition: String,
+    },
+}
+
+impl LifeError {
+    /// `Ok` if `value` is finite and in `[min, max]`, else [`LifeError::OutOfRange`].
+    pub(crate) fn check_range(
+        name: &'static str,
+        value: f64,
+        min: f64,
+        max: f64,
+    ) -> Result<(), Self> {
+        if value.is_finite() && value >= min && value <= max {
+            Ok(())
+        } else {
+            Err(Self::OutOfRange {
+                name,
+                value,
+                min,
+                max,
+            })
+        }
+    }
+}

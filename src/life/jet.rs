@@ -1,0 +1,504 @@
+//! Campaign C7, the jet life: per-class wear from the simulated landings, RUL distributions for
+//! the operator's mix and two climates (simulation and PHM), one landing sequence with tire
+//! replacement, and the particle-filter RUL at successive maintenance checks.
+
+use super::landing::{simulate_landing, LandingOutcome};
+use super::scenarios::{dispersed_scenarios, Dispersion, LIFE_CONDITIONS};
+use super::LifeError;
+use crate::phm::{
+    CheckMeasurement, ConditionWear, FilterParams, InitialWorn, LandingCondition, LandingMix,
+    LifeModel, MonteCarloConfig, ParticleFilter, PhmModel, PrognosticMetrics, RulDistribution,
+    RulPrediction, TreadGauge, WearDistribution, DEFAULT_MAX_LANDINGS,
+};
+use crate::wear::TreadParams;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rand_distr::StandardNormal;
+use rayon::prelude::*;
+use serde::Serialize;
+
+/// Default landings between two maintenance checks of the tread depth \[E\] (a weekly line
+/// check of a business jet flying ≈ 3–4 legs a day).
+pub const DEFAULT_CHECKS_EVERY: u64 = 25;
+/// Default standard deviation of a tread-depth gauge reading, m \[E\] (0.1 mm: a dial depth
+/// gauge read to its resolution, averaged over the grooves).
+pub const DEFAULT_GAUGE_NOISE_M: f64 = 1e-4;
+/// Default number of Monte Carlo landing sequences per RUL distribution \[E\] (standard error of
+/// the mean ≈ σ/100).
+pub const DEFAULT_MONTE_CARLO_SAMPLES: usize = 10_000;
+/// Default seed of every random draw of the life.
+pub const DEFAULT_SEED: u64 = 1;
+/// Default number of tire lives in the simulated landing sequence \[E\] (two: the plot shows the
+/// replacement).
+pub const DEFAULT_TIRE_LIVES: usize = 2;
+/// α of the prognostic horizon and the α–λ accuracy of the check predictions, − \[E\]
+/// (±20 %, Saxena et al. 2010's example value).
+pub const METRIC_ALPHA: f64 = 0.2;
+/// λ of the α–λ accuracy and relative accuracy (halfway through the life), − \[E\].
+pub const METRIC_LAMBDA: f64 = 0.5;
+
+/// ChaCha8 stream of the landing sequence (the dispersions use streams 0–6, one per class).
+const SEQUENCE_STREAM: u64 = 1_000;
+/// ChaCha8 stream of the gauge noise.
+const GAUGE_STREAM: u64 = 1_001;
+
+/// Settings of a jet life.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LifeConfig {
+    /// The operator's landing-condition mix (default [`LandingMix::c7_default`] \[E\]).
+    pub mix: LandingMix,
+    /// Landings between two tread-depth checks, − (≥ 1; default [`DEFAULT_CHECKS_EVERY`]).
+    pub checks_every: u64,
+    /// Seed of the dispersions, the sequence, the gauge noise, the filter and the Monte Carlo.
+    pub seed: u64,
+    /// Scatter of the simulated landings of each class.
+    pub dispersion: Dispersion,
+    /// Monte Carlo sequences per RUL distribution, − (1–10⁶; default 10,000).
+    pub monte_carlo_samples: usize,
+    /// Gauge noise σ_g, m (> 0, ≤ 2 mm; default 0.1 mm \[E\]).
+    pub gauge_noise_m: f64,
+    /// Tire lives in the simulated sequence, − (1–10; default 2).
+    pub tire_lives: usize,
+}
+
+impl LifeConfig {
+    /// The reference life: C7 default mix, a check every 25 landings, seed 1, the reference
+    /// dispersion, 10,000 Monte Carlo samples, 0.1 mm gauge, two tire lives.
+    ///
+    /// ```
+    /// let c = rollout::life::LifeConfig::reference();
+    /// assert!(c.validate().is_ok());
+    /// ```
+    pub fn reference() -> Self {
+        Self {
+            mix: LandingMix::c7_default(),
+            checks_every: DEFAULT_CHECKS_EVERY,
+            seed: DEFAULT_SEED,
+            dispersion: Dispersion::reference(),
+            monte_carlo_samples: DEFAULT_MONTE_CARLO_SAMPLES,
+            gauge_noise_m: DEFAULT_GAUGE_NOISE_M,
+            tire_lives: DEFAULT_TIRE_LIVES,
+        }
+    }
+
+    /// Checks the mix, the dispersion and every range.
+    pub fn validate(&self) -> Result<(), LifeError> {
+        self.mix.validate()?;
+        self.dispersion.validate()?;
+        LifeError::check_range("checks_every", self.checks_every as f64, 1.0, 1e6)?;
+        LifeError::check_range(
+            "monte_carlo_samples",
+            self.monte_carlo_samples as f64,
+            1.0,
+            1e6,
+        )?;
+        LifeError::check_range("gauge_noise_m", self.gauge_noise_m, 1e-9, 2e-3)?;
+        LifeError::check_range("tire_lives", self.tire_lives as f64, 1.0, 10.0)
+    }
+
+    /// Number of landings [`simulate_conditions`] simulates (for a progress bar).
+    pub fn simulation_count(&self) -> usize {
+        LIFE_CONDITIONS.len() * (self.dispersion.runs + 1)
+    }
+}
+
+/// Simulates every condition class of [`LIFE_CONDITIONS`] — the nominal scenario and
+/// `dispersion.runs` dispersed ones each — in parallel, and returns the outcomes in class
+/// order, nominal first (identical for any thread count). `progress` is called once per
+/// finished landing, from the worker threads.
+pub fn simulate_conditions(
+    config: &LifeConfig,
+    progress: &(dyn Fn(&LandingOutcome) + Sync),
+) -> Result<Vec<LandingOutcome>, LifeError> {
+    config.validate()?;
+    let mut jobs = Vec::with_capacity(config.simulation_count());
+    for (stream, condition) in LIFE_CONDITIONS.iter().enumerate() {
+        for s in dispersed_scenarios(*condition, &config.dispersion, config.seed, stream as u64)? {
+            jobs.push((*condition, s));
+        }
+    }
+    let phm = PhmModel::reference();
+    jobs.par_iter()
+        .map(|(condition, scenario)| {
+            let out = simulate_landing(*condition, scenario, &phm)?;
+            progress(&out);
+            Ok(out)
+        })
+        .collect()
+}
+
+/// Summary statistics of a RUL distribution, landings.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct RulFigures {
+    /// Renewal-rate expectation V_crit/E\[ΔV\] from a new tire.
+    pub expected_landings: f64,
+    /// Monte Carlo mean.
+    pub mean: f64,
+    /// Monte Carlo standard deviation.
+    pub std_dev: f64,
+    /// 5 % quantile.
+    pub p05: f64,
+    /// Median.
+    pub p50: f64,
+    /// 95 % quantile.
+    pub p95: f64,
+}
+
+impl RulFigures {
+    fn new(expected_landings: f64, d: &RulDistribution) -> Self {
+        Self {
+            expected_landings,
+            mean: d.mean,
+            std_dev: d.std_dev,
+            p05: d.p05,
+            p50: d.p50,
+            p95: d.p95,
+        }
+    }
+}
+
+/// The RUL of a new tire for one operator, from the simulation and from the PHM model.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct OperatorRul {
+    /// `mix` (the operator's mix), `dry-climate` or `wet-climate`.
+    pub operator: String,
+    /// Its landing-condition mix.
+    pub mix: LandingMix,
+    /// RUL with the physical wear of the simulated landings.
+    pub simulation: RulFigures,
+    /// RUL with the on-board PHM estimates of the same landings.
+    pub phm: RulFigures,
+    /// (mean_PHM − mean_sim)/mean_sim·100, %.
+    pub phm_error_pct: f64,
+}
+
+/// Per-class wear of the simulated landings (both main tires pooled).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ConditionSummary {
+    /// Condition class.
+    pub condition: LandingCondition,
+    /// Simulated landings of the class.
+    pub runs: usize,
+    /// Mean physical wear per landing and tire, m³.
+    pub simulated_mean_m3: f64,
+    /// Standard deviation of the physical wear (landings and tires), m³.
+    pub simulated_std_dev_m3: f64,
+    /// Mean PHM estimate per landing and tire, m³.
+    pub phm_mean_m3: f64,
+    /// (mean_PHM − mean_sim)/mean_sim·100, %.
+    pub phm_error_pct: f64,
+}
+
+/// One landing of the simulated sequence.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct SequencePoint {
+    /// Landing number since the first tire was fitted (1-based).
+    pub landing: u64,
+    /// Tire life the landing belongs to (1-based).
+    pub tire_life: usize,
+    /// Condition drawn from the mix.
+    pub condition: LandingCondition,
+    /// Physical worn volume of the tracked tire after the landing, m³.
+    pub worn_m3: f64,
+    /// The on-board PHM's accumulated estimate for the same tire, m³.
+    pub phm_worn_m3: f64,
+}
+
+/// One maintenance check of the first tire life.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct CheckRow {
+    /// Check number (1-based).
+    pub check: usize,
+    /// Landings flown on the tire at the check.
+    pub landing: u64,
+    /// Gauge reading of the tread depth, m.
+    pub measured_depth_m: f64,
+    /// True (physical) worn volume, m³.
+    pub true_worn_m3: f64,
+    /// Filter posterior mean of the worn volume, m³.
+    pub worn_mean_m3: f64,
+    /// Filter posterior mean wear rate, m³/landing.
+    pub rate_mean_m3: f64,
+    /// 5 % quantile of the rate, m³/landing.
+    pub rate_p05_m3: f64,
+    /// 95 % quantile of the rate, m³/landing.
+    pub rate_p95_m3: f64,
+    /// Predicted RUL (mean), landings from the check.
+    pub rul_mean: f64,
+    /// 5 % quantile of the predicted RUL, landings.
+    pub rul_p05: f64,
+    /// 95 % quantile of the predicted RUL, landings.
+    pub rul_p95: f64,
+    /// True RUL of the sequence, landings from the check.
+    pub true_rul: f64,
+}
+
+/// Everything `rollout life` and campaign C7 report.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LifeReport {
+    /// Settings used.
+    pub config: LifeConfig,
+    /// Critical (removal) worn volume of the main tire, m³.
+    pub critical_volume_m3: f64,
+    /// Per-class wear.
+    pub conditions: Vec<ConditionSummary>,
+    /// RUL of a new tire for the operator's mix, the dry and the wet climate (in that order).
+    pub operators: Vec<OperatorRul>,
+    /// The simulated landing sequence of the tracked tire.
+    pub sequence: Vec<SequencePoint>,
+    /// Landing numbers at which the tire reached the critical volume and was replaced.
+    pub removals: Vec<u64>,
+    /// The maintenance checks of the first tire life.
+    pub checks: Vec<CheckRow>,
+    /// Saxena metrics of the checks' mean RUL against the true RUL (`None` without a check).
+    pub check_metrics: Option<PrognosticMetrics>,
+    /// Monte Carlo landings to removal of the operator's mix, simulation (for the CDF plot).
+    #[serde(skip)]
+    pub distribution_simulation: Vec<u64>,
+    /// The same with the PHM estimates.
+    #[serde(skip)]
+    pub distribution_phm: Vec<u64>,
+}
+
+impl LifeReport {
+    /// The operator's RUL (the first entry of [`operators`](Self::operators)).
+    pub fn primary(&self) -> &OperatorRul {
+        &self.operators[0]
+    }
+
+    /// Landings to the first removal of the simulated sequence.
+    pub fn landings_to_removal(&self) -> u64 {
+        self.removals.first().copied().unwrap_or(0)
+    }
+}
+
+/// (physical, PHM) wear per landing and tire of one class, both main tires pooled.
+fn class_pairs(landings: &[LandingOutcome], condition: LandingCondition) -> Vec<(f64, f64)> {
+    landings
+        .iter()
+        .filter(|l| l.condition == condition)
+        .flat_map(|l| {
+            let (p, e) = (l.physical_worn_m3, l.phm_worn_m3());
+            [(p.left, e.left), (p.right, e.right)]
+        })
+        .collect()
+}
+
+fn mean_std(v: &[f64]) -> (f64, f64) {
+    let n = v.len().max(1) as f64;
+    let m = v.iter().sum::<f64>() / n;
+    (
+        m,
+        (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / n).sqrt(),
+    )
+}
+
+fn pct(a: f64, reference: f64) -> f64 {
+    (a - reference) / reference * 100.0
+}
+
+/// Builds the jet life from the simulated landings of [`simulate_conditions`].
+pub fn jet_life(config: &LifeConfig, landings: &[LandingOutcome]) -> Result<LifeReport, LifeError> {
+    config.validate()?;
+    let critical = TreadParams::reference_main().critical_volume_m3();
+
+    // Per-class wear tables.
+    let mut pairs = Vec::new();
+    let mut conditions = Vec::new();
+    let (mut wear_sim, mut wear_phm) = (Vec::new(), Vec::new());
+    for c in LIFE_CONDITIONS {
+        let p = class_pairs(landings, c);
+        if p.is_empty() {
+            if config.mix.share_of(c) > 0.0 {
+                return Err(LifeError::MissingCondition {
+                    condition: c.to_string(),
+                });
+            }
+            continue;
+        }
+        let sim: Vec<f64> = p.iter().map(|x| x.0).collect();
+        let phm: Vec<f64> = p.iter().map(|x| x.1).collect();
+        let (sm, ss) = mean_std(&sim);
+        let (pm, _) = mean_std(&phm);
+        conditions.push(ConditionSummary {
+            condition: c,
+            runs: p.len() / 2,
+            simulated_mean_m3: sm,
+            simulated_std_dev_m3: ss,
+            phm_mean_m3: pm,
+            phm_error_pct: pct(pm, sm),
+        });
+        wear_sim.push(ConditionWear {
+            condition: c,
+            wear: WearDistribution::Samples { wear_m3: sim },
+        });
+        wear_phm.push(ConditionWear {
+            condition: c,
+            wear: WearDistribution::Samples { wear_m3: phm },
+        });
+        pairs.push((c, p));
+    }
+
+    // RUL distributions per operator and source.
+    let mc = MonteCarloConfig::new(config.monte_carlo_samples, config.seed);
+    let new_tire = InitialWorn::Known { worn_m3: 0.0 };
+    let mut operators = Vec::new();
+    let mut distributions = (Vec::new(), Vec::new());
+    for (name, mix) in [
+        ("mix", config.mix.clone()),
+        ("dry-climate", LandingMix::dry_climate()),
+        ("wet-climate", LandingMix::wet_climate()),
+    ] {
+        let sim = LifeModel::new(critical, mix.clone(), wear_sim.clone())?;
+        let phm = LifeModel::new(critical, mix.clone(), wear_phm.clone())?;
+        let ds = sim.monte_carlo(new_tire, &mc)?;
+        let dp = phm.monte_carlo(new_tire, &mc)?;
+        let simulation = RulFigures::new(sim.expected_rul_landings(0.0)?, &ds);
+        let phm_fig = RulFigures::new(phm.expected_rul_landings(0.0)?, &dp);
+        if operators.is_empty() {
+            distributions = (ds.landings, dp.landings);
+        }
+        operators.push(OperatorRul {
+            operator: name.to_owned(),
+            mix,
+            phm_error_pct: pct(phm_fig.mean, simulation.mean),
+            simulation,
+            phm: phm_fig,
+        });
+    }
+
+    // One landing sequence of the tracked tire, replaced at the critical volume.
+    let cumulative: Vec<(f64, &Vec<(f64, f64)>)> = {
+        let mut total = 0.0;
+        config
+            .mix
+            .shares
+            .iter()
+            .filter(|s| s.share > 0.0)
+            .filter_map(|s| {
+                total += s.share;
+                pairs
+                    .iter()
+                    .find(|(c, _)| *c == s.condition)
+                    .map(|(_, p)| (total, p))
+            })
+            .collect()
+    };
+    let condition_at = |u: f64| {
+        let i = cumulative
+            .iter()
+            .position(|(c, _)| u < *c)
+            .unwrap_or(cumulative.len() - 1);
+        i
+    };
+    let mix_conditions: Vec<LandingCondition> = config
+        .mix
+        .shares
+        .iter()
+        .filter(|s| s.share > 0.0)
+        .map(|s| s.condition)
+        .collect();
+    let mut rng = ChaCha8Rng::seed_from_u64(config.seed);
+    rng.set_stream(SEQUENCE_STREAM);
+    let mut sequence = Vec::new();
+    let mut removals = Vec::new();
+    let (mut worn, mut phm_worn) = (0.0, 0.0);
+    let mut landing = 0_u64;
+    let mut in_life = 0_u64;
+    while removals.len() < config.tire_lives {
+        if in_life >= DEFAULT_MAX_LANDINGS {
+            return Err(LifeError::OutOfRange {
+                name: "landings per tire life",
+                value: in_life as f64,
+                min: 1.0,
+                max: DEFAULT_MAX_LANDINGS as f64,
+            });
+        }
+        let i = condition_at(rng.random());
+        let class = cumulative[i].1;
+        let (sim, phm) = class[rng.random_range(0..class.len())];
+        landing += 1;
+        in_life += 1;
+        worn += sim;
+        phm_worn += phm;
+        sequence.push(SequencePoint {
+            landing,
+            tire_life: removals.len() + 1,
+            condition: mix_conditions[i],
+            worn_m3: worn,
+            phm_worn_m3: phm_worn,
+        });
+        if worn >= critical {
+            removals.push(landing);
+            (worn, phm_worn, in_life) = (0.0, 0.0, 0);
+        }
+    }
+
+    // Maintenance checks of the first life: tread-depth gauge → particle filter.
+    let first_life = removals[0];
+    let phm_mix = LifeModel::new(critical, config.mix.clone(), wear_phm.clone())?;
+    let mut filter = ParticleFilter::new(FilterParams::for_life(&phm_mix, 0.0, 0.0)?, config.seed)?;
+    let gauge = TreadGauge::reference_main();
+    let mut noise = ChaCha8Rng::seed_from_u64(config.seed);
+    noise.set_stream(GAUGE_STREAM);
+    let mut checks = Vec::new();
+    let mut at = config.checks_every;
+    while at < first_life {
+        let true_worn = sequence[(at - 1) as usize].worn_m3;
+        let z: f64 = noise.sample(StandardNormal);
+        let depth = (gauge.new_depth_m - true_worn / gauge.band_area_m2 + config.gauge_noise_m * z)
+            .max(0.0);
+        filter.advance(config.checks_every);
+        filter.update(&CheckMeasurement::TreadDepth {
+            depth_m: depth,
+            std_dev_m: config.gauge_noise_m,
+        })?;
+        let est = filter.estimate();
+        let band = filter.rul(config.seed.wrapping_add(checks.len() as u64 + 1));
+        checks.push(CheckRow {
+            check: checks.len() + 1,
+            landing: at,
+            measured_depth_m: depth,
+            true_worn_m3: true_worn,
+            worn_mean_m3: est.worn_mean_m3,
+            rate_mean_m3: est.rate_mean_m3,
+            rate_p05_m3: est.rate_p05_m3,
+            rate_p95_m3: est.rate_p95_m3,
+            rul_mean: band.mean,
+            rul_p05: band.p05,
+            rul_p95: band.p95,
+            true_rul: (first_life - at) as f64,
+        });
+        at += config.checks_every;
+    }
+    let predictions: Vec<RulPrediction> = checks
+        .iter()
+        .map(|c| RulPrediction {
+            time: c.landing as f64,
+            rul: c.rul_mean,
+        })
+        .collect();
+    let check_metrics = if predictions.is_empty() {
+        None
+    } else {
+        Some(PrognosticMetrics::evaluate(
+            &predictions,
+            first_life as f64,
+            METRIC_ALPHA,
+            METRIC_LAMBDA,
+        )?)
+    };
+
+    Ok(LifeReport {
+        config: config.clone(),
+        critical_volume_m3: critical,
+        conditions,
+        operators,
+        sequence,
+        removals,
+        checks,
+        check_metrics,
+        distribution_simulation: distributions.0,
+        distribution_phm: distributions.1,
+    })
+}
