@@ -33,6 +33,12 @@ pub enum LifeError {
         /// Largest allowed value.
         max: f64,
     },
+    /// A landing ran with the simulator's tread model off: no physical wear to compare with.
+    #[error("scenario `{scenario}` ran with the tread model off (tread.enabled = false)")]
+    TreadModelOff {
+        /// Scenario name.
+        scenario: String,
+    },
     /// The PHM estimate lacks a tire of the record (cannot happen with the recorder's records).
     #[error("the PHM estimate has no tire `{tire}`")]
     MissingTire {

@@ -4,8 +4,7 @@
 use super::recorder::{FlightDataRecorder, LEFT, RIGHT};
 use super::LifeError;
 use crate::phm::{LandingCondition, PhmModel, TireEstimate};
-use crate::sim::{simulate_observed, Event, Observer, PerWheel, RunOutput, Sample, Scenario};
-use crate::wear::TreadParams;
+use crate::sim::{simulate_observed, PerWheel, RunOutput, Scenario};
 use serde::Serialize;
 
 /// What one simulated landing gives the jet life.
@@ -42,53 +41,21 @@ impl LandingOutcome {
 }
 
 /// Physical worn volume of each main tire of a finished run, m³ — the one place that knows
-/// where the simulator reports it.
-///
-/// **Placeholder** until the tread model is coupled into the simulator (issue 8): Archard's law
-/// dV = (k_w/H₂₃)·Fz·|v_s|·dt integrated (trapezoidal rule) over the recorded history, with the
-/// full slip velocity v_s = V_x·(λ, tan α) (longitudinal and lateral) and the room-temperature
-/// hardness of `rollout-wear`'s main tire. It needs `run.history` at the flight-data rate.
+/// where the simulator reports it (`Summary::tires`, its tread heat and wear model integrated
+/// inside the RK4: Archard wear with the temperature-dependent hardness and the full slip
+/// velocity, MODEL.md §10). An error if the scenario ran with the tread model off.
 pub fn physical_worn_volume_m3(run: &RunOutput) -> Result<PerWheel, LifeError> {
-    let tread = TreadParams::reference_main();
-    let k = tread.wear_coefficient / tread.hardness_pa(AMBIENT_K);
-    let rate = |s: &Sample| {
-        let vx = s.longitudinal_speed_m_s.abs();
-        let slip = |lambda: f64, alpha_deg: f64| {
-            let (sx, sy) = (lambda * vx, vx * alpha_deg.to_radians().tan());
-            (sx * sx + sy * sy).sqrt()
-        };
-        (
-            k * s.load_left_n * slip(s.slip_left, s.slip_angle_left_deg),
-            k * s.load_right_n * slip(s.slip_right, s.slip_angle_right_deg),
-        )
-    };
-    let mut worn = PerWheel::default();
-    for w in run.history.windows(2) {
-        let dt = w[1].time_s - w[0].time_s;
-        let (a, b) = (rate(&w[0]), rate(&w[1]));
-        worn.left += 0.5 * (a.0 + b.0) * dt;
-        worn.right += 0.5 * (a.1 + b.1) * dt;
-    }
-    Ok(worn)
-}
-
-/// Ambient temperature of the placeholder's hardness, K \[E\] (23 °C, the Shore reference).
-const AMBIENT_K: f64 = 296.15;
-
-/// Feeds the flight-data recorder and keeps the history the physical-wear adapter reads.
-struct LandingObserver {
-    fdr: FlightDataRecorder,
-    history: Vec<Sample>,
-}
-
-impl Observer for LandingObserver {
-    fn sample(&mut self, s: &Sample) {
-        self.fdr.sample(s);
-        self.history.push(*s);
-    }
-    fn event(&mut self, e: &Event) {
-        self.fdr.event(e);
-    }
+    let tires = run
+        .summary
+        .tires
+        .as_ref()
+        .ok_or_else(|| LifeError::TreadModelOff {
+            scenario: run.summary.scenario.clone(),
+        })?;
+    Ok(PerWheel {
+        left: tires.left.worn_volume_m3,
+        right: tires.right.worn_volume_m3,
+    })
 }
 
 /// Simulates one landing of `condition` and evaluates both wear models on it.
@@ -116,13 +83,9 @@ pub fn simulate_landing(
         crate::tire::SurfaceCondition::Dry => crate::phm::RunwayCondition::Dry,
         crate::tire::SurfaceCondition::Wet => crate::phm::RunwayCondition::Wet,
     };
-    let mut obs = LandingObserver {
-        fdr: FlightDataRecorder::new(runway, 1.0 / scenario.recorder.rate_hz),
-        history: Vec::new(),
-    };
+    let mut fdr = FlightDataRecorder::new(runway, 1.0 / scenario.recorder.rate_hz);
     let (summary, final_state) =
-        simulate_observed(scenario, &*main, &*nose, &mut obs).map_err(sim_err)?;
-    let LandingObserver { mut fdr, history } = obs;
+        simulate_observed(scenario, &*main, &*nose, &mut fdr).map_err(sim_err)?;
     let events = fdr.take_events();
     let record = fdr.into_record(scenario.brakes.main_wheel.rolling_radius_m);
     let estimate = phm.estimate(&record)?;
@@ -136,7 +99,7 @@ pub fn simulate_landing(
     let run = RunOutput {
         summary,
         events,
-        history,
+        history: Vec::new(),
         final_state,
     };
     let physical_worn_m3 = physical_worn_volume_m3(&run)?;

@@ -149,6 +149,7 @@ pub fn condition_scenario(condition: LandingCondition) -> Scenario {
         Failure::None
     };
     s.recorder.rate_hz = FLIGHT_DATA_RATE_HZ;
+    s.tread.enabled = true;
     s
 }
 
