@@ -8,7 +8,9 @@ use super::output::OutputDir;
 use super::plot::{panels_svg, LineChart, Series};
 use super::table::Table;
 use super::CliError;
-use rollout::sim::{simulate, RunOutput, Sample, Scenario, SimError, CM3_PER_M3};
+use rollout::sim::{
+    simulate, IntegrationMethod, RunOutput, Sample, Scenario, SimError, CM3_PER_M3,
+};
 use std::path::{Path, PathBuf};
 
 /// Arguments of `rollout run`.
@@ -22,6 +24,28 @@ pub struct Args {
     /// Print the summary metrics as one JSON object on stdout (instead of the table).
     #[arg(long)]
     pub json: bool,
+    /// Integration mode, overriding the scenario's `integrator.method` (docs/integration.md).
+    #[arg(long, value_enum)]
+    pub integrator: Option<Integrator>,
+}
+
+/// The `--integrator` choice.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Integrator {
+    /// Fixed-step RK4 at the scenario's step (1e-4 s), the reference.
+    Reference,
+    /// The fast mode: ROS2 with error-controlled sub-steps (≥ 10× faster).
+    Fast,
+}
+
+impl Integrator {
+    /// The scenario setting this choice selects.
+    pub fn method(self) -> IntegrationMethod {
+        match self {
+            Self::Reference => IntegrationMethod::Rk4,
+            Self::Fast => IntegrationMethod::Fast,
+        }
+    }
 }
 
 /// Reads and validates a scenario file (exit code 2 on any problem with it).
@@ -36,6 +60,10 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let scenario = match &args.scenario {
         Some(path) => load_scenario(path)?,
         None => Scenario::default_scenario(),
+    };
+    let scenario = match args.integrator {
+        Some(choice) => scenario.with_integrator(choice.method()),
+        None => scenario,
     };
     let out = simulate(&scenario).map_err(|e| match e {
         SimError::Scenario(e) => CliError::input(e),

@@ -25,13 +25,16 @@ impl<T: Copy + Add<Output = T> + Mul<f64, Output = T>> OdeState for T {}
 pub enum IntegrationMethod {
     /// Classical fixed-step RK4, the reference \[T\].
     Rk4,
+    /// The fast mode (`crate::fast`, docs/integration.md): linearly implicit ROS2 W-method
+    /// with error-controlled sub-steps inside each controller period; `step_s` is not used.
+    Fast,
 }
 
 /// Integrator and sampling settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct IntegratorSettings {
-    /// Method. Default `Rk4` \[T\].
+    /// Method: `Rk4` (the reference) or `Fast`. Default `Rk4` \[T\].
     pub method: IntegrationMethod,
     /// Fixed step h, s. Default 1e-4 \[T\]. Allowed 1e-6–1e-3; the controller period must be
     /// a whole number of steps.

@@ -124,6 +124,7 @@ pub mod calibration;
 pub mod campaign;
 mod error;
 mod events;
+mod fast;
 mod gust;
 mod integrator;
 mod metrics;
@@ -144,6 +145,7 @@ pub use aircraft::{
 pub use calibration::Calibration;
 pub use error::{ScenarioError, SimError};
 pub use events::{Event, EventKind, MainWheel, StopReason};
+pub use fast::{heun_euler_step, FastStats, FastStepper, FAST_COARSEN_BELOW, FAST_MAX_LEVEL};
 pub use gust::{
     Gust, GustParams, GustSide, DERIVED_GUST_VELOCITY_M_S, GUST_LENGTH_M, GUST_ONSET_S,
 };

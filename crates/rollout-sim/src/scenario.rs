@@ -10,7 +10,7 @@
 use crate::aircraft::{AircraftParams, Environment};
 use crate::error::{check_range, ScenarioError};
 use crate::gust::Gust;
-use crate::integrator::{steps_per_period, IntegratorSettings};
+use crate::integrator::{steps_per_period, IntegrationMethod, IntegratorSettings};
 use crate::thrust::ThrustSettings;
 use crate::tread::TreadSettings;
 use rollout_brakes::AntiskidParams;
@@ -423,6 +423,20 @@ impl Scenario {
         }
     }
 
+    /// The same scenario with another integration method (campaigns and `rollout life` use
+    /// this to run in the fast mode, `IntegrationMethod::Fast`, or the reference, `Rk4`).
+    ///
+    /// ```
+    /// use rollout_sim::{IntegrationMethod, Scenario};
+    /// let s = Scenario::default_scenario().with_integrator(IntegrationMethod::Fast);
+    /// assert_eq!(s.integrator.method, IntegrationMethod::Fast);
+    /// ```
+    #[must_use]
+    pub fn with_integrator(mut self, method: IntegrationMethod) -> Self {
+        self.integrator.method = method;
+        self
+    }
+
     /// Parses RON text and validates the result.
     ///
     /// Syntax errors, unknown fields and wrong types come back as
@@ -554,14 +568,19 @@ impl Scenario {
         check_range("stop.speed_m_s", self.stop.speed_m_s, 0.0, 20.0)?;
         check_range("stop.time_cap_s", self.stop.time_cap_s, 0.01, 600.0)?;
         check_range("recorder.rate_hz", self.recorder.rate_hz, 0.0, 10_000.0)?;
+        // The fast mode steps by whole controller periods (crate::fast).
+        let record_step_s = match self.integrator.method {
+            IntegrationMethod::Rk4 => self.integrator.step_s,
+            IntegrationMethod::Fast => period,
+        };
         if self.recorder.rate_hz > 0.0
-            && steps_per_period(self.integrator.step_s, self.recorder.rate_hz).is_none()
+            && steps_per_period(record_step_s, self.recorder.rate_hz).is_none()
         {
             return Err(ScenarioError::invalid(
                 "recorder.rate_hz",
                 format!(
                     "the recording period 1/{} s must be a whole number of integration steps of {} s",
-                    self.recorder.rate_hz, self.integrator.step_s
+                    self.recorder.rate_hz, record_step_s
                 ),
             ));
         }

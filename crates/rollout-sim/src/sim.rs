@@ -6,6 +6,7 @@ use crate::aero::aero_forces;
 use crate::aero::rudder_authority_nm;
 use crate::error::{ScenarioError, SimError};
 use crate::events::{Event, EventKind, MainWheel, StopReason};
+use crate::fast::{aircraft_error_norm, FastStepper};
 use crate::integrator::{rk4_step, steps_per_period, IntegrationMethod};
 use crate::metrics::{Authorities, AxisMoments, AxisRatios, PerWheel, Summary, Work};
 use crate::model::{HeldCommands, ModelOutputs, Vehicle};
@@ -129,8 +130,13 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
 ) -> Result<(Summary, AircraftState), SimError> {
     scenario.validate()?;
     let sc = scenario;
-    let IntegrationMethod::Rk4 = sc.integrator.method;
-    let h = sc.integrator.step_s;
+    let method = sc.integrator.method;
+    // The fast mode's macro step is one controller period (sub-steps are its own business).
+    let h = match method {
+        IntegrationMethod::Rk4 => sc.integrator.step_s,
+        IntegrationMethod::Fast => 1.0 / sc.integrator.controller_rate_hz,
+    };
+    let mut fast = FastStepper::new();
     let ctrl_steps = steps_per_period(h, sc.integrator.controller_rate_hz).ok_or_else(|| {
         ScenarioError::invalid(
             "integrator.controller_rate_hz",
@@ -402,9 +408,32 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
         }
 
         // One RK4 step; the outputs are those of the first stage, at (t, state).
-        let (mut next, out) = rk4_step(t, state, h, |tt, ss: &AircraftState| {
-            vehicle.derivative(tt, ss, &held)
-        });
+        let (mut next, out) = match method {
+            IntegrationMethod::Rk4 => rk4_step(t, state, h, |tt, ss: &AircraftState| {
+                vehicle.derivative(tt, ss, &held)
+            }),
+            IntegrationMethod::Fast => {
+                let brake = vehicle.brake;
+                let mode = held.steering_mode;
+                let project = |mut s: AircraftState| {
+                    s.wheel_speed_rad_s.left = project_wheel_speed(s.wheel_speed_rad_s.left);
+                    s.wheel_speed_rad_s.right = project_wheel_speed(s.wheel_speed_rad_s.right);
+                    s.brakes.left = project_brake_state(brake, s.brakes.left);
+                    s.brakes.right = project_brake_state(brake, s.brakes.right);
+                    s.steering = project_steering(vehicle.steering, s.steering, mode);
+                    s.rudder = project_rudder(vehicle.rudder, s.rudder);
+                    s
+                };
+                fast.step(
+                    t,
+                    state,
+                    h,
+                    |tt, ss: &AircraftState| vehicle.derivative(tt, ss, &held),
+                    &aircraft_error_norm,
+                    &project,
+                )
+            }
+        };
         let db_active = commands.is_some_and(|c| c.active_axes.differential_brakes);
         initial_energy.get_or_insert(out.mechanical_energy_j);
 

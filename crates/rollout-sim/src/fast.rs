@@ -1,0 +1,215 @@
+//! The fast integration mode: an explicit embedded Runge–Kutta pair (Heun–Euler 2(1)) with
+//! error-controlled binary sub-stepping inside each controller period.
+//!
+//! # Method
+//!
+//! Heun's method with the explicit Euler solution embedded \[S\] (Hairer, Nørsett & Wanner,
+//! *Solving ODEs I*, §II.4):
+//!
+//! ```text
+//! k1 = f(t, y),  k2 = f(t + h, y + h·k1)
+//! y' = y + h/2·(k1 + k2)          (second order)
+//! e  = y' − (y + h·k1) = h/2·(k2 − k1)
+//! ```
+//!
+//! Two derivative evaluations per step, the error estimate for free. It is generic over any
+//! [`OdeState`] (`Copy + Add + Mul<f64>`): states added to the aircraft later are integrated
+//! with the rest without any code here; the caller's error norm decides which states are
+//! error-controlled.
+//!
+//! # Sub-stepping
+//!
+//! A macro step is one controller period: the discrete controllers' outputs are held across
+//! it exactly as in the reference mode, and every macro step ends on a sample instant. It is
+//! split into 2^L equal sub-steps. A sub-step whose scaled error norm exceeds 1 (or is NaN)
+//! is rejected and redone as two halves, down to [`FAST_MAX_LEVEL`]; after a macro step whose
+//! sub-steps all stayed below [`FAST_COARSEN_BELOW`] the next one starts one level coarser,
+//! and after a rejection it starts at the finest level used. Explicit steps stay stable only
+//! for h·|λ| ≲ 2, so the error control is also what keeps the stiff episodes (touchdown, a
+//! gear leg on its end stop, a main tire lifting off, the last metres before the stop where
+//! the wheel-slip eigenvalue grows as 1/V) on small sub-steps — and only those.
+//!
+//! Why this method and not an implicit one: docs/integration.md (measured accuracy and cost
+//! of ROS2 with a block Jacobian, Bogacki–Shampine 3(2), Kutta's RK3 and Heun–Euler).
+
+mod aircraft;
+
+pub(crate) use aircraft::aircraft_error_norm;
+
+use crate::integrator::OdeState;
+
+/// Deepest sub-step level: a controller period is split into at most 2^L sub-steps \[E\]
+/// (7: 128 sub-steps, 7.8 µs at 1 kHz, 13 times finer than the reference step).
+pub const FAST_MAX_LEVEL: u32 = 7;
+/// Error norm below which every sub-step of a macro step must stay for the next macro step
+/// to try one level coarser \[E\]: doubling a sub-step multiplies the local error estimate of
+/// Heun–Euler (O(h²)) by about 4, so 0.2 leaves a margin of 1.25 below the rejection limit.
+pub const FAST_COARSEN_BELOW: f64 = 0.2;
+
+/// One Heun–Euler 2(1) step of `y' = f(t, y)` from `(t, y)` with step `h`, starting from the
+/// already evaluated `f0 = f(t, y)`. Returns the new (second-order) state and the error
+/// estimate: its difference to the embedded Euler solution.
+///
+/// ```
+/// use rollout_sim::heun_euler_step;
+/// // y' = −y from y(0) = 1, one step of 0.1: y' = 1 − h + h²/2, estimate h²/2
+/// let (y, err) = heun_euler_step(0.0, 1.0_f64, 0.1, -1.0, |_, y: &f64| -*y);
+/// assert!((y - 0.905).abs() < 1e-12);
+/// assert!((err - 0.005).abs() < 1e-12);
+/// assert!((y - (-0.1f64).exp()).abs() < 2e-4); // local error ≈ h³/6
+/// ```
+#[inline]
+pub fn heun_euler_step<S: OdeState>(
+    t: f64,
+    y: S,
+    h: f64,
+    f0: S,
+    mut f: impl FnMut(f64, &S) -> S,
+) -> (S, S) {
+    let k2 = f(t + h, &(y + f0 * h));
+    let next = y + (f0 + k2) * (0.5 * h);
+    let err = (k2 + f0 * -1.0) * (0.5 * h);
+    (next, err)
+}
+
+/// Work counters of a fast run (for benchmarks and the docs).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct FastStats {
+    /// Macro steps (controller periods).
+    pub macro_steps: u64,
+    /// Accepted sub-steps.
+    pub accepted: u64,
+    /// Rejected sub-steps.
+    pub rejected: u64,
+    /// Derivative evaluations.
+    pub evaluations: u64,
+}
+
+/// The error-controlled sub-stepping driver of the fast mode (see the module docs).
+///
+/// ```
+/// use rollout_sim::FastStepper;
+/// // y' = −1000·(y − cos t): stiff for explicit 1 ms steps (h·|λ| = 1 is fine, 10 is not);
+/// // 100 macro steps of 10 ms, error norm |e|/1e-6.
+/// let mut stepper = FastStepper::new();
+/// let mut y = 1.0_f64;
+/// for n in 0..100 {
+///     let t = n as f64 * 0.01;
+///     let (next, _) = stepper.step(
+///         t,
+///         y,
+///         0.01,
+///         |t, y: &f64| (-1000.0 * (*y - t.cos()), ()),
+///         &|e: &f64, _: &f64, _: &f64| e.abs() / 1e-6,
+///         &|y| y,
+///     );
+///     y = next;
+/// }
+/// // the slow solution y ≈ cos t + sin t/1000 at t = 1 s
+/// let exact = 1f64.cos() + 1f64.sin() / 1000.0;
+/// assert!((y - exact).abs() < 1e-5);
+/// assert!(stepper.stats.rejected > 0 && stepper.stats.accepted > 100);
+/// ```
+#[derive(Clone, Debug, Default)]
+pub struct FastStepper {
+    level: u32,
+    /// Work done so far.
+    pub stats: FastStats,
+}
+
+impl FastStepper {
+    /// A stepper starting at sub-step level 0 (one sub-step per macro step).
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Advances `y` from `t` over the macro step `h`: returns the new state and the model's
+    /// outputs at `(t, y)` (the first evaluation, as [`crate::rk4_step`] does).
+    ///
+    /// * `f(t, y)` → (derivative, outputs);
+    /// * `err(e, y0, y1)` → the scaled norm of the error estimate `e` of a sub-step from `y0`
+    ///   to `y1` (≤ 1 accepts);
+    /// * `project(y)` → the state after an accepted sub-step (physical limits).
+    pub fn step<S, O, F, E, P>(
+        &mut self,
+        t: f64,
+        y: S,
+        h: f64,
+        mut f: F,
+        err: &E,
+        project: &P,
+    ) -> (S, O)
+    where
+        S: OdeState,
+        F: FnMut(f64, &S) -> (S, O),
+        E: Fn(&S, &S, &S) -> f64,
+        P: Fn(S) -> S,
+    {
+        self.stats.macro_steps += 1;
+        let (f0, out) = f(t, &y);
+        self.stats.evaluations += 1;
+        let mut rhs = |tt: f64, ss: &S| f(tt, ss).0;
+        let n = 1u64 << self.level;
+        let hs = h / n as f64;
+        let mut state = y;
+        let mut worst: f64 = 0.0;
+        let mut deepest = self.level;
+        for i in 0..n {
+            let ts = t + i as f64 * hs;
+            let first = if i == 0 { Some(f0) } else { None };
+            let (s, e, d) = self.sub_step(&mut rhs, err, project, ts, state, hs, first, self.level);
+            state = s;
+            worst = worst.max(e);
+            deepest = deepest.max(d);
+        }
+        if deepest > self.level {
+            self.level = deepest;
+        } else if worst < FAST_COARSEN_BELOW && self.level > 0 {
+            self.level -= 1;
+        }
+        (state, out)
+    }
+
+    /// One sub-step at `level`, split recursively on rejection. Returns the state, the worst
+    /// accepted error norm and the deepest level used.
+    #[allow(clippy::too_many_arguments)]
+    fn sub_step<S, F, E, P>(
+        &mut self,
+        f: &mut F,
+        err: &E,
+        project: &P,
+        t: f64,
+        y: S,
+        h: f64,
+        f0: Option<S>,
+        level: u32,
+    ) -> (S, f64, u32)
+    where
+        S: OdeState,
+        F: FnMut(f64, &S) -> S,
+        E: Fn(&S, &S, &S) -> f64,
+        P: Fn(S) -> S,
+    {
+        let f0 = match f0 {
+            Some(v) => v,
+            None => {
+                self.stats.evaluations += 1;
+                f(t, &y)
+            }
+        };
+        self.stats.evaluations += 1;
+        let (next, e) = heun_euler_step(t, y, h, f0, &mut *f);
+        let norm = err(&e, &y, &next);
+        // A NaN norm is a rejection too (refine; at the finest level the blow-up is returned
+        // for the caller's finiteness check).
+        if norm <= 1.0 || level >= FAST_MAX_LEVEL {
+            self.stats.accepted += 1;
+            return (project(next), norm, level);
+        }
+        self.stats.rejected += 1;
+        let half = 0.5 * h;
+        let (mid, e1, d1) = self.sub_step(f, err, project, t, y, half, Some(f0), level + 1);
+        let (end, e2, d2) = self.sub_step(f, err, project, t + half, mid, half, None, level + 1);
+        (end, e1.max(e2), d1.max(d2))
+    }
+}

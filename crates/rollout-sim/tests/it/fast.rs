@@ -1,0 +1,211 @@
+//! Issue 10, item 2: the fast integration mode against the reference (RK4, h = 1e-4 s) on the
+//! default scenario and every C2 and C3 condition (CAMPAIGNS.md): the summary metrics agree
+//! within 0.5 % (max yaw, max lateral displacement, path, time) and 2 % (locked-wheel time).
+//!
+//! The oracle is the reference mode itself (the thesis's integrator, converged: halving its
+//! step moves these metrics by < 1e-5 relative, docs/integration.md). Relative tolerances get
+//! an absolute floor where a metric can be near zero: 1 ms on times (the fast mode locates
+//! events and the stop on the 1 ms controller grid), 1e-3 deg on yaw, 1 mm on lengths; a
+//! locked-wheel time accumulates in controller periods and each lock episode can gain or lose
+//! one period at either end, so its floor is 2 ms per wheel.
+
+use rayon::prelude::*;
+use rollout_control::{EnabledAxes, FailureSchedule, Reconfiguration, SteeringFailureMode};
+use rollout_sim::{
+    simulate, Failure, Gust, GustParams, IntegrationMethod, Runway, Scenario, Summary,
+};
+
+/// Relative tolerance on max yaw, max lateral displacement, path and time (issue 10).
+const GEOMETRY_REL: f64 = 0.005;
+/// Relative tolerance on locked-wheel times (issue 10).
+const LOCKED_REL: f64 = 0.02;
+/// Absolute floor on times, s (one controller period).
+const TIME_FLOOR_S: f64 = 1e-3;
+/// Absolute floor on a locked-wheel time, s (one period at each end of an episode).
+const LOCKED_FLOOR_S: f64 = 2e-3;
+/// Absolute floor on the max yaw angle, deg.
+const YAW_FLOOR_DEG: f64 = 1e-3;
+/// Absolute floor on lengths, m.
+const LENGTH_FLOOR_M: f64 = 1e-3;
+
+fn base(name: String, runway: Runway, gust: Gust) -> Scenario {
+    let mut s = Scenario::default_scenario();
+    s.name = name;
+    s.runway = runway;
+    s.gust = gust;
+    s.recorder.rate_hz = 0.0;
+    s
+}
+
+fn axes(rudder: bool, steering: bool, differential_brakes: bool) -> EnabledAxes {
+    EnabledAxes {
+        rudder,
+        steering,
+        differential_brakes,
+    }
+}
+
+/// The default scenario, the 20 C2 runs and the 12 C3 runs.
+fn conditions() -> Vec<Scenario> {
+    let mut out = vec![{
+        let mut s = Scenario::default_scenario();
+        s.recorder.rate_hz = 0.0;
+        s
+    }];
+    let runways = [("dry", Runway::Dry), ("wet", Runway::Wet)];
+    let gusts = [
+        ("bump", Gust::Bump(GustParams::default())),
+        ("constant", Gust::Constant(GustParams::default())),
+    ];
+    let configs = [
+        ("R", axes(true, false, false)),
+        ("S", axes(false, true, false)),
+        ("DB", axes(false, false, true)),
+        ("S+DB", axes(false, true, true)),
+        ("S+DB+R", axes(true, true, true)),
+    ];
+    for (cn, c) in configs {
+        for (rn, r) in runways {
+            for (gn, g) in &gusts {
+                let mut s = base(format!("C2 {cn} {rn} {gn}"), r, g.clone());
+                s.control.axes = c;
+                s.control.failure = Failure::None;
+                if cn == "R" {
+                    s.stop.time_cap_s = 20.0;
+                }
+                out.push(s);
+            }
+        }
+    }
+    for (rn, r) in runways {
+        let mut s = base(
+            format!("C3 {rn} no failure"),
+            r,
+            Gust::Constant(GustParams::default()),
+        );
+        s.control.failure = Failure::None;
+        out.push(s);
+        for latency_ms in [0u32, 150, 250, 500, 1000] {
+            let mut s = base(
+                format!("C3 {rn} latency {latency_ms} ms"),
+                r,
+                Gust::Constant(GustParams::default()),
+            );
+            s.control.failure = Failure::Steering {
+                schedule: FailureSchedule {
+                    time_s: 5.0,
+                    mode: SteeringFailureMode::JamInPlace,
+                },
+                standby: Some(Reconfiguration::FixedLatency {
+                    latency_s: f64::from(latency_ms) / 1000.0,
+                }),
+            };
+            out.push(s);
+        }
+    }
+    out
+}
+
+/// |fast − reference| ≤ max(rel·|reference|, floor); returns the deviation in units of the
+/// allowance (≤ 1 passes).
+fn share(fast: f64, reference: f64, rel: f64, floor: f64) -> f64 {
+    (fast - reference).abs() / (rel * reference.abs()).max(floor)
+}
+
+fn rel_pct(fast: f64, reference: f64) -> f64 {
+    if reference == 0.0 {
+        if fast == 0.0 {
+            0.0
+        } else {
+            f64::INFINITY
+        }
+    } else {
+        100.0 * (fast - reference) / reference
+    }
+}
+
+/// (metric name, fast, reference, relative tolerance, absolute floor)
+type Metric = (&'static str, f64, f64, f64, f64);
+
+fn metrics(f: &Summary, r: &Summary) -> Vec<Metric> {
+    vec![
+        (
+            "max yaw",
+            f.max_yaw_deg,
+            r.max_yaw_deg,
+            GEOMETRY_REL,
+            YAW_FLOOR_DEG,
+        ),
+        (
+            "max lateral",
+            f.max_lateral_m,
+            r.max_lateral_m,
+            GEOMETRY_REL,
+            LENGTH_FLOOR_M,
+        ),
+        ("path", f.path_m, r.path_m, GEOMETRY_REL, LENGTH_FLOOR_M),
+        ("time", f.time_s, r.time_s, GEOMETRY_REL, TIME_FLOOR_S),
+        (
+            "locked left",
+            f.locked_wheel_time_s.left,
+            r.locked_wheel_time_s.left,
+            LOCKED_REL,
+            LOCKED_FLOOR_S,
+        ),
+        (
+            "locked right",
+            f.locked_wheel_time_s.right,
+            r.locked_wheel_time_s.right,
+            LOCKED_REL,
+            LOCKED_FLOOR_S,
+        ),
+    ]
+}
+
+#[test]
+fn fast_mode_matches_the_reference_on_the_default_c2_and_c3_conditions() {
+    let rows: Vec<(String, Vec<Metric>)> = conditions()
+        .into_par_iter()
+        .map(|s| {
+            let reference = simulate(&s.clone().with_integrator(IntegrationMethod::Rk4))
+                .expect("reference run")
+                .summary;
+            let fast = simulate(&s.clone().with_integrator(IntegrationMethod::Fast))
+                .expect("fast run")
+                .summary;
+            assert_eq!(fast.stop_reason, reference.stop_reason, "{}", s.name);
+            assert_eq!(
+                fast.corridor_excursion, reference.corridor_excursion,
+                "{}",
+                s.name
+            );
+            (s.name.clone(), metrics(&fast, &reference))
+        })
+        .collect();
+    assert_eq!(rows.len(), 33);
+
+    let mut worst: Vec<(&str, f64, String)> = Vec::new();
+    let mut failures = Vec::new();
+    for (name, ms) in &rows {
+        let line: Vec<String> = ms
+            .iter()
+            .map(|(m, f, r, _, _)| format!("{m} {:+.4}%", rel_pct(*f, *r)))
+            .collect();
+        eprintln!("{name:28} {}", line.join("  "));
+        for (m, f, r, rel, floor) in ms {
+            let s = share(*f, *r, *rel, *floor);
+            match worst.iter_mut().find(|w| w.0 == *m) {
+                Some(w) if w.1 >= s => {}
+                Some(w) => *w = (m, s, name.clone()),
+                None => worst.push((m, s, name.clone())),
+            }
+            if s > 1.0 {
+                failures.push(format!("{name}: {m} fast {f} vs reference {r}"));
+            }
+        }
+    }
+    for (m, s, name) in &worst {
+        eprintln!("worst {m}: {:.3} of the allowance ({name})", s);
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
