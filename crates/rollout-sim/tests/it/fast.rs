@@ -1,6 +1,7 @@
 //! Issue 10, item 2: the fast integration mode against the reference (RK4, h = 1e-4 s) on the
 //! default scenario and every C2 and C3 condition (CAMPAIGNS.md): the summary metrics agree
-//! within 0.5 % (max yaw, max lateral displacement, path, time) and 2 % (locked-wheel time).
+//! within 0.5 % (max yaw, max lateral displacement, path, time) and 2 % (locked-wheel time,
+//! worn volume and peak surface-temperature rise above ambient, per tire).
 //!
 //! The oracle is the reference mode itself (the thesis's integrator, converged: halving its
 //! step moves these metrics by < 1e-5 relative, docs/integration.md). Relative tolerances get
@@ -27,6 +28,12 @@ const LOCKED_FLOOR_S: f64 = 2e-3;
 const YAW_FLOOR_DEG: f64 = 1e-3;
 /// Absolute floor on lengths, m.
 const LENGTH_FLOOR_M: f64 = 1e-3;
+/// Relative tolerance on worn volume and peak tread temperature rise (issue 10).
+const TREAD_REL: f64 = 0.02;
+/// Absolute floor on a worn volume, m³ (0.001 cm³, a thousandth of a landing's wear).
+const VOLUME_FLOOR_M3: f64 = 1e-9;
+/// Absolute floor on a temperature rise, K.
+const TEMPERATURE_FLOOR_K: f64 = 0.01;
 
 fn base(name: String, runway: Runway, gust: Gust) -> Scenario {
     let mut s = Scenario::default_scenario();
@@ -127,8 +134,8 @@ fn rel_pct(fast: f64, reference: f64) -> f64 {
 /// (metric name, fast, reference, relative tolerance, absolute floor)
 type Metric = (&'static str, f64, f64, f64, f64);
 
-fn metrics(f: &Summary, r: &Summary) -> Vec<Metric> {
-    vec![
+fn metrics(f: &Summary, r: &Summary, ambient_c: f64) -> Vec<Metric> {
+    let mut m = vec![
         (
             "max yaw",
             f.max_yaw_deg,
@@ -159,7 +166,42 @@ fn metrics(f: &Summary, r: &Summary) -> Vec<Metric> {
             LOCKED_REL,
             LOCKED_FLOOR_S,
         ),
-    ]
+    ];
+    let (ft, rt) = (
+        f.tires.as_ref().expect("tread coupling on"),
+        r.tires.as_ref().expect("tread coupling on"),
+    );
+    for (name, a, b) in [
+        ("nose", &ft.nose, &rt.nose),
+        ("left", &ft.left, &rt.left),
+        ("right", &ft.right, &rt.right),
+    ] {
+        let wear: &'static str = match name {
+            "nose" => "worn nose",
+            "left" => "worn left",
+            _ => "worn right",
+        };
+        let temp: &'static str = match name {
+            "nose" => "peak dT nose",
+            "left" => "peak dT left",
+            _ => "peak dT right",
+        };
+        m.push((
+            wear,
+            a.worn_volume_m3,
+            b.worn_volume_m3,
+            TREAD_REL,
+            VOLUME_FLOOR_M3,
+        ));
+        m.push((
+            temp,
+            a.peak_surface_temp_c - ambient_c,
+            b.peak_surface_temp_c - ambient_c,
+            TREAD_REL,
+            TEMPERATURE_FLOOR_K,
+        ));
+    }
+    m
 }
 
 #[test]
@@ -179,7 +221,10 @@ fn fast_mode_matches_the_reference_on_the_default_c2_and_c3_conditions() {
                 "{}",
                 s.name
             );
-            (s.name.clone(), metrics(&fast, &reference))
+            (
+                s.name.clone(),
+                metrics(&fast, &reference, s.tread.ambient_c),
+            )
         })
         .collect();
     assert_eq!(rows.len(), 33);
