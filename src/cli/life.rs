@@ -56,7 +56,9 @@ pub fn load_mix(path: &Path) -> Result<LandingMix, CliError> {
 /// Maps a library error to the exit code: bad settings are input errors, the rest failures.
 pub(crate) fn life_error(e: LifeError) -> CliError {
     match e {
-        LifeError::OutOfRange { .. } | LifeError::Phm(_) => CliError::input(e),
+        LifeError::OutOfRange { .. }
+        | LifeError::Phm(_)
+        | LifeError::UnsupportedCondition { .. } => CliError::input(e),
         other => CliError::failed(other),
     }
 }

@@ -45,6 +45,12 @@ pub enum LifeError {
         /// Tire name.
         tire: &'static str,
     },
+    /// A mix names a valid condition that is not one of the simulated classes.
+    #[error("condition `{condition}` is not one of the simulated classes: dry-calm, dry-bump, dry-constant, wet-calm, wet-bump, wet-constant, dry-constant-steering-failure")]
+    UnsupportedCondition {
+        /// Condition name.
+        condition: String,
+    },
     /// The wear of a condition named by a mix was not simulated.
     #[error("no simulated landing of condition `{condition}`")]
     MissingCondition {

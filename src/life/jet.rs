@@ -84,6 +84,16 @@ impl LifeConfig {
     /// Checks the mix, the dispersion and every range.
     pub fn validate(&self) -> Result<(), LifeError> {
         self.mix.validate()?;
+        if let Some(s) = self
+            .mix
+            .shares
+            .iter()
+            .find(|s| !LIFE_CONDITIONS.contains(&s.condition))
+        {
+            return Err(LifeError::UnsupportedCondition {
+                condition: s.condition.to_string(),
+            });
+        }
         self.dispersion.validate()?;
         LifeError::check_range("checks_every", self.checks_every as f64, 1.0, 1e6)?;
         LifeError::check_range(

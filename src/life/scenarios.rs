@@ -2,9 +2,10 @@
 //! speed, gust amplitude).
 
 use super::LifeError;
-use crate::control::{FailureSchedule, Reconfiguration, SteeringFailureMode};
 use crate::phm::{GustClass, LandingCondition, RunwayCondition};
-use crate::sim::{Failure, Gust, GustParams, Runway, Scenario, FAILURE_TIME_S};
+use crate::sim::campaign::directional::RunwayCase;
+use crate::sim::campaign::wear::{self, WearCase, WearScenario};
+use crate::sim::{Gust, Scenario};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
@@ -21,9 +22,9 @@ pub const LIFE_CONDITIONS: [LandingCondition; 7] = [
     LandingCondition::DRY_CONSTANT_STEERING_FAILURE,
 ];
 
-/// Stand-by latency of the steering-failure class, s \[T\] (the longest latency of the
+/// Stand-by latency of the steering-failure class, s \[T\] (C5's, the longest latency of the
 /// thesis's failure campaign, Tables 3.2–3.3: the worst case for the tires).
-pub const STEERING_FAILURE_LATENCY_S: f64 = 1.0;
+pub const STEERING_FAILURE_LATENCY_S: f64 = wear::FAILURE_LATENCY_S;
 
 /// Flight-data recording rate of the life simulations, Hz \[E\]: the spin-up lasts a few tens
 /// of ms and the PHM model needs ≈ 1 kHz to integrate it (docs/phm.md, "Sampling requirement").
@@ -110,44 +111,39 @@ impl Dispersion {
     }
 }
 
-/// The nominal C5 scenario of a landing-condition class: the reference aircraft and settings
-/// (MODEL.md §3), steering active with the differential brakes as stand-by, the runway and
-/// gust of the class, no failure — except the steering-failure class: jam in place at 5 s,
-/// differential brakes after [`STEERING_FAILURE_LATENCY_S`]. Flight data at
-/// [`FLIGHT_DATA_RATE_HZ`].
+/// The nominal C5 scenario of a landing-condition class, built by campaign C5's own scenario
+/// builder ([`campaign::wear::scenario`](crate::sim::campaign::wear::scenario)) from the
+/// default scenario: the reference aircraft and settings (MODEL.md §3), steering active with
+/// the differential brakes as stand-by, the runway and gust of the class, the tread model on,
+/// no failure — except with a steering failure: jam in place at 5 s, differential brakes after
+/// [`STEERING_FAILURE_LATENCY_S`]. Flight data at [`FLIGHT_DATA_RATE_HZ`]. The name is C5's
+/// (e.g. `wet-bump-gust`), so C6 rows match C5 rows.
 ///
 /// ```
 /// use rollout::life::condition_scenario;
 /// use rollout::phm::LandingCondition;
 /// let s = condition_scenario(LandingCondition::WET_BUMP);
-/// assert_eq!(s.name, "c5-wet-bump");
+/// assert_eq!(s.name, "wet-bump-gust");
 /// assert!(s.validate().is_ok());
 /// ```
 pub fn condition_scenario(condition: LandingCondition) -> Scenario {
-    let mut s = Scenario::default_scenario();
-    s.name = format!("c5-{condition}");
-    s.runway = match condition.runway {
-        RunwayCondition::Dry => Runway::Dry,
-        RunwayCondition::Wet => Runway::Wet,
+    let runway = match condition.runway {
+        RunwayCondition::Dry => RunwayCase::Dry,
+        RunwayCondition::Wet => RunwayCase::Wet,
     };
-    s.gust = match condition.gust {
-        GustClass::Calm => Gust::None,
-        GustClass::Bump => Gust::Bump(GustParams::default()),
-        GustClass::Constant => Gust::Constant(GustParams::default()),
-    };
-    s.control.failure = if condition.steering_failure {
-        Failure::Steering {
-            schedule: FailureSchedule {
-                time_s: FAILURE_TIME_S,
-                mode: SteeringFailureMode::JamInPlace,
-            },
-            standby: Some(Reconfiguration::FixedLatency {
-                latency_s: STEERING_FAILURE_LATENCY_S,
-            }),
-        }
-    } else {
-        Failure::None
-    };
+    let c5 =
+        |scenario| wear::scenario(&Scenario::default_scenario(), WearCase { runway, scenario });
+    let mut s = c5(match (condition.gust, condition.steering_failure) {
+        (GustClass::Calm, _) => WearScenario::SymmetricBraking,
+        (GustClass::Bump, _) => WearScenario::BumpGust,
+        (GustClass::Constant, false) => WearScenario::ConstantGust,
+        (GustClass::Constant, true) => WearScenario::ConstantGustFailure,
+    });
+    if condition.steering_failure && condition.gust != GustClass::Constant {
+        // Not a C5 case: the same failure as C5's constant-gust-failure scenario.
+        s.control.failure = c5(WearScenario::ConstantGustFailure).control.failure;
+        s.name = format!("{}-steering-failure", s.name);
+    }
     s.recorder.rate_hz = FLIGHT_DATA_RATE_HZ;
     s.tread.enabled = true;
     s

@@ -28,12 +28,19 @@ fn nominal_landings() -> &'static [LandingOutcome] {
 fn c5_scenarios_follow_the_campaign_definitions() {
     for c in LIFE_CONDITIONS {
         let s = condition_scenario(c);
-        assert!(s.validate().is_ok(), "{}", s.name);
-        assert_eq!(s.name, format!("c5-{c}"));
-        // Flight data at ≥ 1 kHz to resolve the spin-up (docs/phm.md).
-        assert!(s.recorder.rate_hz >= 1000.0 && s.recorder.rate_hz >= FLIGHT_DATA_RATE_HZ);
         let dry = matches!(s.runway, Runway::Dry);
         assert_eq!(dry, c.to_string().starts_with("dry"), "{}", s.name);
+        assert!(s.validate().is_ok(), "{}", s.name);
+        // The C5 campaign's own scenario (its names), so C6 rows match C5 rows.
+        assert!(
+            s.name.starts_with(if dry { "dry-" } else { "wet-" }),
+            "{}",
+            s.name
+        );
+        assert!(s.tread.enabled, "{}", s.name);
+        // Flight data at ≥ 1 kHz to resolve the spin-up (docs/phm.md).
+        assert!(s.recorder.rate_hz >= 1000.0 && s.recorder.rate_hz >= FLIGHT_DATA_RATE_HZ);
+
         match (&s.gust, c.to_string().split('-').nth(1).unwrap()) {
             (Gust::None, "calm") => {}
             (Gust::Bump(p), "bump") | (Gust::Constant(p), "constant") => {
@@ -327,6 +334,11 @@ fn bad_mix_files_are_rejected_with_the_offending_name() {
         "unknown-field",
         r#"(shares: [(condition: "dry-calm", share: 1.0, weight: 2.0)])"#,
         "weight",
+    );
+    assert_bad_mix(
+        "not-simulated",
+        r#"(shares: [(condition: "wet-calm-steering-failure", share: 1.0)])"#,
+        "wet-calm-steering-failure",
     );
     assert_bad_mix(
         "duplicate",
