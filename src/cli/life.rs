@@ -1,11 +1,13 @@
-//! `rollout life [--mix FILE] [--checks-every N] [--seed S] [--dispersions K] [--out DIR]
-//! [--json]`: simulates a jet life (the library's [`rollout::life`]) and prints and writes the
-//! worn volume against landings with the RUL and its band, the RUL for the operator's mix and a
-//! dry- and a wet-climate operator (simulation and PHM), and the RUL at successive maintenance
-//! checks. Nothing is written when an input is invalid or a simulation fails.
+//! `rollout life [--mix FILE] [--checks-every N] [--seed S] [--dispersions K]
+//! [--integrator fast|reference] [--out DIR] [--json]`: simulates a jet life (the library's
+//! [`rollout::life`]) and prints and writes the worn volume against landings with the RUL and
+//! its band, the RUL for the operator's mix and for a dry- and a wet-climate operator
+//! (simulation and PHM), and the RUL at successive maintenance checks. Nothing is written when
+//! an input is invalid or a simulation fails.
 
 use super::output::OutputDir;
 use super::plot::{LineChart, Series};
+use super::run::Integrator;
 use super::table::Table;
 use super::CliError;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -34,6 +36,9 @@ pub struct Args {
     /// gust amplitude scatter); 0 = nominal runs only.
     #[arg(long, default_value_t = DEFAULT_DISPERSED_RUNS)]
     pub dispersions: usize,
+    /// Integration mode of the landing simulations (docs/integration.md).
+    #[arg(long, value_enum, default_value = "fast")]
+    pub integrator: Integrator,
     /// Output folder.
     #[arg(long, default_value = "out/life")]
     pub out: PathBuf,
@@ -95,6 +100,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
     config.checks_every = args.checks_every;
     config.seed = args.seed;
     config.dispersion.runs = args.dispersions;
+    config.integrator = args.integrator.method();
     let report = compute(&config)?;
 
     let mut dir = OutputDir::create(&args.out)?;

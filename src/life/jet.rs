@@ -10,6 +10,7 @@ use crate::phm::{
     LifeModel, MonteCarloConfig, ParticleFilter, PhmModel, PrognosticMetrics, RulDistribution,
     RulPrediction, TreadGauge, WearDistribution, DEFAULT_MAX_LANDINGS,
 };
+use crate::sim::IntegrationMethod;
 use crate::wear::TreadParams;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -59,11 +60,15 @@ pub struct LifeConfig {
     pub gauge_noise_m: f64,
     /// Tire lives in the simulated sequence, − (1–10; default 2).
     pub tire_lives: usize,
+    /// Integration method of the landing simulations (default `Fast` \[D\]: the fast mode
+    /// matches the RK4 reference within 2 % on worn volume per tire, `rollout-sim`'s
+    /// `tests/it/fast.rs`, at ≈ 1/20 of the run time).
+    pub integrator: IntegrationMethod,
 }
 
 impl LifeConfig {
     /// The reference life: C7 default mix, a check every 25 landings, seed 1, the reference
-    /// dispersion, 10,000 Monte Carlo samples, 0.1 mm gauge, two tire lives.
+    /// dispersion, 10,000 Monte Carlo samples, 0.1 mm gauge, two tire lives, fast integrator.
     ///
     /// ```
     /// let c = rollout::life::LifeConfig::reference();
@@ -78,6 +83,7 @@ impl LifeConfig {
             monte_carlo_samples: DEFAULT_MONTE_CARLO_SAMPLES,
             gauge_noise_m: DEFAULT_GAUGE_NOISE_M,
             tire_lives: DEFAULT_TIRE_LIVES,
+            integrator: IntegrationMethod::Fast,
         }
     }
 
@@ -124,7 +130,7 @@ pub fn simulate_conditions(
     let mut jobs = Vec::with_capacity(config.simulation_count());
     for (stream, condition) in LIFE_CONDITIONS.iter().enumerate() {
         for s in dispersed_scenarios(*condition, &config.dispersion, config.seed, stream as u64)? {
-            jobs.push((*condition, s));
+            jobs.push((*condition, s.with_integrator(config.integrator)));
         }
     }
     let phm = PhmModel::reference();
