@@ -12,11 +12,12 @@
 //!
 //! # Pipeline
 //!
-//! 1. **Scenarios** ([`condition_scenario`]): one C5 scenario per landing-condition class —
-//!    runway dry/wet × gust calm/bump/constant, and dry constant gust with a steering jam at
-//!    5 s and the stand-by differential brakes after 1 s — with the flight-data recorder at
-//!    [`FLIGHT_DATA_RATE_HZ`]. [`Dispersion`] adds seeded scatter of the touchdown speed and the
-//!    gust amplitude.
+//! 1. **Scenarios** ([`condition_scenario`]): one C5 scenario per landing-condition class, from
+//!    campaign C5's own builder — runway dry/wet × gust calm/bump/constant, and dry constant
+//!    gust with a steering jam at 5 s and the stand-by differential brakes after 1 s — with the
+//!    tread model on and the flight-data recorder at [`FLIGHT_DATA_RATE_HZ`]. [`Dispersion`]
+//!    adds seeded scatter of the touchdown speed and the gust amplitude; the landings run in
+//!    the simulator's fast mode by default ([`LifeConfig::integrator`]).
 //! 2. **Flight data** ([`FlightDataRecorder`], an [`Observer`](crate::sim::Observer)): a
 //!    [`LandingRecord`](crate::phm::LandingRecord) with only the signals an aircraft records —
 //!    ground speed, main-wheel speeds, brake pressures, a normal-load estimate, the runway

@@ -362,3 +362,58 @@ fn bad_life_settings_are_input_errors() {
     assert!(stderr(&out).contains("checks_every"), "{}", stderr(&out));
     assert!(!out_dir.exists());
 }
+
+#[test]
+fn condition_simulations_do_not_depend_on_the_thread_count() {
+    let mut config = LifeConfig::reference();
+    config.dispersion = Dispersion::none();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .expect("one worker thread");
+    let serial = pool
+        .install(|| simulate_conditions(&config, &|_| {}))
+        .expect("serial run");
+    assert_eq!(serial.as_slice(), nominal_landings());
+}
+
+#[test]
+fn campaign_phm_writes_the_c6_table_of_every_c5_scenario() {
+    let dir = temp_dir("campaign-phm");
+    let out = rollout(&["campaign", "phm", "--out", dir.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let csv = std::fs::read_to_string(dir.join("phm").join("phm.csv")).expect("phm.csv");
+    // Seven C5 scenarios × two main tires, plus the header.
+    assert_eq!(csv.lines().count(), 1 + 2 * LIFE_CONDITIONS.len(), "{csv}");
+    assert!(csv
+        .lines()
+        .any(|l| l.starts_with("dry-symmetric-braking,left,")));
+    for f in ["phm.md", "phm.svg"] {
+        assert!(dir.join("phm").join(f).is_file(), "{f} missing");
+    }
+}
+
+#[test]
+fn campaign_life_writes_the_c7_figures() {
+    let dir = temp_dir("campaign-life");
+    let out = rollout(&["campaign", "life", "--out", dir.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let life: Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("life").join("life.json")).expect("life.json"),
+    )
+    .expect("JSON");
+    let (p05, mean, p95) = (
+        life["rul_landings_p05"].as_f64().unwrap(),
+        life["rul_landings_mean"].as_f64().unwrap(),
+        life["rul_landings_p95"].as_f64().unwrap(),
+    );
+    assert!(p05 <= mean && mean <= p95, "{p05} {mean} {p95}");
+    for f in [
+        "worn_volume.svg",
+        "checks.svg",
+        "rul_distribution.svg",
+        "rul.md",
+    ] {
+        assert!(dir.join("life").join(f).is_file(), "{f} missing");
+    }
+}
