@@ -47,15 +47,15 @@ pub const FAST_MAX_LEVEL: u32 = 7;
 pub const FAST_COARSEN_BELOW: f64 = 0.2;
 
 /// One Heun–Euler 2(1) step of `y' = f(t, y)` from `(t, y)` with step `h`, starting from the
-/// already evaluated `f0 = f(t, y)`. Returns the new (second-order) state and the error
-/// estimate: its difference to the embedded Euler solution.
+/// already evaluated `f0 = f(t, y)`. Returns the new (second-order) state and the embedded
+/// Euler solution y + h·f0; their difference is the error estimate.
 ///
 /// ```
 /// use rollout_sim::heun_euler_step;
-/// // y' = −y from y(0) = 1, one step of 0.1: y' = 1 − h + h²/2, estimate h²/2
-/// let (y, err) = heun_euler_step(0.0, 1.0_f64, 0.1, -1.0, |_, y: &f64| -*y);
+/// // y' = −y from y(0) = 1, one step of 0.1: y' = 1 − h + h²/2, Euler 1 − h
+/// let (y, euler) = heun_euler_step(0.0, 1.0_f64, 0.1, -1.0, |_, y: &f64| -*y);
 /// assert!((y - 0.905).abs() < 1e-12);
-/// assert!((err - 0.005).abs() < 1e-12);
+/// assert!((euler - 0.9).abs() < 1e-12);
 /// assert!((y - (-0.1f64).exp()).abs() < 2e-4); // local error ≈ h³/6
 /// ```
 #[inline]
@@ -66,10 +66,10 @@ pub fn heun_euler_step<S: OdeState>(
     f0: S,
     mut f: impl FnMut(f64, &S) -> S,
 ) -> (S, S) {
-    let k2 = f(t + h, &(y + f0 * h));
+    let euler = y + f0 * h;
+    let k2 = f(t + h, &euler);
     let next = y + (f0 + k2) * (0.5 * h);
-    let err = (k2 + f0 * -1.0) * (0.5 * h);
-    (next, err)
+    (next, euler)
 }
 
 /// Work counters of a fast run (for benchmarks and the docs).
@@ -100,7 +100,7 @@ pub struct FastStats {
 ///         y,
 ///         0.01,
 ///         |t, y: &f64| (-1000.0 * (*y - t.cos()), ()),
-///         &|e: &f64, _: &f64, _: &f64| e.abs() / 1e-6,
+///         &|low: &f64, high: &f64, _: &f64| (high - low).abs() / 1e-6,
 ///         &|y| y,
 ///     );
 ///     y = next;
@@ -127,8 +127,9 @@ impl FastStepper {
     /// outputs at `(t, y)` (the first evaluation, as [`crate::rk4_step`] does).
     ///
     /// * `f(t, y)` → (derivative, outputs);
-    /// * `err(e, y0, y1)` → the scaled norm of the error estimate `e` of a sub-step from `y0`
-    ///   to `y1` (≤ 1 accepts);
+    /// * `err(low, high, y0)` → the scaled norm of the error estimate `high − low` of a
+    ///   sub-step from `y0` (`high` the second-order state it ends in, `low` the embedded
+    ///   first-order one; ≤ 1 accepts);
     /// * `project(y)` → the state after an accepted sub-step (physical limits).
     pub fn step<S, O, F, E, P>(
         &mut self,
@@ -198,8 +199,8 @@ impl FastStepper {
             }
         };
         self.stats.evaluations += 1;
-        let (next, e) = heun_euler_step(t, y, h, f0, &mut *f);
-        let norm = err(&e, &y, &next);
+        let (next, euler) = heun_euler_step(t, y, h, f0, &mut *f);
+        let norm = err(&euler, &next, &y);
         // A NaN norm is a rejection too (refine; at the finest level the blow-up is returned
         // for the caller's finiteness check).
         if norm <= 1.0 || level >= FAST_MAX_LEVEL {

@@ -68,6 +68,24 @@ pub fn steps_per_period(step_s: f64, rate_hz: f64) -> Option<u64> {
 }
 
 impl IntegratorSettings {
+    /// The step of the run loop, s: where states are sampled, metrics taken, samples
+    /// recorded and the stop detected — `step_s` in the reference mode, one controller
+    /// period in the fast mode (which sub-steps inside it). A recorder rate must divide it.
+    ///
+    /// ```
+    /// use rollout_sim::{IntegrationMethod, IntegratorSettings};
+    /// let mut s = IntegratorSettings::default();
+    /// assert!((s.loop_step_s() - 1e-4).abs() < 1e-15);
+    /// s.method = IntegrationMethod::Fast;
+    /// assert!((s.loop_step_s() - 1e-3).abs() < 1e-15);
+    /// ```
+    pub fn loop_step_s(&self) -> f64 {
+        match self.method {
+            IntegrationMethod::Rk4 => self.step_s,
+            IntegrationMethod::Fast => 1.0 / self.controller_rate_hz,
+        }
+    }
+
     /// Checks the ranges and that the controller period is a whole number of steps.
     pub fn validate(&self, path: &str) -> Result<(), ScenarioError> {
         check_range(&format!("{path}.step_s"), self.step_s, 1e-6, 1e-3)?;

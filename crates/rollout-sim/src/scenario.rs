@@ -569,10 +569,7 @@ impl Scenario {
         check_range("stop.time_cap_s", self.stop.time_cap_s, 0.01, 600.0)?;
         check_range("recorder.rate_hz", self.recorder.rate_hz, 0.0, 10_000.0)?;
         // The fast mode steps by whole controller periods (crate::fast).
-        let record_step_s = match self.integrator.method {
-            IntegrationMethod::Rk4 => self.integrator.step_s,
-            IntegrationMethod::Fast => period,
-        };
+        let record_step_s = self.integrator.loop_step_s();
         if self.recorder.rate_hz > 0.0
             && steps_per_period(record_step_s, self.recorder.rate_hz).is_none()
         {

@@ -132,10 +132,7 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
     let sc = scenario;
     let method = sc.integrator.method;
     // The fast mode's macro step is one controller period (sub-steps are its own business).
-    let h = match method {
-        IntegrationMethod::Rk4 => sc.integrator.step_s,
-        IntegrationMethod::Fast => 1.0 / sc.integrator.controller_rate_hz,
-    };
+    let h = sc.integrator.loop_step_s();
     let mut fast = FastStepper::new();
     let ctrl_steps = steps_per_period(h, sc.integrator.controller_rate_hz).ok_or_else(|| {
         ScenarioError::invalid(

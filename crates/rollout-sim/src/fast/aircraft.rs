@@ -29,124 +29,177 @@ mod tol {
     pub const ACTUATOR_ANGLE_RAD: f64 = 1e-5;
     /// Steering rate, rad/s.
     pub const ACTUATOR_RATE_RAD_S: f64 = 1e-3;
+    /// Tread surface and bulk temperatures, K.
+    pub const TREAD_TEMPERATURE_K: f64 = 1e-2;
+    /// Worn tread volume, m³ (1e-5 cm³; a landing wears ≈ 1 cm³ per main tire).
+    pub const WORN_VOLUME_M3: f64 = 1e-11;
+    /// Flat-spot depth, m (a touchdown skid leaves ≈ 2e-5 m).
+    pub const FLAT_SPOT_M: f64 = 1e-9;
 }
 
 /// Relative error tolerance of the fast mode \[E\].
 pub(crate) const RELATIVE_TOLERANCE: f64 = 1e-4;
 
-/// The scaled max-norm of an error estimate `e` of a sub-step from `y0` to `y1`: the largest
-/// |eᵢ|/(atolᵢ + rtol·max(|y0ᵢ|, |y1ᵢ|)) over the physical states (≤ 1 accepts the sub-step).
-/// The work ledger and states without a tolerance here are not error-controlled (they are
-/// carried along and integrated to second order).
+/// The scaled max-norm of the error estimate `high − low` of a sub-step from `y0`: the
+/// largest |highᵢ − lowᵢ|/(atolᵢ + rtol·max(|y0ᵢ|, |highᵢ|)) over the physical states (≤ 1
+/// accepts the sub-step), including each tread's temperatures, worn volume and flat spot.
+/// The work ledger, the tread's bookkeeping integrals and any state without a tolerance here
+/// are not error-controlled (they are carried along and integrated to second order).
 pub(crate) fn aircraft_error_norm(
-    e: &AircraftState,
+    low: &AircraftState,
+    high: &AircraftState,
     y0: &AircraftState,
-    y1: &AircraftState,
 ) -> f64 {
-    let mut worst: f64 = 0.0;
-    let mut acc = |err: f64, a: f64, b: f64, atol: f64| {
-        let r = err.abs() / (atol + RELATIVE_TOLERANCE * a.abs().max(b.abs()));
-        // NaN propagates as a rejection (f64::max would drop it).
-        if r.is_nan() || r > worst {
-            worst = r;
-        }
-    };
-    let v3 = |acc: &mut dyn FnMut(f64, f64, f64, f64), e: Vec3, a: Vec3, b: Vec3, atol: f64| {
-        acc(e.x, a.x, b.x, atol);
-        acc(e.y, a.y, b.y, atol);
-        acc(e.z, a.z, b.z, atol);
-    };
-    let (eb, ab, bb) = (&e.body, &y0.body, &y1.body);
-    v3(
-        &mut acc,
-        eb.position_runway_m,
-        ab.position_runway_m,
-        bb.position_runway_m,
+    let mut n = Norm(0.0);
+    let (l, h, a) = (&low.body, &high.body, &y0.body);
+    n.vec3(
+        l.position_runway_m,
+        h.position_runway_m,
+        a.position_runway_m,
         tol::POSITION_M,
     );
-    v3(
-        &mut acc,
-        eb.velocity_runway_m_s,
-        ab.velocity_runway_m_s,
-        bb.velocity_runway_m_s,
+    n.vec3(
+        l.velocity_runway_m_s,
+        h.velocity_runway_m_s,
+        a.velocity_runway_m_s,
         tol::VELOCITY_M_S,
     );
-    v3(
-        &mut acc,
-        eb.euler_rad,
-        ab.euler_rad,
-        bb.euler_rad,
-        tol::ANGLE_RAD,
-    );
-    v3(
-        &mut acc,
-        eb.rates_body_rad_s,
-        ab.rates_body_rad_s,
-        bb.rates_body_rad_s,
+    n.vec3(l.euler_rad, h.euler_rad, a.euler_rad, tol::ANGLE_RAD);
+    n.vec3(
+        l.rates_body_rad_s,
+        h.rates_body_rad_s,
+        a.rates_body_rad_s,
         tol::RATE_RAD_S,
     );
-    for (le, la, lb) in [
-        (&e.nose_leg, &y0.nose_leg, &y1.nose_leg),
-        (&e.main_legs.left, &y0.main_legs.left, &y1.main_legs.left),
-        (&e.main_legs.right, &y0.main_legs.right, &y1.main_legs.right),
+    for (l, h, a) in [
+        (&low.nose_leg, &high.nose_leg, &y0.nose_leg),
+        (
+            &low.main_legs.left,
+            &high.main_legs.left,
+            &y0.main_legs.left,
+        ),
+        (
+            &low.main_legs.right,
+            &high.main_legs.right,
+            &y0.main_legs.right,
+        ),
     ] {
-        acc(
-            le.axle_height_m,
-            la.axle_height_m,
-            lb.axle_height_m,
+        n.add(
+            l.axle_height_m,
+            h.axle_height_m,
+            a.axle_height_m,
             tol::AXLE_HEIGHT_M,
         );
-        acc(
-            le.axle_velocity_m_s,
-            la.axle_velocity_m_s,
-            lb.axle_velocity_m_s,
+        n.add(
+            l.axle_velocity_m_s,
+            h.axle_velocity_m_s,
+            a.axle_velocity_m_s,
             tol::AXLE_VELOCITY_M_S,
         );
-        acc(le.walk_m, la.walk_m, lb.walk_m, tol::AXLE_HEIGHT_M);
-        acc(
-            le.walk_rate_m_s,
-            la.walk_rate_m_s,
-            lb.walk_rate_m_s,
+        n.add(l.walk_m, h.walk_m, a.walk_m, tol::AXLE_HEIGHT_M);
+        n.add(
+            l.walk_rate_m_s,
+            h.walk_rate_m_s,
+            a.walk_rate_m_s,
             tol::AXLE_VELOCITY_M_S,
         );
     }
-    let (we, wa, wb) = (
-        &e.wheel_speed_rad_s,
+    let (l, h, a) = (
+        &low.wheel_speed_rad_s,
+        &high.wheel_speed_rad_s,
         &y0.wheel_speed_rad_s,
-        &y1.wheel_speed_rad_s,
     );
-    acc(we.left, wa.left, wb.left, tol::WHEEL_SPEED_RAD_S);
-    acc(we.right, wa.right, wb.right, tol::WHEEL_SPEED_RAD_S);
-    let (be, ba, bb) = (&e.brakes, &y0.brakes, &y1.brakes);
-    acc(
-        be.left.pressure_pa,
-        ba.left.pressure_pa,
-        bb.left.pressure_pa,
+    n.add(l.left, h.left, a.left, tol::WHEEL_SPEED_RAD_S);
+    n.add(l.right, h.right, a.right, tol::WHEEL_SPEED_RAD_S);
+    let (l, h, a) = (&low.brakes, &high.brakes, &y0.brakes);
+    n.add(
+        l.left.pressure_pa,
+        h.left.pressure_pa,
+        a.left.pressure_pa,
         tol::PRESSURE_PA,
     );
-    acc(
-        be.right.pressure_pa,
-        ba.right.pressure_pa,
-        bb.right.pressure_pa,
+    n.add(
+        l.right.pressure_pa,
+        h.right.pressure_pa,
+        a.right.pressure_pa,
         tol::PRESSURE_PA,
     );
-    acc(
-        e.rudder.angle_rad,
+    n.add(
+        low.rudder.angle_rad,
+        high.rudder.angle_rad,
         y0.rudder.angle_rad,
-        y1.rudder.angle_rad,
         tol::ACTUATOR_ANGLE_RAD,
     );
-    acc(
-        e.steering.angle_rad,
+    n.add(
+        low.steering.angle_rad,
+        high.steering.angle_rad,
         y0.steering.angle_rad,
-        y1.steering.angle_rad,
         tol::ACTUATOR_ANGLE_RAD,
     );
-    acc(
-        e.steering.rate_rad_s,
+    n.add(
+        low.steering.rate_rad_s,
+        high.steering.rate_rad_s,
         y0.steering.rate_rad_s,
-        y1.steering.rate_rad_s,
         tol::ACTUATOR_RATE_RAD_S,
     );
-    worst
+    for (l, h, a) in [
+        (&low.tread.nose, &high.tread.nose, &y0.tread.nose),
+        (
+            &low.tread.main.left,
+            &high.tread.main.left,
+            &y0.tread.main.left,
+        ),
+        (
+            &low.tread.main.right,
+            &high.tread.main.right,
+            &y0.tread.main.right,
+        ),
+    ] {
+        n.add(
+            l.surface_temp_k,
+            h.surface_temp_k,
+            a.surface_temp_k,
+            tol::TREAD_TEMPERATURE_K,
+        );
+        n.add(
+            l.bulk_temp_k,
+            h.bulk_temp_k,
+            a.bulk_temp_k,
+            tol::TREAD_TEMPERATURE_K,
+        );
+        n.add(
+            l.worn_volume_m3,
+            h.worn_volume_m3,
+            a.worn_volume_m3,
+            tol::WORN_VOLUME_M3,
+        );
+        n.add(
+            l.flat_spot_depth_m,
+            h.flat_spot_depth_m,
+            a.flat_spot_depth_m,
+            tol::FLAT_SPOT_M,
+        );
+    }
+    n.0
+}
+
+/// A running scaled max-norm.
+struct Norm(f64);
+
+impl Norm {
+    #[inline(always)]
+    fn add(&mut self, low: f64, high: f64, y0: f64, atol: f64) {
+        let r = (high - low).abs() / (atol + RELATIVE_TOLERANCE * y0.abs().max(high.abs()));
+        // NaN propagates as a rejection (f64::max would drop it).
+        if r.is_nan() || r > self.0 {
+            self.0 = r;
+        }
+    }
+
+    #[inline(always)]
+    fn vec3(&mut self, low: Vec3, high: Vec3, y0: Vec3, atol: f64) {
+        self.add(low.x, high.x, y0.x, atol);
+        self.add(low.y, high.y, y0.y, atol);
+        self.add(low.z, high.z, y0.z, atol);
+    }
 }
