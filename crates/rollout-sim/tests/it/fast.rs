@@ -8,13 +8,19 @@
 //! an absolute floor where a metric can be near zero: 1 ms on times (the fast mode locates
 //! events and the stop on the 1 ms controller grid), 1e-3 deg on yaw, 1 mm on lengths; a
 //! locked-wheel time accumulates in controller periods and each lock episode can gain or lose
-//! one period at either end, so its floor is 2 ms per wheel.
+//! one period at either end, so its floor is 2 ms per wheel. The scheduled events the issue
+//! names (brakes on, gust onset, failure, stand-by activation) must be located within 1 ms of
+//! the reference's.
 
 use rayon::prelude::*;
 use rollout_control::{EnabledAxes, FailureSchedule, Reconfiguration, SteeringFailureMode};
 use rollout_sim::{
-    simulate, Failure, Gust, GustParams, IntegrationMethod, Runway, Scenario, Summary,
+    simulate, Event, EventKind, Failure, Gust, GustParams, IntegrationMethod, Runway, Scenario,
+    Summary,
 };
+
+/// Events must be located to within one controller period, s (issue 10), plus rounding.
+const EVENT_TOLERANCE_S: f64 = 1e-3 + 1e-9;
 
 /// Relative tolerance on max yaw, max lateral displacement, path and time (issue 10).
 const GEOMETRY_REL: f64 = 0.005;
@@ -111,6 +117,22 @@ fn conditions() -> Vec<Scenario> {
         }
     }
     out
+}
+
+/// The time of the first event of each scheduled kind the issue names (brakes on, gust onset,
+/// failure, stand-by activation), or `None` if it did not happen. The stop is a state event:
+/// both modes detect it at the end of the first step with V < 1 m/s, but on trajectories that
+/// differ by the integration error (≈ 10 ms at the end of a 20 s run), so it is checked
+/// through the time metric (0.5 %).
+fn key_events(events: &[Event]) -> [Option<f64>; 4] {
+    let first =
+        |pred: fn(&EventKind) -> bool| events.iter().find(|e| pred(&e.kind)).map(|e| e.time_s);
+    [
+        first(|k| matches!(k, EventKind::BrakesOn)),
+        first(|k| matches!(k, EventKind::GustOnset)),
+        first(|k| matches!(k, EventKind::SteeringFailure)),
+        first(|k| matches!(k, EventKind::StandbyActivated)),
+    ]
 }
 
 /// |fast − reference| ≤ max(rel·|reference|, floor); returns the deviation in units of the
@@ -210,11 +232,24 @@ fn fast_mode_matches_the_reference_on_the_default_c2_and_c3_conditions() {
         .into_par_iter()
         .map(|s| {
             let reference = simulate(&s.clone().with_integrator(IntegrationMethod::Rk4))
-                .expect("reference run")
-                .summary;
-            let fast = simulate(&s.clone().with_integrator(IntegrationMethod::Fast))
-                .expect("fast run")
-                .summary;
+                .expect("reference run");
+            let fast =
+                simulate(&s.clone().with_integrator(IntegrationMethod::Fast)).expect("fast run");
+            for (f, r) in key_events(&fast.events)
+                .into_iter()
+                .zip(key_events(&reference.events))
+            {
+                match (f, r) {
+                    (Some(f), Some(r)) => assert!(
+                        (f - r).abs() <= EVENT_TOLERANCE_S,
+                        "{}: event at {f} s in the fast mode, {r} s in the reference",
+                        s.name
+                    ),
+                    (None, None) => {}
+                    _ => panic!("{}: an event happened in one mode only", s.name),
+                }
+            }
+            let (reference, fast) = (reference.summary, fast.summary);
             assert_eq!(fast.stop_reason, reference.stop_reason, "{}", s.name);
             assert_eq!(
                 fast.corridor_excursion, reference.corridor_excursion,
