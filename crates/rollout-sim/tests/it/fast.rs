@@ -289,3 +289,38 @@ fn fast_mode_matches_the_reference_on_the_default_c2_and_c3_conditions() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// Heun–Euler is second order: on y' = y·cos t, y(0) = 1 (exact y = exp(sin t)), halving the
+/// step divides the global error at t = 2 by ≈ 4 (the estimate's own order, 1, is why the
+/// embedded Euler solution alone would only halve it).
+#[test]
+fn heun_euler_converges_at_second_order() {
+    let global_error = |n: u32| {
+        let h = 2.0 / f64::from(n);
+        let mut y = 1.0_f64;
+        for i in 0..n {
+            let t = f64::from(i) * h;
+            let f = |t: f64, y: &f64| *y * t.cos();
+            y = rollout_sim::heun_euler_step(t, y, h, f(t, &y), f).0;
+        }
+        (y - 2f64.sin().exp()).abs()
+    };
+    for n in [50, 100, 200] {
+        let ratio = global_error(n) / global_error(2 * n);
+        assert!((ratio - 4.0).abs() < 0.2, "error ratio {ratio} at n = {n}");
+    }
+}
+
+/// The fast mode samples the run loop once per controller period, so a recorder faster than
+/// the controllers is rejected with the field named (the reference accepts it: 1e-4 s steps).
+#[test]
+fn fast_mode_rejects_a_recorder_faster_than_the_controllers() {
+    let mut s = Scenario::default_scenario();
+    s.recorder.rate_hz = 10_000.0;
+    assert!(s.validate().is_ok());
+    let s = s.with_integrator(IntegrationMethod::Fast);
+    assert!(matches!(
+        s.validate(),
+        Err(rollout_sim::ScenarioError::Invalid { ref path, .. }) if path == "recorder.rate_hz"
+    ));
+}
