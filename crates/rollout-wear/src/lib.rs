@@ -32,8 +32,17 @@
 //!   dilutes θ (it engulfs bulk rubber); a shrinking heated area hands its excess heat to the
 //!   bulk; worn-off rubber leaves at T_s and takes its excess θ·ρc per unit volume with it
 //!   (ablation). Stored heat [`stored_heat_j`] changes by heat in − convection − ablation.
+//! * **Decomposition limit** \[S\]\[E\]: the layer cannot pass the pyrolysis temperature of
+//!   the rubber T_dec (400 °C; tire-rubber thermogravimetry): within 10 K of it the heat that
+//!   would heat the layer further, C_s·max(0, dT_s/dt), leaves with the decomposition
+//!   products (smoothstep onset; counted in the ablated heat).
 //! * **Hardness** \[S\]: S(T) = S23 − 0.1·(T − 23 °C); H = E(S) by Gent's relation
-//!   E = 0.0981·(56 + 7.62336·S)/(0.137505·(254 − 2.54·S)) MPa ([`gent_modulus_pa`]).
+//!   E = 0.0981·(56 + 7.62336·S)/(0.137505·(254 − 2.54·S)) MPa ([`gent_modulus_pa`]), at
+//!   min(T, T_dec): H ≥ H(T_dec), the hottest admissible hardness.
+//! * **Admissible samples**: speeds beyond ±[`MAX_SPEED_M_S`] (150 m/s) are clamped by
+//!   [`rates`] and rejected by [`ContactSample::validate`]; the heated area's rate is zero
+//!   while φ is outside [0, 1]. Both keep the model bounded on the unphysical samples of an
+//!   RK4 stage of a stiff vehicle transient (docs/wear.md §4).
 //! * **Wear** \[S\]: Archard dV/dt = k_w·Fn·|V_slip|/H(T_s) (McCarty, NASA TN D-6963: wear grows
 //!   with slip and is linear in distance at constant slip). Locked wheel (λ > 0.9, smoothstep
 //!   blend): the flat spot deepens by w_lock·(dV/dt)/A_patch.
@@ -62,8 +71,11 @@ pub use model::{
     heated_fraction_target, lock_weight, rates, stored_heat_j, surface_heat_capacity_j_k,
     TreadEvaluation,
 };
-pub use params::{gent_modulus_pa, TreadParams, SHORE_A_MAX, SHORE_REFERENCE_K, STABILITY_MARGIN};
+pub use params::{
+    gent_modulus_pa, TreadParams, DECOMPOSITION_BLEND_K, DECOMPOSITION_TEMP_K, SHORE_A_MAX,
+    SHORE_REFERENCE_K, STABILITY_MARGIN,
+};
 pub use patch::{ContactPatch, PatchSource, AREA_FACTOR, LENGTH_FACTOR};
-pub use sample::{ContactSample, AMBIENT_MAX_K, AMBIENT_MIN_K};
+pub use sample::{ContactSample, AMBIENT_MAX_K, AMBIENT_MIN_K, MAX_SPEED_M_S};
 pub use state::TreadState;
 pub use stepper::{rk4_step, TreadModel, MAX_SUBSTEP_S};

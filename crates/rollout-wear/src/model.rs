@@ -3,7 +3,7 @@
 
 use crate::params::TreadParams;
 use crate::patch::ContactPatch;
-use crate::sample::ContactSample;
+use crate::sample::{ContactSample, MAX_SPEED_M_S};
 use crate::state::TreadState;
 
 /// Everything the model computes for one (state, sample): the derivative and the quantities a
@@ -28,7 +28,7 @@ pub struct TreadEvaluation {
     pub heated_depth_m: f64,
     /// Convective heat loss of the whole tread \[W\].
     pub convection_w: f64,
-    /// Shore A hardness at the surface temperature \[Shore A\].
+    /// Shore A hardness at the surface temperature (at most T_dec) \[Shore A\].
     pub shore_a: f64,
     /// Archard hardness H(T_s) \[Pa\].
     pub hardness_pa: f64,
@@ -44,7 +44,9 @@ pub struct TreadEvaluation {
 ///
 /// This is what the simulator calls inside its RK4 for every tire. Inputs are not validated
 /// here (validate samples with [`ContactSample::validate`] where they are made); a negative
-/// load is treated as 0 and the slip ratio is clamped to [−1, 1].
+/// load is treated as 0, the slip ratio is clamped to [−1, 1] and the three speeds to
+/// ±[`MAX_SPEED_M_S`](crate::MAX_SPEED_M_S) (the admissible range: an RK4 stage of a stiff
+/// vehicle transient may carry far larger, unphysical speeds).
 ///
 /// ```
 /// use rollout_wear::{rates, ContactSample, TreadParams, TreadState};
@@ -137,23 +139,34 @@ pub fn evaluate(p: &TreadParams, s: &TreadState, c: &ContactSample) -> TreadEval
     let load = c.load_n.max(0.0);
     let in_contact = if load > 0.0 { 1.0 } else { 0.0 };
     let patch = ContactPatch::from_sample(p, c);
+    // Admissible kinematics (see `MAX_SPEED_M_S`): keeps every rate bounded on the
+    // unphysical samples an RK4 stage of a stiff vehicle transient can produce.
+    let rolling_speed = c.rolling_speed_m_s.clamp(-MAX_SPEED_M_S, MAX_SPEED_M_S);
+    let vsx = c.slip_velocity_x_m_s.clamp(-MAX_SPEED_M_S, MAX_SPEED_M_S);
+    let vsy = c.slip_velocity_y_m_s.clamp(-MAX_SPEED_M_S, MAX_SPEED_M_S);
 
     // Heat generation and partition.
-    let friction_power_w =
-        (c.force_x_n * c.slip_velocity_x_m_s).abs() + (c.force_y_n * c.slip_velocity_y_m_s).abs();
+    let friction_power_w = (c.force_x_n * vsx).abs() + (c.force_y_n * vsy).abs();
     let partition = heat_partition(p, c.slip_ratio);
     let heat_in = partition * friction_power_w;
 
     // Heated area: relaxes toward φ*(λ) over one tread circumference of rolled ground.
+    // The area is a function of the clamped fraction, so its rate is the fraction's rate only
+    // inside [0, 1]: outside (an RK4 overshoot) the fraction relaxes back while the area, and
+    // the heat the released-area term hands to the bulk, stay put.
     let a_p = p.reference_patch_area_m2();
     let a_band = p.band_area_m2();
     let phi = s.heated_fraction.clamp(0.0, 1.0);
     let area = a_p + (a_band - a_p) * phi;
     let phi_rate = in_contact
         * (heated_fraction_target(p, c.slip_ratio) - s.heated_fraction)
-        * c.rolling_speed_m_s.abs()
+        * rolling_speed.abs()
         / p.circumference_m();
-    let area_rate = (a_band - a_p) * phi_rate;
+    let area_rate = if (0.0..=1.0).contains(&s.heated_fraction) {
+        (a_band - a_p) * phi_rate
+    } else {
+        0.0
+    };
 
     // Heated layer: depth grows with the contact time.
     let tau_rate = in_contact;
@@ -165,11 +178,8 @@ pub fn evaluate(p: &TreadParams, s: &TreadState, c: &ContactSample) -> TreadEval
 
     // Wear.
     // Physical slip speeds cannot overflow the square; hypot is several times slower.
-    let slip_speed = (c.slip_velocity_x_m_s * c.slip_velocity_x_m_s
-        + c.slip_velocity_y_m_s * c.slip_velocity_y_m_s)
-        .sqrt()
-        * in_contact;
-    let shore_a = p.shore_a(s.surface_temp_k);
+    let slip_speed = (vsx * vsx + vsy * vsy).sqrt() * in_contact;
+    let shore_a = p.shore_a(s.surface_temp_k.min(p.decomposition_temp_k));
     let hardness_pa = crate::params::gent_modulus_pa(shore_a);
     let wear_rate = p.wear_coefficient * load * slip_speed / hardness_pa;
     let w_lock = lock_weight(p, c.slip_ratio);
@@ -191,8 +201,13 @@ pub fn evaluate(p: &TreadParams, s: &TreadState, c: &ContactSample) -> TreadEval
     // Worn-off rubber leaves at the surface temperature: it takes the layer's excess with it.
     let q_ablation = theta * rc * wear_rate;
     let e_s_rate = heat_in - q_conv_s - q_sb - q_release - q_ablation;
-    let theta_rate = (e_s_rate - theta * c_s_rate) / c_s;
+    let theta_rate_free = (e_s_rate - theta * c_s_rate) / c_s;
     let bulk_rate = (q_sb + q_release - q_conv_b) / c_b;
+    // Decomposition limit: near and at T_dec the heat that would heat the layer further
+    // leaves with the pyrolysis products (the layer is pinned at T_dec, never above).
+    let q_decomposition =
+        p.decomposition_weight(s.surface_temp_k) * (c_s * (bulk_rate + theta_rate_free)).max(0.0);
+    let theta_rate = theta_rate_free - q_decomposition / c_s;
 
     TreadEvaluation {
         derivative: TreadState {
@@ -203,7 +218,7 @@ pub fn evaluate(p: &TreadParams, s: &TreadState, c: &ContactSample) -> TreadEval
             friction_work_j: friction_power_w,
             heat_into_tire_j: heat_in,
             convected_heat_j: q_conv_s + q_conv_b,
-            ablated_heat_j: q_ablation,
+            ablated_heat_j: q_ablation + q_decomposition,
             sliding_distance_m: slip_speed,
             contact_time_s: tau_rate,
             heated_fraction: phi_rate,

@@ -64,8 +64,20 @@ pub struct TreadParams {
     /// Fall of the Shore A hardness per kelvin above 23 °C \[1/K\]. Default 0.1 \[S, weak\].
     pub shore_a_slope_per_k: f64,
     /// Lowest Shore A hardness the temperature law may reach (keeps Gent's relation in its
-    /// range at extreme temperatures) \[Shore A\]. Default 10 \[E\].
+    /// range at extreme temperatures) \[Shore A\]. Default 10 \[E\]; not reached below the
+    /// decomposition temperature with the default law (S(400 °C) = 24.3).
     pub shore_a_min: f64,
+    /// Thermal decomposition (pyrolysis) temperature of the tread rubber T_dec \[K\]: the
+    /// highest temperature the heated layer can reach. At T_dec the layer is pinned: heat that
+    /// would raise it further leaves with the decomposition products (counted as ablated
+    /// heat), and the hardness never falls below H(T_dec), the hottest admissible hardness.
+    /// Default 673.15 (400 °C) \[S\]\[E\]: thermogravimetry of tire rubber puts the main
+    /// mass-loss peaks at ≈ 380 °C (NR) and 440–460 °C (SBR/BR) (Williams & Besler, Fuel 74,
+    /// 1995), above the reversion (140 °C) and degradation (200 °C) onsets of MODEL.md §10,
+    /// which take minutes rather than the milliseconds of a skid. Scenario files written
+    /// before this field existed get the default.
+    #[serde(default = "default_decomposition_temp_k")]
+    pub decomposition_temp_k: f64,
     /// Archard wear coefficient k_w \[-\] in dV/dt = k_w·Fn·|V_slip|/H(T).
     /// Default 1.4e-5 \[E\], *calibrated* to ≈ 4 cm³ per typical dry landing (docs/wear.md).
     pub wear_coefficient: f64,
@@ -74,6 +86,19 @@ pub struct TreadParams {
     pub lock_slip_ratio: f64,
     /// Width of the smooth (smoothstep) blend around `lock_slip_ratio` \[-\]. Default 0.05 \[E\].
     pub lock_blend_width: f64,
+}
+
+/// Default decomposition temperature of the tread rubber, 400 °C \[K\] (see
+/// [`TreadParams::decomposition_temp_k`]).
+pub const DECOMPOSITION_TEMP_K: f64 = 673.15;
+
+/// Width of the smooth (smoothstep) onset of the decomposition limit below T_dec \[K\].
+/// Default 10 \[E\]: keeps the right-hand side continuous for the caller's RK4 while the
+/// layer is pinned within 10 K of T_dec.
+pub const DECOMPOSITION_BLEND_K: f64 = 10.0;
+
+fn default_decomposition_temp_k() -> f64 {
+    DECOMPOSITION_TEMP_K
 }
 
 /// Gent's relation constants, E = A·(B + C·S)/(D·(F − G·S)) MPa (MODEL.md §10) \[S\].
@@ -136,6 +161,7 @@ impl TreadParams {
             shore_a_at_23c: 62.0,
             shore_a_slope_per_k: 0.1,
             shore_a_min: 10.0,
+            decomposition_temp_k: DECOMPOSITION_TEMP_K,
             wear_coefficient: 1.4e-5,
             lock_slip_ratio: 0.9,
             lock_blend_width: 0.05,
@@ -252,6 +278,12 @@ impl TreadParams {
         check_range("shore_a_at_23c", self.shore_a_at_23c, 20.0, SHORE_A_MAX)?;
         check_range("shore_a_slope_per_k", self.shore_a_slope_per_k, 0.0, 1.0)?;
         check_range("shore_a_min", self.shore_a_min, 1.0, self.shore_a_at_23c)?;
+        check_range(
+            "decomposition_temp_k",
+            self.decomposition_temp_k,
+            SHORE_REFERENCE_K + 2.0 * DECOMPOSITION_BLEND_K,
+            2_000.0,
+        )?;
         check_range("wear_coefficient", self.wear_coefficient, 0.0, 1.0)?;
         check_range("lock_blend_width", self.lock_blend_width, 1.0e-3, 0.2)?;
         check_range(
@@ -344,9 +376,33 @@ impl TreadParams {
     }
 
     /// Tread hardness H(T) used in Archard's law \[Pa\]: Young's modulus from Gent's relation
-    /// E(S) = 0.0981·(56 + 7.62336·S)/(0.137505·(254 − 2.54·S)) MPa at S = S(T) \[S\].
+    /// E(S) = 0.0981·(56 + 7.62336·S)/(0.137505·(254 − 2.54·S)) MPa at S = S(min(T, T_dec))
+    /// \[S\]: rubber is not softer than at its decomposition temperature.
     pub fn hardness_pa(&self, temperature_k: f64) -> f64 {
-        gent_modulus_pa(self.shore_a(temperature_k))
+        gent_modulus_pa(self.shore_a(temperature_k.min(self.decomposition_temp_k)))
+    }
+
+    /// The hottest admissible hardness H(T_dec) \[Pa\] \[D\]: the lowest value [`Self::hardness_pa`]
+    /// takes, so k_w·Fn·s/H(T_dec) bounds the volume any history of sliding distance s under
+    /// load Fn can wear (≈ 0.895 MPa at the defaults, S = 24.3).
+    ///
+    /// ```
+    /// use rollout_wear::TreadParams;
+    /// let p = TreadParams::reference_main();
+    /// assert!((p.min_hardness_pa() - p.hardness_pa(2_000.0)).abs() < 1e-6);
+    /// assert!(p.min_hardness_pa() < p.hardness_pa(p.decomposition_temp_k - 1.0));
+    /// ```
+    pub fn min_hardness_pa(&self) -> f64 {
+        self.hardness_pa(self.decomposition_temp_k)
+    }
+
+    /// Weight ∈ [0, 1] of the decomposition limit at surface temperature `temperature_k`:
+    /// smoothstep from 0 at T_dec − [`DECOMPOSITION_BLEND_K`] to 1 at T_dec and above \[-\].
+    pub fn decomposition_weight(&self, temperature_k: f64) -> f64 {
+        let x = ((temperature_k - (self.decomposition_temp_k - DECOMPOSITION_BLEND_K))
+            / DECOMPOSITION_BLEND_K)
+            .clamp(0.0, 1.0);
+        x * x * (3.0 - 2.0 * x)
     }
 
     /// Largest explicit step \[s\] for which every decay mode of the lumped model satisfies
@@ -360,7 +416,8 @@ impl TreadParams {
         let dilution = cd2 * kappa / (2.0 * d0 * d0);
         let conduction = self.rubber_conductivity_w_mk / (rc * d0 * self.tread_thickness_m / 2.0);
         let convection = self.convection_coefficient_w_m2k / (rc * d0);
-        let spreading = rolling_speed_m_s.abs() / self.circumference_m();
+        let spreading =
+            rolling_speed_m_s.abs().min(crate::sample::MAX_SPEED_M_S) / self.circumference_m();
         STABILITY_MARGIN / (dilution + conduction + convection + spreading)
     }
 }

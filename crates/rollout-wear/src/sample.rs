@@ -6,6 +6,14 @@ use crate::error::{check_finite, check_range, WearError};
 pub const AMBIENT_MIN_K: f64 = 173.15;
 /// Highest ambient temperature accepted by [`ContactSample::validate`] \[K\] (+100 °C).
 pub const AMBIENT_MAX_K: f64 = 373.15;
+/// Largest admissible speed of a contact, wheel-centre or slip \[m/s\]. Default 150 \[E\]:
+/// above any ground speed a tire sees (business-jet landings ≤ 80 m/s, aircraft-tire speed
+/// ratings ≤ ≈ 250 mph = 112 m/s). [`ContactSample::validate`] rejects faster samples and
+/// [`crate::rates`] clamps the speeds of a sample to ±this value: a caller's RK4 stage of a
+/// stiff vehicle transient can hand over wheel-centre speeds of 10⁵–10⁷ m/s (seen at a wheel
+/// lock in the simulator, docs/wear.md §4 "Admissible samples"), and the tread model must stay
+/// bounded on them.
+pub const MAX_SPEED_M_S: f64 = 150.0;
 
 /// The contact of one tire at one instant, in the wheel frame (docs/architecture.md).
 ///
@@ -88,13 +96,15 @@ impl ContactSample {
     }
 
     /// Rejects non-physical samples: non-finite fields, negative load or deflection,
-    /// a slip ratio above 1 (a wheel turning backwards), ambient outside −100…+100 °C.
+    /// a speed beyond ±[`MAX_SPEED_M_S`], a slip ratio above 1 (a wheel turning backwards),
+    /// ambient outside −100…+100 °C.
     pub fn validate(&self) -> Result<(), WearError> {
         check_range("load_n", self.load_n, 0.0, f64::MAX)?;
         check_range("deflection_m", self.deflection_m, 0.0, f64::MAX)?;
-        check_finite("rolling_speed_m_s", self.rolling_speed_m_s)?;
-        check_finite("slip_velocity_x_m_s", self.slip_velocity_x_m_s)?;
-        check_finite("slip_velocity_y_m_s", self.slip_velocity_y_m_s)?;
+        let v = MAX_SPEED_M_S;
+        check_range("rolling_speed_m_s", self.rolling_speed_m_s, -v, v)?;
+        check_range("slip_velocity_x_m_s", self.slip_velocity_x_m_s, -v, v)?;
+        check_range("slip_velocity_y_m_s", self.slip_velocity_y_m_s, -v, v)?;
         check_finite("force_x_n", self.force_x_n)?;
         check_finite("force_y_n", self.force_y_n)?;
         check_range("slip_ratio", self.slip_ratio, f64::MIN, 1.0)?;

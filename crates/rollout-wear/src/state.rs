@@ -31,7 +31,8 @@ pub struct TreadState {
     /// Heat the tread gave to the air by convection \[J\].
     pub convected_heat_j: f64,
     /// Heat carried away by the worn-off rubber (debris leaves at the surface temperature, so
-    /// it takes the layer's excess ρc·(T_s − T_b) per unit volume) \[J\].
+    /// it takes the layer's excess ρc·(T_s − T_b) per unit volume), plus the heat taken by the
+    /// decomposition products while the layer is pinned at its decomposition temperature \[J\].
     pub ablated_heat_j: f64,
     /// Distance slid at the contact, ∫|V_slip|dt while loaded \[m\].
     pub sliding_distance_m: f64,

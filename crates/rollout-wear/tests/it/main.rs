@@ -1,5 +1,6 @@
 //! Integration tests of `rollout-wear` (one test binary per crate).
 
+mod bounds;
 mod common;
 mod cooling;
 mod errors;
