@@ -6,8 +6,10 @@ mod directional;
 mod prognostics;
 mod wear;
 
+use super::run::Integrator;
 use super::CliError;
 use clap::ValueEnum;
+use rollout::sim::{IntegrationMethod, Scenario};
 use std::path::PathBuf;
 
 /// The campaigns.
@@ -43,6 +45,10 @@ pub struct Args {
     /// Worker threads (default: all cores). Results are identical for any thread count.
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Integration mode of every run: the fast mode (default; agrees with the reference within
+    /// the tolerances of docs/integration.md) or the RK4 reference.
+    #[arg(long, value_enum, default_value = "fast")]
+    pub integrator: Integrator,
 }
 
 /// What every campaign runner receives.
@@ -50,12 +56,20 @@ pub struct Args {
 pub struct Context {
     /// Root output folder (`<out>`); a campaign writes into `<out>/<campaign>/`.
     pub out: PathBuf,
+    /// Integration mode of every run.
+    pub integrator: IntegrationMethod,
 }
 
 impl Context {
     /// The folder campaign `name` writes into.
     pub fn campaign_dir(&self, name: &str) -> PathBuf {
         self.out.join(name)
+    }
+
+    /// The scenario every campaign starts from: the calibrated default with the chosen
+    /// integration mode.
+    pub fn base_scenario(&self) -> Scenario {
+        Scenario::default_scenario().with_integrator(self.integrator)
     }
 }
 
@@ -70,7 +84,10 @@ pub fn run(args: Args) -> Result<(), CliError> {
             .build_global()
             .map_err(|e| CliError::failed(format!("cannot start {n} worker threads: {e}")))?;
     }
-    let ctx = Context { out: args.out };
+    let ctx = Context {
+        out: args.out,
+        integrator: args.integrator.method(),
+    };
     let order: &[Which] = match args.campaign {
         Which::All => &[
             Which::Authority,

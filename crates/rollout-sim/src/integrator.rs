@@ -25,8 +25,8 @@ impl<T: Copy + Add<Output = T> + Mul<f64, Output = T>> OdeState for T {}
 pub enum IntegrationMethod {
     /// Classical fixed-step RK4, the reference \[T\].
     Rk4,
-    /// The fast mode (`crate::fast`, docs/integration.md): linearly implicit ROS2 W-method
-    /// with error-controlled sub-steps inside each controller period; `step_s` is not used.
+    /// The fast mode (`crate::fast`, docs/integration.md): explicit Heun–Euler 2(1) pair with
+    /// error-controlled sub-steps inside each controller period; `step_s` is not used.
     Fast,
 }
 

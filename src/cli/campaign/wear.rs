@@ -216,7 +216,7 @@ fn figure(
 
 /// C5: tire heat and wear per scenario.
 pub fn wear(ctx: &Context) -> Result<(), CliError> {
-    let base = Scenario::default_scenario();
+    let base = ctx.base_scenario();
     let bar = progress_bar(WEAR_RUNS);
     let tick = || bar.inc(1);
     let runs = c5::wear(&base, &tick);

@@ -159,7 +159,7 @@ pub fn scenario(base: &Scenario, case: WearCase) -> Scenario {
         Failure::None
     };
     s.tread.enabled = true;
-    s.recorder.rate_hz = (1.0 / s.integrator.step_s).min(MAX_RECORDER_RATE_HZ);
+    s.recorder.rate_hz = (1.0 / s.integrator.loop_step_s()).min(MAX_RECORDER_RATE_HZ);
     s.name = format!("{}-{}", case.runway.name(), case.scenario.name());
     s
 }
