@@ -18,6 +18,45 @@ fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<String>>) {
     (header, rows)
 }
 
+/// Checks that every `<!-- BEGIN generated: <file> -->` block of docs/validation.md whose file
+/// is in `files` equals that file as the campaign just wrote it under `out`; with
+/// `ROLLOUT_BLESS=1` the blocks are rewritten instead. The tables are rounded when written,
+/// so equality is the tolerance; a mismatch prints both sides.
+fn check_docs_blocks(out: &std::path::Path, files: &[&str]) {
+    const END: &str = "<!-- END generated -->";
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/validation.md");
+    let mut doc = std::fs::read_to_string(&path).expect("docs/validation.md exists");
+    let bless = std::env::var("ROLLOUT_BLESS").is_ok_and(|v| v == "1");
+    let mut failures = Vec::new();
+    for file in files {
+        let begin = format!("<!-- BEGIN generated: {file} -->\n");
+        let start = doc
+            .find(&begin)
+            .unwrap_or_else(|| panic!("docs/validation.md has a block for {file}"))
+            + begin.len();
+        let end = start + doc[start..].find(END).expect("block ends");
+        let fresh = std::fs::read_to_string(out.join(file)).expect("generated file");
+        if doc[start..end] != fresh {
+            if bless {
+                doc.replace_range(start..end, &fresh);
+            } else {
+                failures.push(format!(
+                    "--- docs/validation.md ({file})\n{}\n--- fresh run\n{fresh}",
+                    &doc[start..end]
+                ));
+            }
+        }
+    }
+    if bless {
+        std::fs::write(&path, doc).expect("docs/validation.md written");
+    }
+    assert!(
+        failures.is_empty(),
+        "docs/validation.md differs from a fresh run (set ROLLOUT_BLESS=1 to regenerate):\n{}",
+        failures.join("\n")
+    );
+}
+
 fn column(header: &[String], name: &str) -> usize {
     header
         .iter()
@@ -40,6 +79,15 @@ fn commands_campaign_writes_table_3_1_for_every_condition() {
     ] {
         assert!(c.join(f).is_file(), "{f} written");
     }
+    check_docs_blocks(
+        &dir,
+        &[
+            "commands/calibration_parameters.md",
+            "commands/calibration.md",
+            "commands/commands.md",
+            "commands/sensitivity.md",
+        ],
+    );
     let (header, rows) = read_csv(&c.join("commands.csv"));
     assert_eq!(
         header[..8].join(","),
@@ -63,4 +111,88 @@ fn commands_campaign_writes_table_3_1_for_every_condition() {
         }
         assert!(x > 125.0 && x < 50.0 * t + 1.0, "{r:?}");
     }
+}
+
+#[test]
+fn latency_campaigns_report_every_latency_and_the_admissible_latency() {
+    let dir = temp_dir("campaign-latency");
+    for which in ["latency", "latency-requirement"] {
+        let out = rollout(&["campaign", which, "--out", dir.to_str().unwrap()]);
+        assert!(out.status.success(), "{which}: {}", stderr(&out));
+    }
+    check_docs_blocks(
+        &dir,
+        &[
+            "latency/latency.md",
+            "latency-requirement/latency_requirement.md",
+        ],
+    );
+    let l = dir.join("latency");
+    for f in [
+        "latency.csv",
+        "latency_steering_angle.svg",
+        "latency_yaw_moment.svg",
+        "latency_trajectories.svg",
+        "latency_moment_and_locked_time.svg",
+    ] {
+        assert!(l.join(f).is_file(), "{f} written");
+    }
+    let (header, rows) = read_csv(&l.join("latency.csv"));
+    assert_eq!(header[..4].join(","), "runway,gust,config,latency_ms");
+    // Dry and wet × (no failure + 0/150/250/500/1000 ms) [T].
+    assert_eq!(rows.len(), 12);
+    let ms = column(&header, "latency_ms");
+    let latencies: Vec<&str> = rows[..6].iter().map(|r| r[ms].as_str()).collect();
+    assert_eq!(latencies, ["none", "0", "150", "250", "500", "1000"]);
+    // Without a failure the stand-by never acts, so no differential-brake moment is reported.
+    let db = column(&header, "peak_differential_brake_moment_nm");
+    for r in rows.iter().filter(|r| r[ms] == "none") {
+        assert_eq!(r[db], "0", "{r:?}");
+    }
+
+    let text = std::fs::read_to_string(dir.join("latency-requirement/latency_requirement.md"))
+        .expect("C4 table");
+    assert!(
+        text.starts_with("Criterion: "),
+        "the criterion is stated: {text}"
+    );
+    let (header, rows) = read_csv(&dir.join("latency-requirement/latency_requirement.csv"));
+    assert_eq!(rows.len(), 2);
+    let (ok, bad) = (
+        column(&header, "admissible_latency_ms"),
+        column(&header, "first_inadmissible_latency_ms"),
+    );
+    for r in &rows {
+        // Bisection to 10 ms (CAMPAIGNS.md C4): the bracket is at most 10 ms wide.
+        if let (Ok(a), Ok(b)) = (r[ok].parse::<f64>(), r[bad].parse::<f64>()) {
+            assert!(b > a && b - a <= 10.0 + 1e-9, "{r:?}");
+        }
+    }
+}
+
+#[test]
+fn authority_campaign_csv_is_identical_with_one_and_two_threads() {
+    let dir = temp_dir("campaign-threads");
+    let mut csv = Vec::new();
+    for n in ["1", "2"] {
+        let d = dir.join(n);
+        let out = rollout(&[
+            "campaign",
+            "authority",
+            "--threads",
+            n,
+            "--out",
+            d.to_str().unwrap(),
+        ]);
+        assert!(out.status.success(), "{}", stderr(&out));
+        assert!(d
+            .join("authority/authority_yaw_moment_vs_speed.svg")
+            .is_file());
+        csv.push(std::fs::read(d.join("authority/authority.csv")).expect("C1 CSV"));
+    }
+    assert_eq!(csv[0], csv[1], "bitwise identical CSV for 1 and 2 threads");
+    let text = String::from_utf8(csv[0].clone()).unwrap();
+    // One row per condition (CAMPAIGNS.md C1), all three axes active.
+    assert_eq!(text.lines().count(), 1 + 4);
+    assert!(text.lines().skip(1).all(|l| l.contains(",S+DB+R,")));
 }

@@ -135,8 +135,10 @@ impl AeroCoefficients {
 }
 
 impl Default for AeroCoefficients {
+    /// The reference set: Stengel's with CL, CD, CYβ, Cnβ calibrated to thesis Table 3.1
+    /// dry/bump \[D\] ([`Calibration::reference`](crate::Calibration::reference)).
     fn default() -> Self {
-        Self::business_jet_a()
+        crate::calibration::Calibration::reference().aero()
     }
 }
 
@@ -227,7 +229,11 @@ impl AircraftParams {
 }
 
 impl Default for AircraftParams {
+    /// Business Jet A with the calibrated reference aerodynamics ([`AeroCoefficients::default`]).
     fn default() -> Self {
-        Self::business_jet_a()
+        Self {
+            aero: AeroCoefficients::default(),
+            ..Self::business_jet_a()
+        }
     }
 }

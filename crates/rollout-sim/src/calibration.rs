@@ -12,7 +12,7 @@ use crate::aircraft::AeroCoefficients;
 use crate::error::{check_range, ScenarioError};
 use crate::metrics::Summary;
 use crate::scenario::NoseWheelMode;
-use rollout_control::{ControllerParams, LoopDesign};
+use rollout_control::ControllerParams;
 
 /// Stengel's CYβ, /rad \[S\] (MODEL.md §5): the reference of the CYβ scale.
 pub const STENGEL_C_Y_BETA: f64 = -0.626;
@@ -23,24 +23,38 @@ pub const STENGEL_C_N_BETA: f64 = 0.1434;
 pub type ParameterRange = (&'static str, f64, f64, &'static str);
 
 /// The ranges the calibration may use. Aerodynamic ranges are MODEL.md §5's; the brake demand
-/// is bounded by the hydraulic system (MODEL.md §7.3); the controller design ranges are the
-/// ones its pole-placement rules admit (rollout-control `LoopDesign`): ζ in (1/√2, 2], a
-/// heading bandwidth a decade below the 37.7 rad/s steering actuator, a path pole not above
-/// the largest that keeps kv ≥ 0.
-pub const RANGES: [ParameterRange; 8] = [
+/// is bounded by the hydraulic system (MODEL.md §7.3); MODEL.md gives no range for the
+/// controller gains, so they may move by 0.25–10× rollout-control's reference design \[E\].
+pub const RANGES: [ParameterRange; 9] = [
     ("c_lift", 0.4, 1.2, "MODEL.md §5"),
     ("c_drag", 0.10, 0.30, "MODEL.md §5"),
     ("c_y_beta_scale", 0.25, 1.0, "MODEL.md §5 (× Stengel)"),
     ("c_n_beta_scale", 0.25, 1.0, "MODEL.md §5 (× Stengel)"),
     ("brake_demand_pa", 0.0, 20.7e6, "MODEL.md §7.3 (0–P_max)"),
     (
-        "heading_natural_frequency_rad_s",
-        0.5,
-        4.0,
-        "a decade below the steering actuator",
+        "heading_kp_scale",
+        0.25,
+        10.0,
+        "[E] × rollout-control reference",
     ),
-    ("heading_damping_ratio", 0.71, 2.0, "LoopDesign (1/√2, 2]"),
-    ("path_pole_rad_s", 0.05, 3.0, "LoopDesign (0, p_max]"),
+    (
+        "heading_kd_scale",
+        0.25,
+        10.0,
+        "[E] × rollout-control reference",
+    ),
+    (
+        "path_ky_scale",
+        0.25,
+        10.0,
+        "[E] × rollout-control reference",
+    ),
+    (
+        "path_kv_scale",
+        0.25,
+        10.0,
+        "[E] × rollout-control reference",
+    ),
 ];
 
 /// The calibrated quantities (CAMPAIGNS.md: ground-roll lift and drag, the lateral-directional
@@ -60,19 +74,24 @@ pub struct Calibration {
     pub nose_wheel: NoseWheelMode,
     /// Symmetric brake pressure demand to the antiskid, Pa \[D\] (calibrated, range 0–P_max).
     pub brake_demand_pa: f64,
-    /// Heading-loop natural frequency ωn, rad/s \[D\] (calibrated, range 0.5–4).
-    pub heading_natural_frequency_rad_s: f64,
-    /// Heading-loop damping ratio ζ \[D\] (calibrated, range 0.71–2).
-    pub heading_damping_ratio: f64,
-    /// Path-loop pole p, rad/s \[D\] (calibrated, range 0.05–p_max).
-    pub path_pole_rad_s: f64,
+    /// Heading-loop proportional gain kp as a multiple of rollout-control's reference
+    /// 268,342 N·m/rad \[D\] (calibrated, range 0.25–10).
+    pub heading_kp_scale: f64,
+    /// Heading-loop yaw-rate gain kd as a multiple of the reference 214,674 N·m·s/rad \[D\]
+    /// (calibrated, range 0.25–10).
+    pub heading_kd_scale: f64,
+    /// Path-loop lateral-offset gain ky as a multiple of the reference 7.119e-3 rad/m \[D\]
+    /// (calibrated, range 0.25–10).
+    pub path_ky_scale: f64,
+    /// Path-loop lateral-velocity gain kv as a multiple of the reference 9.883e-4 rad·s/m
+    /// \[D\] (calibrated, range 0.25–10).
+    pub path_kv_scale: f64,
 }
 
 impl Calibration {
     /// The uncalibrated starting point: MODEL.md's defaults (Stengel's derivatives, full
     /// braking demand, nose wheel held straight) and rollout-control's reference design.
     pub fn uncalibrated() -> Self {
-        let d = LoopDesign::reference();
         Self {
             c_lift: 0.61,
             c_drag: 0.157,
@@ -80,9 +99,10 @@ impl Calibration {
             c_n_beta_scale: 1.0,
             nose_wheel: NoseWheelMode::HeldStraight,
             brake_demand_pa: 20.7e6,
-            heading_natural_frequency_rad_s: d.heading_natural_frequency_rad_s,
-            heading_damping_ratio: d.heading_damping_ratio,
-            path_pole_rad_s: d.path_pole_rad_s,
+            heading_kp_scale: 1.0,
+            heading_kd_scale: 1.0,
+            path_ky_scale: 1.0,
+            path_kv_scale: 1.0,
         }
     }
 
@@ -98,53 +118,42 @@ impl Calibration {
     }
 
     /// The values in [`RANGES`] order (the nose-wheel mode is not a number and not listed).
-    pub fn values(&self) -> [f64; 8] {
+    pub fn values(&self) -> [f64; 9] {
         [
             self.c_lift,
             self.c_drag,
             self.c_y_beta_scale,
             self.c_n_beta_scale,
             self.brake_demand_pa,
-            self.heading_natural_frequency_rad_s,
-            self.heading_damping_ratio,
-            self.path_pole_rad_s,
+            self.heading_kp_scale,
+            self.heading_kd_scale,
+            self.path_ky_scale,
+            self.path_kv_scale,
         ]
     }
 
     /// The set with the values of [`RANGES`] order replaced (nose-wheel mode kept).
-    pub fn with_values(&self, v: [f64; 8]) -> Self {
+    pub fn with_values(&self, v: [f64; 9]) -> Self {
         Self {
             c_lift: v[0],
             c_drag: v[1],
             c_y_beta_scale: v[2],
             c_n_beta_scale: v[3],
             brake_demand_pa: v[4],
-            heading_natural_frequency_rad_s: v[5],
-            heading_damping_ratio: v[6],
-            path_pole_rad_s: v[7],
+            heading_kp_scale: v[5],
+            heading_kd_scale: v[6],
+            path_ky_scale: v[7],
+            path_kv_scale: v[8],
             nose_wheel: self.nose_wheel,
         }
     }
 
-    /// Checks every value against [`RANGES`] and the controller design against its own rules.
+    /// Checks every value against [`RANGES`].
     pub fn validate(&self) -> Result<(), ScenarioError> {
         for ((name, lo, hi, _), v) in RANGES.iter().zip(self.values()) {
             check_range(&format!("calibration.{name}"), v, *lo, *hi)?;
         }
-        self.design()
-            .gains()
-            .map_err(|e| ScenarioError::invalid("calibration.controller", e.to_string()))?;
         Ok(())
-    }
-
-    /// The controller loop design with the calibrated ωn, ζ and path pole.
-    pub fn design(&self) -> LoopDesign {
-        LoopDesign {
-            heading_natural_frequency_rad_s: self.heading_natural_frequency_rad_s,
-            heading_damping_ratio: self.heading_damping_ratio,
-            path_pole_rad_s: self.path_pole_rad_s,
-            ..LoopDesign::reference()
-        }
     }
 
     /// The aerodynamic coefficients: Stengel's set with the calibrated CL, CD, CYβ, Cnβ.
@@ -158,11 +167,14 @@ impl Calibration {
         }
     }
 
-    /// The controller: rollout-control's reference with the calibrated loop gains (the
-    /// reference gains if the design is invalid; [`validate`](Self::validate) reports that).
+    /// The controller: rollout-control's reference with the loop gains scaled.
     pub fn controller(&self) -> ControllerParams {
-        ControllerParams::from_design(&self.design())
-            .unwrap_or_else(|_| ControllerParams::reference())
+        let mut c = ControllerParams::reference();
+        c.heading.kp_nm_per_rad *= self.heading_kp_scale;
+        c.heading.kd_nm_s_per_rad *= self.heading_kd_scale;
+        c.path.ky_rad_per_m *= self.path_ky_scale;
+        c.path.kv_rad_s_per_m *= self.path_kv_scale;
+        c
     }
 
     /// Applies the set to a scenario (aerodynamics, nose-wheel mode, brake demand, gains).
@@ -281,5 +293,35 @@ pub fn calibration_table_markdown(runs: &[Summary]) -> String {
             pct(rt),
         ));
     }
+    out
+}
+
+/// The calibrated parameter set in Markdown: name, uncalibrated (MODEL.md) value, calibrated
+/// value, allowed range and its source; the nose-wheel mode last.
+pub fn parameters_markdown(c: &Calibration) -> String {
+    let u = Calibration::uncalibrated();
+    let mut out = String::from(
+        "| parameter | MODEL.md default | calibrated [D] | range | range source |\n|---|---|---|---|---|\n",
+    );
+    let fmt = |name: &str, v: f64| {
+        if name == "brake_demand_pa" {
+            format!("{:.2} MPa", v / 1e6)
+        } else {
+            format!("{v:.3}")
+        }
+    };
+    for ((name, lo, hi, src), (a, b)) in RANGES.iter().zip(u.values().into_iter().zip(c.values())) {
+        out.push_str(&format!(
+            "| {name} | {} | {} | {} – {} | {src} |\n",
+            fmt(name, a),
+            fmt(name, b),
+            fmt(name, *lo),
+            fmt(name, *hi)
+        ));
+    }
+    out.push_str(&format!(
+        "| nose_wheel (steering off) | {:?} | {:?} | HeldStraight, FreeCaster | MODEL.md §8 |\n",
+        u.nose_wheel, c.nose_wheel
+    ));
     out
 }

@@ -140,7 +140,7 @@ impl Default for BrakingSettings {
     fn default() -> Self {
         Self {
             brakes_on_s: BRAKES_ON_S,
-            demand_pa: BrakeParams::reference_main().max_pressure_pa,
+            demand_pa: crate::calibration::Calibration::reference().brake_demand_pa,
         }
     }
 }
@@ -193,7 +193,7 @@ impl Default for ControlSettings {
                 steering: true,
                 differential_brakes: false,
             },
-            nose_wheel: NoseWheelMode::HeldStraight,
+            nose_wheel: crate::calibration::Calibration::reference().nose_wheel,
             failure: Failure::Steering {
                 schedule: FailureSchedule {
                     time_s: FAILURE_TIME_S,
@@ -203,7 +203,7 @@ impl Default for ControlSettings {
                     latency_s: STANDBY_LATENCY_S,
                 }),
             },
-            controller: ControllerParams::reference(),
+            controller: crate::calibration::Calibration::reference().controller(),
         }
     }
 }

@@ -327,12 +327,69 @@ pub fn commands(ctx: &Context) -> Result<(), CliError> {
         }
         moments.push(chart);
     }
+    let sens = with_progress(dir::sensitivity_runs(), "sensitivity", |p| {
+        dir::sensitivity(&base, p)
+    })?;
+    let (sens_csv, sens_md) = sensitivity_tables(&sens);
+    println!(
+        "Sensitivity to ±20 % on the [E] parameters\n{}",
+        sens_md.to_text()
+    );
+
     let mut out = OutputDir::create(&ctx.campaign_dir("commands"))?;
     write_tables(&mut out, "commands", &csv, &md)?;
+    write_tables(&mut out, "sensitivity", &sens_csv, &sens_md)?;
     out.write("calibration.md", &cal)?;
+    out.write(
+        "calibration_parameters.md",
+        rollout_sim::calibration::parameters_markdown(&rollout_sim::Calibration::reference()),
+    )?;
     out.write("commands_trajectories.svg", panels_svg(&trajectories, 2)?)?;
     out.write("commands_yaw_moment_vs_speed.svg", panels_svg(&moments, 2)?)?;
     commit(out)
+}
+
+/// The sensitivity tables: CSV with the absolute metrics, Markdown with the nominal values
+/// and the relative changes.
+fn sensitivity_tables(rows: &[dir::SensitivityRow]) -> (Table, Table) {
+    let mut header = vec!["parameter", "nominal", "factor"];
+    header.extend(dir::SENSITIVITY_METRICS);
+    let mut csv = Table::new(header);
+    let mut md_header = vec![
+        "parameter".to_owned(),
+        "nominal".to_owned(),
+        "factor".to_owned(),
+    ];
+    md_header.extend(dir::SENSITIVITY_METRICS.iter().map(|m| format!("{m} Δ")));
+    let mut md = Table::new(md_header);
+    let nominal = rows.first().map(|r| r.metrics).unwrap_or_default();
+    for r in rows {
+        let mut row = vec![
+            r.parameter.to_owned(),
+            r.nominal.to_owned(),
+            format!("{:.1}", r.factor),
+        ];
+        row.extend(r.metrics.iter().map(|m| format!("{m:.4}")));
+        csv.push(row);
+        let mut row = vec![
+            r.parameter.to_owned(),
+            r.nominal.to_owned(),
+            format!("{:.1}", r.factor),
+        ];
+        if r.parameter == "nominal" {
+            row.extend(r.metrics.iter().map(|m| format!("{m:.2}")));
+        } else {
+            row.extend(r.metrics.iter().zip(nominal).map(|(m, n)| {
+                if n.abs() > 1e-9 {
+                    format!("{:+.0} %", 100.0 * (m - n) / n)
+                } else {
+                    format!("{m:+.2}")
+                }
+            }));
+        }
+        md.push(row);
+    }
+    (csv, md)
 }
 
 /// C3: failure transients against latency.

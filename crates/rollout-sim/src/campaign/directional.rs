@@ -520,3 +520,155 @@ fn bisect_latency(
         evaluations,
     })
 }
+
+/// Relative change of each [E] parameter in the sensitivity study (issue 7: ±20 %).
+pub const SENSITIVITY_FACTORS: [f64; 2] = [0.8, 1.2];
+
+/// An engineering-estimate parameter of the sensitivity study: name (scenario path), source
+/// tag, and how to scale it in a scenario.
+pub struct SensitivityParameter {
+    /// Scenario path (or description) of the parameter.
+    pub name: &'static str,
+    /// Source tag and nominal value as MODEL.md gives it.
+    pub nominal: &'static str,
+    /// Multiplies the parameter by the factor in the scenario.
+    pub apply: fn(&mut Scenario, f64),
+}
+
+/// The [E] parameters that matter for the directional results (those the calibration does not
+/// fix): CG height, the steering actuator's rate limit and bandwidth, the brake-pressure lag,
+/// the heading-demand limit, and the failure time of C3.
+pub fn sensitivity_parameters() -> Vec<SensitivityParameter> {
+    vec![
+        SensitivityParameter {
+            name: "CG height (gear extended lengths)",
+            nominal: "1.40 m [E]",
+            apply: |s, f| {
+                // The CG height is set by the extended strut lengths (rollout-gear); move both
+                // legs by the same height change.
+                let dh = (f - 1.0) * rollout_gear::CG_HEIGHT_STRUTS_EXTENDED_M;
+                s.gear.main.extended_length_m += dh;
+                s.gear.nose.extended_length_m += dh;
+            },
+        },
+        SensitivityParameter {
+            name: "control.controller.steering_actuator.rate_limit_rad_s",
+            nominal: "30 °/s [S][E]",
+            apply: |s, f| s.control.controller.steering_actuator.rate_limit_rad_s *= f,
+        },
+        SensitivityParameter {
+            name: "control.controller.steering_actuator.natural_frequency_rad_s",
+            nominal: "2π·6 rad/s [S][E]",
+            apply: |s, f| {
+                s.control
+                    .controller
+                    .steering_actuator
+                    .natural_frequency_rad_s *= f
+            },
+        },
+        SensitivityParameter {
+            name: "brakes.brake.time_constant_s",
+            nominal: "0.03 s [S][E]",
+            apply: |s, f| s.brakes.brake.time_constant_s *= f,
+        },
+        SensitivityParameter {
+            name: "control.controller.path.heading_command_limit_rad",
+            nominal: "5° [E]",
+            apply: |s, f| s.control.controller.path.heading_command_limit_rad *= f,
+        },
+        SensitivityParameter {
+            name: "control.failure.schedule.time_s (C3 only)",
+            nominal: "5.0 s [E]",
+            apply: |s, f| {
+                if let Failure::Steering { schedule, .. } = &mut s.control.failure {
+                    schedule.time_s *= f;
+                }
+            },
+        },
+    ]
+}
+
+/// Metric names of a sensitivity row, in [`SensitivityRow::metrics`] order.
+pub const SENSITIVITY_METRICS: [&str; 5] = [
+    "S_dry_bump_max_lateral_m",
+    "DB_dry_bump_max_lateral_m",
+    "S_dry_bump_path_m",
+    "C3_dry_250ms_max_lateral_m",
+    "C3_dry_250ms_locked_wheel_time_s",
+];
+
+/// One variant of the sensitivity study.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SensitivityRow {
+    /// Parameter name (`nominal` for the unperturbed row).
+    pub parameter: &'static str,
+    /// Nominal value and tag.
+    pub nominal: &'static str,
+    /// Factor applied (1 for the nominal row).
+    pub factor: f64,
+    /// Metrics in [`SENSITIVITY_METRICS`] order.
+    pub metrics: [f64; 5],
+}
+
+/// Number of runs of [`sensitivity`] (for progress bars).
+pub fn sensitivity_runs() -> usize {
+    3 * (1 + SENSITIVITY_FACTORS.len() * sensitivity_parameters().len())
+}
+
+/// Sensitivity of the key metrics to ±20 % on each parameter of
+/// [`sensitivity_parameters`]: per variant, S and DB in the calibration condition and the C3
+/// dry run with t_l = 250 ms. The first row is the nominal one.
+pub fn sensitivity(
+    base: &Scenario,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<SensitivityRow>, SimError> {
+    let params = sensitivity_parameters();
+    let mut variants: Vec<(&'static str, &'static str, f64, Scenario)> =
+        vec![("nominal", "", 1.0, base.clone())];
+    for p in &params {
+        for f in SENSITIVITY_FACTORS {
+            let mut s = base.clone();
+            (p.apply)(&mut s, f);
+            variants.push((p.name, p.nominal, f, s));
+        }
+    }
+    let c3 = Condition {
+        runway: RunwayCase::Dry,
+        gust: GustCase::Constant,
+    };
+    let jobs: Vec<(usize, Condition, AxisConfig, FailureCase)> = (0..variants.len())
+        .flat_map(|i| {
+            [
+                (i, Condition::CALIBRATION, AxisConfig::S, FailureCase::None),
+                (i, Condition::CALIBRATION, AxisConfig::Db, FailureCase::None),
+                (i, c3, AxisConfig::S, FailureCase::Jam { latency_s: 0.25 }),
+            ]
+        })
+        .collect();
+    let results = par_map(
+        &jobs,
+        |&(i, c, k, f)| simulate(&scenario(&variants[i].3, c, k, f, false)).map(|o| o.summary),
+        progress,
+    );
+    let mut rows = Vec::with_capacity(variants.len());
+    let mut it = results.into_iter();
+    for (name, nominal, factor, _) in &variants {
+        let (s, db, c3) = match (it.next(), it.next(), it.next()) {
+            (Some(a), Some(b), Some(c)) => (a?, b?, c?),
+            _ => unreachable!("three jobs per variant"),
+        };
+        rows.push(SensitivityRow {
+            parameter: name,
+            nominal,
+            factor: *factor,
+            metrics: [
+                s.max_lateral_m,
+                db.max_lateral_m,
+                s.path_m,
+                c3.max_lateral_m,
+                c3.max_locked_wheel_time_s,
+            ],
+        });
+    }
+    Ok(rows)
+}

@@ -2,6 +2,7 @@
 
 mod aero;
 mod campaign_wear;
+mod directional;
 mod fast;
 mod gust;
 mod integrator;

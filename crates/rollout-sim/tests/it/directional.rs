@@ -1,0 +1,221 @@
+//! Directional campaigns: the calibration condition against thesis Table 3.1, the thesis's
+//! qualitative findings, the latency trend, thread-count independence, and the golden check
+//! of `docs/validation.md`'s calibration table.
+
+use rollout_sim::calibration::{
+    calibration_table_markdown, residuals, LATERAL_TOLERANCE, PATH_TOLERANCE, TABLE_3_1_DRY_BUMP,
+};
+use rollout_sim::campaign::directional::{
+    commands, commands_in, latency, AxisConfig, CampaignRun, Condition, FailureCase, GustCase,
+    RunwayCase,
+};
+use rollout_sim::{Scenario, Summary};
+use std::sync::OnceLock;
+
+/// The C2 campaign on the reference scenario, run once for every test that needs it (the
+/// histories are not needed: the library is called with them, but they are small).
+fn c2() -> &'static [CampaignRun] {
+    static RUNS: OnceLock<Vec<CampaignRun>> = OnceLock::new();
+    RUNS.get_or_init(|| commands(&Scenario::default_scenario(), &|| {}).expect("C2 runs"))
+}
+
+fn run(c: Condition, k: AxisConfig) -> &'static Summary {
+    &c2()
+        .iter()
+        .find(|r| r.condition == c && r.config == k)
+        .expect("run present")
+        .summary
+}
+
+const DRY_CONSTANT: Condition = Condition {
+    runway: RunwayCase::Dry,
+    gust: GustCase::Constant,
+};
+const WET_CONSTANT: Condition = Condition {
+    runway: RunwayCase::Wet,
+    gust: GustCase::Constant,
+};
+
+#[test]
+fn calibration_condition_is_within_tolerance_of_table_3_1() {
+    // CAMPAIGNS.md: path within ±5 %; issue 7: max yaw and max lateral displacement ±25 %.
+    for t in &TABLE_3_1_DRY_BUMP {
+        let k = AxisConfig::ALL
+            .into_iter()
+            .find(|k| k.name() == t.config)
+            .unwrap();
+        let s = run(Condition::CALIBRATION, k);
+        let [yaw, lat, path, _] = residuals(t, s);
+        assert!(
+            path.abs() <= PATH_TOLERANCE,
+            "{}: path {} m vs {} m",
+            t.config,
+            s.path_m,
+            t.path_m
+        );
+        assert!(
+            yaw.abs() <= LATERAL_TOLERANCE,
+            "{}: yaw {}° vs {}°",
+            t.config,
+            s.max_yaw_deg,
+            t.max_yaw_deg
+        );
+        assert!(
+            lat.abs() <= LATERAL_TOLERANCE,
+            "{}: lateral {} m vs {} m",
+            t.config,
+            s.max_lateral_m,
+            t.max_lateral_m
+        );
+    }
+}
+
+#[test]
+fn rudder_alone_cannot_hold_the_aircraft_on_a_dry_runway_under_the_constant_gust() {
+    // Thesis finding: the rudder's authority falls with q ∝ V² while the crosswind stays, so
+    // the rudder-only aircraft leaves the corridor; the steering-only one stays inside.
+    let r = run(DRY_CONSTANT, AxisConfig::R);
+    assert!(r.corridor_excursion, "R leaves the corridor: {r:?}");
+    let exit = r.corridor_exit_time_s.unwrap();
+    assert!(exit > 3.0, "after the gust onset at 3 s, got {exit}");
+    assert!(!run(DRY_CONSTANT, AxisConfig::S).corridor_excursion);
+}
+
+#[test]
+fn steering_alone_and_differential_brakes_alone_are_comparable() {
+    // Thesis Table 3.1 (dry, bump): S 0.96°/0.39 m, DB 0.81°/0.37 m, i.e. within 20 % of each
+    // other; "comparable" is asserted as within a factor 1.5 under the bump gusts.
+    for c in [Condition::CALIBRATION, Condition::ALL[2]] {
+        let s = run(c, AxisConfig::S);
+        let d = run(c, AxisConfig::Db);
+        let ratio = s.max_lateral_m / d.max_lateral_m;
+        assert!(
+            (1.0 / 1.5..=1.5).contains(&ratio),
+            "{c:?}: S {} m, DB {} m",
+            s.max_lateral_m,
+            d.max_lateral_m
+        );
+    }
+}
+
+#[test]
+fn using_steering_and_differential_brakes_together_improves_little() {
+    // Thesis Table 3.1 (dry, bump): S+DB 0.33 m against 0.37–0.39 m for the single axes
+    // (−11 %). Asserted: S+DB is no worse than the worse single axis (+5 %) and not better
+    // than the better one by more than 40 %.
+    for c in [Condition::CALIBRATION, Condition::ALL[2]] {
+        let s = run(c, AxisConfig::S).max_lateral_m;
+        let d = run(c, AxisConfig::Db).max_lateral_m;
+        let both = run(c, AxisConfig::SDb).max_lateral_m;
+        assert!(
+            both <= 1.05 * s.max(d),
+            "{c:?}: S+DB {both} vs S {s}, DB {d}"
+        );
+        assert!(
+            both >= 0.6 * s.min(d),
+            "{c:?}: S+DB {both} vs S {s}, DB {d}"
+        );
+    }
+}
+
+#[test]
+fn wet_runway_under_the_constant_gust_is_the_hardest_case() {
+    // For every configuration, the largest lateral displacement is reached on the wet runway
+    // under the constant gust.
+    for k in AxisConfig::ALL {
+        let hardest = run(WET_CONSTANT, k).max_lateral_m;
+        for c in Condition::ALL {
+            assert!(
+                run(c, k).max_lateral_m <= hardest + 1e-9,
+                "{}: {c:?}",
+                k.name()
+            );
+        }
+    }
+}
+
+#[test]
+fn latency_campaign_lateral_displacement_does_not_decrease_with_latency() {
+    // A later stand-by leaves the jammed aircraft uncontrolled for longer (MODEL.md §8.1).
+    let runs = latency(&Scenario::default_scenario(), &|| {}).expect("C3 runs");
+    for runway in RunwayCase::ALL {
+        let lat: Vec<f64> = runs
+            .iter()
+            .filter(|r| r.condition.runway == runway && r.failure != FailureCase::None)
+            .map(|r| r.summary.max_lateral_m)
+            .collect();
+        assert_eq!(lat.len(), 5);
+        for w in lat.windows(2) {
+            assert!(w[1] >= w[0] - 1e-6, "{}: {lat:?}", runway.name());
+        }
+        let reference = runs
+            .iter()
+            .find(|r| r.condition.runway == runway && r.failure == FailureCase::None)
+            .unwrap();
+        assert!(reference.summary.max_lateral_m <= lat[0] + 1e-6);
+    }
+}
+
+#[test]
+fn campaign_results_do_not_depend_on_the_thread_count() {
+    // Short runs (6 s) of the calibration condition in pools of 1 and 2 threads: the results
+    // must be bit-for-bit identical (collected in scenario order).
+    let mut base = Scenario::default_scenario();
+    base.stop.time_cap_s = 6.0;
+    let go = |n: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .unwrap()
+            .install(|| commands_in(&base, Condition::CALIBRATION, &|| {}).unwrap())
+    };
+    let (one, two) = (go(1), go(2));
+    let bits = |runs: &[CampaignRun]| -> Vec<u64> {
+        runs.iter()
+            .flat_map(|r| {
+                let s = &r.summary;
+                [
+                    s.max_yaw_deg,
+                    s.max_lateral_m,
+                    s.path_m,
+                    s.time_s,
+                    s.max_locked_wheel_time_s,
+                ]
+            })
+            .map(f64::to_bits)
+            .collect()
+    };
+    assert_eq!(bits(&one), bits(&two));
+    assert_eq!(format!("{one:?}"), format!("{two:?}"));
+}
+
+const DOC_BEGIN: &str = "<!-- BEGIN generated: commands/calibration.md -->\n";
+const DOC_END: &str = "<!-- END generated -->";
+
+#[test]
+fn docs_validation_calibration_table_matches_a_fresh_run() {
+    // docs/validation.md carries the calibration table generated from the C2 runs; it must
+    // match a fresh run (regenerate with ROLLOUT_BLESS=1).
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/validation.md");
+    let doc = std::fs::read_to_string(&path).expect("docs/validation.md exists");
+    let cal: Vec<Summary> = AxisConfig::ALL
+        .iter()
+        .map(|&k| run(Condition::CALIBRATION, k).clone())
+        .collect();
+    let fresh = calibration_table_markdown(&cal);
+    let start = doc.find(DOC_BEGIN).expect("calibration block begins") + DOC_BEGIN.len();
+    let end = start + doc[start..].find(DOC_END).expect("calibration block ends");
+    let stored = &doc[start..end];
+    if stored != fresh {
+        if std::env::var("ROLLOUT_BLESS").is_ok_and(|v| v == "1") {
+            let mut new = doc.clone();
+            new.replace_range(start..end, &fresh);
+            std::fs::write(&path, new).expect("docs/validation.md written");
+            return;
+        }
+        panic!(
+            "docs/validation.md calibration table differs from a fresh run \
+             (set ROLLOUT_BLESS=1 to regenerate)\n--- docs/validation.md\n{stored}\n--- fresh run\n{fresh}"
+        );
+    }
+}
