@@ -12,10 +12,12 @@
 //!
 //! The cost is `calibration::cost` summed over the five configurations (squared relative
 //! residuals; path weighted 4×, time 0.05×) plus a steep penalty on a path residual beyond
-//! the ±5 % tolerance. Parameters move on a normalised [0, 1] scale (logarithmic for the
+//! the ±5 % path tolerance and on yaw or lateral residuals beyond ±25 %. Parameters move on a normalised [0, 1] scale (logarithmic for the
 //! multiplicative ones), with steps halving from 1/4 to 1/64.
 
-use rollout_sim::calibration::{cost, residuals, PATH_TOLERANCE, RANGES, TABLE_3_1_DRY_BUMP};
+use rollout_sim::calibration::{
+    cost, residuals, LATERAL_TOLERANCE, PATH_TOLERANCE, RANGES, TABLE_3_1_DRY_BUMP,
+};
 use rollout_sim::campaign::directional::{scenario, AxisConfig, Condition, FailureCase};
 use rollout_sim::campaign::par_map;
 use rollout_sim::{simulate, Calibration, NoseWheelMode, Scenario, Summary};
@@ -70,7 +72,12 @@ fn evaluate(sets: &[Calibration]) -> Vec<Vec<Summary>> {
     out
 }
 
+/// Whether the path terms are left out of the cost (`nopath`: when the path target is
+/// unreachable without giving up the lateral behaviour, see docs/validation.md).
+static NO_PATH: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
 fn total_cost(runs: &[Summary]) -> f64 {
+    let no_path = NO_PATH.load(std::sync::atomic::Ordering::Relaxed);
     if runs.len() != TABLE_3_1_DRY_BUMP.len() {
         return f64::INFINITY;
     }
@@ -78,8 +85,14 @@ fn total_cost(runs: &[Summary]) -> f64 {
         .iter()
         .zip(runs)
         .map(|(t, s)| {
-            let p = residuals(t, s)[2].abs();
-            cost(t, s) + 100.0 * (p - PATH_TOLERANCE).max(0.0).powi(2)
+            let [y, l, p, _] = residuals(t, s).map(f64::abs);
+            let beyond = |r: f64, tol: f64| 100.0 * (r - tol).max(0.0).powi(2);
+            let pr = residuals(t, s)[2];
+            let path_terms = 4.0 * pr * pr + beyond(p, PATH_TOLERANCE);
+            cost(t, s) - 4.0 * pr * pr
+                + if no_path { 0.0 } else { path_terms }
+                + beyond(y, LATERAL_TOLERANCE)
+                + beyond(l, LATERAL_TOLERANCE)
         })
         .sum()
 }
@@ -99,16 +112,19 @@ fn print(c: &Calibration, runs: &[Summary]) {
     println!("cost {:.4}", total_cost(runs));
 }
 
-fn search(start: Calibration, min_step: f64) -> Calibration {
+fn search(start: Calibration, start_step: f64, min_step: f64, fixed: &[String]) -> Calibration {
     let t0 = Instant::now();
     let mut best = start;
     let mut best_runs = evaluate(std::slice::from_ref(&best)).remove(0);
     let mut best_cost = total_cost(&best_runs);
     print(&best, &best_runs);
-    let mut step = 0.25;
+    let mut step = start_step;
     while step >= min_step {
         let mut improved = false;
         for i in 0..RANGES.len() {
+            if fixed.iter().any(|f| f == RANGES[i].0) {
+                continue;
+            }
             let v = best.values();
             let u = to_unit(i, v[i]);
             let candidates: Vec<Calibration> = [u - step, u + step]
@@ -162,15 +178,26 @@ fn main() {
     let mut c = Calibration::reference();
     let mut v = c.values();
     let mut do_search = false;
+    let mut all_conditions = false;
     let mut min_step = 1.0 / 64.0;
+    let mut start_step = 0.25;
+    let mut fixed: Vec<String> = Vec::new();
     for a in std::env::args().skip(1) {
         match a.as_str() {
             "search" => do_search = true,
+            "all" => all_conditions = true,
             "caster" => c.nose_wheel = NoseWheelMode::FreeCaster,
             "straight" => c.nose_wheel = NoseWheelMode::HeldStraight,
             "uncalibrated" => {
                 c = Calibration::uncalibrated();
                 v = c.values();
+            }
+            "nopath" => NO_PATH.store(true, std::sync::atomic::Ordering::Relaxed),
+            _ if a.starts_with("fix=") => {
+                fixed = a["fix=".len()..].split(',').map(str::to_owned).collect();
+            }
+            _ if a.starts_with("start_step=") => {
+                start_step = a["start_step=".len()..].parse().unwrap_or(start_step);
             }
             _ if a.starts_with("min_step=") => {
                 min_step = a["min_step=".len()..].parse().unwrap_or(min_step);
@@ -193,8 +220,23 @@ fn main() {
         eprintln!("{e}");
         std::process::exit(2);
     }
+    if all_conditions {
+        // The predictions: every condition's runs with this set (not part of the cost).
+        let mut base = Scenario::default_scenario();
+        c.apply(&mut base);
+        let runs = rollout_sim::campaign::directional::commands(&base, &|| {}).unwrap_or_default();
+        for r in &runs {
+            let s = &r.summary;
+            println!(
+                "{:>4} {:>9} {:7} yaw {:8.2} lat {:8.2} path {:6.0} time {:5.1} lock {:5.2} exit {:?}",
+                r.condition.runway.name(), r.condition.gust.name(), r.config.name(),
+                s.max_yaw_deg, s.max_lateral_m, s.path_m, s.time_s, s.max_locked_wheel_time_s,
+                s.corridor_exit_time_s
+            );
+        }
+    }
     if do_search {
-        search(c, min_step);
+        search(c, start_step, min_step, &fixed);
     } else {
         let t0 = Instant::now();
         let runs = evaluate(std::slice::from_ref(&c)).remove(0);

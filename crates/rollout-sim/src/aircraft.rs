@@ -59,6 +59,10 @@ impl Default for Environment {
 /// Naming: `c_lift`, `c_drag` lift and drag; `c_y_*` side force, `c_l_*` rolling moment,
 /// `c_m*` pitching moment, `c_n_*` yawing moment; suffix `beta` per rad of sideslip (applied
 /// to sin β), `dr` per rad of rudder, `r`/`p` per unit of non-dimensional rate r·b/2V, p·b/2V.
+///
+/// The field defaults below are MODEL.md's ([`business_jet_a`](Self::business_jet_a)); the
+/// type's `Default` (what a scenario gets) has CL, CD, CYβ and Cnβ calibrated to thesis
+/// Table 3.1 dry/bump \[D\], inside those ranges ([`Calibration`](crate::Calibration)).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct AeroCoefficients {

@@ -19,6 +19,32 @@ pub const STENGEL_C_Y_BETA: f64 = -0.626;
 /// Stengel's Cnβ, /rad \[S\] (MODEL.md §5): the reference of the Cnβ scale.
 pub const STENGEL_C_N_BETA: f64 = 0.1434;
 
+/// CL_ground after the calibration to thesis Table 3.1 dry/bump \[S\]\[D\] (range 0.4–1.2,
+/// MODEL.md §5): left at MODEL.md's 0.61. The thesis's 738 m path needs CL ≈ 1.0 with CD at its
+/// floor, which unloads the wheels so much that the aircraft can no longer hold the constant
+/// gust (docs/validation.md); the path residual is reported instead.
+pub const CALIBRATED_C_LIFT: f64 = 0.61;
+/// CD_ground after the calibration \[S\]\[D\] (range 0.10–0.30, MODEL.md §5): left at
+/// MODEL.md's 0.157 (see [`CALIBRATED_C_LIFT`]).
+pub const CALIBRATED_C_DRAG: f64 = 0.157;
+/// CYβ as a multiple of Stengel's −0.626 /rad, calibrated \[D\] (range 0.25–1.0, MODEL.md §5):
+/// CYβ = −0.281 /rad; the gust's side force sets the lateral drift under the bump.
+pub const CALIBRATED_C_Y_BETA_SCALE: f64 = 0.4487;
+/// Cnβ as a multiple of Stengel's +0.1434 /rad, calibrated \[D\] (range 0.25–1.0, MODEL.md
+/// §5): Cnβ = 0.0930 /rad, a gust yawing moment below the gear's restoring moment.
+pub const CALIBRATED_C_N_BETA_SCALE: f64 = 0.6484;
+/// Symmetric brake demand, calibrated \[D\] (range 0–P_max, MODEL.md §7.3): P_max, braking
+/// governed by the antiskid at λ* (a lower demand also caps the differential brakes).
+pub const CALIBRATED_BRAKE_DEMAND_PA: f64 = 20.7e6;
+/// Heading-loop kp multiple, calibrated \[D\] (range 0.25–10 \[E\]): kp = 849,839 N·m/rad.
+pub const CALIBRATED_HEADING_KP_SCALE: f64 = 3.167;
+/// Heading-loop kd multiple, calibrated \[D\] (range 0.25–10 \[E\]): kd = 191,296 N·m·s/rad.
+pub const CALIBRATED_HEADING_KD_SCALE: f64 = 0.8911;
+/// Path-loop ky multiple, calibrated \[D\] (range 0.25–10 \[E\]): ky = 0.02826 rad/m.
+pub const CALIBRATED_PATH_KY_SCALE: f64 = 3.970;
+/// Path-loop kv multiple, calibrated \[D\] (range 0.25–10 \[E\]): kv = 1.567e-3 rad·s/m.
+pub const CALIBRATED_PATH_KV_SCALE: f64 = 1.586;
+
 /// One calibration parameter's allowed range: (name, min, max, source of the range).
 pub type ParameterRange = (&'static str, f64, f64, &'static str);
 
@@ -114,7 +140,18 @@ impl Calibration {
     /// assert!(c.validate().is_ok());
     /// ```
     pub fn reference() -> Self {
-        Self::uncalibrated()
+        Self {
+            c_lift: CALIBRATED_C_LIFT,
+            c_drag: CALIBRATED_C_DRAG,
+            c_y_beta_scale: CALIBRATED_C_Y_BETA_SCALE,
+            c_n_beta_scale: CALIBRATED_C_N_BETA_SCALE,
+            nose_wheel: NoseWheelMode::HeldStraight,
+            brake_demand_pa: CALIBRATED_BRAKE_DEMAND_PA,
+            heading_kp_scale: CALIBRATED_HEADING_KP_SCALE,
+            heading_kd_scale: CALIBRATED_HEADING_KD_SCALE,
+            path_ky_scale: CALIBRATED_PATH_KY_SCALE,
+            path_kv_scale: CALIBRATED_PATH_KV_SCALE,
+        }
     }
 
     /// The values in [`RANGES`] order (the nose-wheel mode is not a number and not listed).

@@ -132,7 +132,8 @@ pub struct BrakingSettings {
     /// Default 2.5 \[T\]. Allowed 0–200.
     pub brakes_on_s: f64,
     /// Pilot pressure demand to the antiskid, Pa. Default 20.7e6 (P_max, full braking
-    /// governed by the antiskid) \[T\]\[E\]. Allowed 0–P_max; 0 = no braking.
+    /// governed by the antiskid) \[D\] (calibrated to thesis Table 3.1 dry/bump, range
+    /// 0–P_max; see [`Calibration`](crate::Calibration)). Allowed 0–P_max; 0 = no braking.
     pub demand_pa: f64,
 }
 
@@ -148,8 +149,8 @@ impl Default for BrakingSettings {
 /// What the nose wheel does when nose-wheel steering is not an active command axis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum NoseWheelMode {
-    /// Held straight by its actuator (commanded to 0) — default, the thesis's runs most
-    /// likely \[E\], to be fixed by the calibration.
+    /// Held straight by its actuator (commanded to 0) — default \[D\], fixed by the
+    /// calibration to thesis Table 3.1 dry/bump (castering lets R and DB drift).
     HeldStraight,
     /// Free to caster (trails into the local velocity).
     FreeCaster,
@@ -177,11 +178,13 @@ pub enum Failure {
 pub struct ControlSettings {
     /// Active command axes. Default: steering only (the differential brakes are the stand-by).
     pub axes: EnabledAxes,
-    /// Nose-wheel behaviour when steering is not active. Default `HeldStraight` \[E\].
+    /// Nose-wheel behaviour when steering is not active. Default `HeldStraight` \[D\]
+    /// (calibrated to thesis Table 3.1 dry/bump).
     pub nose_wheel: NoseWheelMode,
     /// Steering failure. Default: jam in place at 5 s, stand-by after 250 ms.
     pub failure: Failure,
-    /// Gains, limits, allocation and actuators (rollout-control's reference by default).
+    /// Gains, limits, allocation and actuators: rollout-control's reference with the loop
+    /// gains calibrated to thesis Table 3.1 dry/bump \[D\] ([`Calibration::controller`](crate::Calibration::controller)).
     pub controller: ControllerParams,
 }
 

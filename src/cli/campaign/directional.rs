@@ -2,6 +2,9 @@
 //! latency-requirement`): run the library campaigns of `rollout_sim::campaign::directional` on
 //! the calibrated reference scenario with a progress bar, print each table, and write its CSV,
 //! Markdown and SVG figures into `<out>/<campaign>/`.
+//!
+//! These campaigns always run the RK4 reference integration (the setting the calibration and
+//! `docs/validation.md` were made at), whatever `--integrator` selects for the other campaigns.
 
 use super::Context;
 use crate::cli::output::OutputDir;

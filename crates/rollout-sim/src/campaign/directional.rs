@@ -225,7 +225,8 @@ pub struct CampaignRun {
 
 /// The scenario of one campaign run: `base` with the condition, axes and failure case
 /// applied (no failure for C1/C2; R runs capped at 20 s); `history` sets the recorder to
-/// [`HISTORY_RATE_HZ`] (else off).
+/// [`HISTORY_RATE_HZ`] (else off). The tread heat and wear integration is switched off (it
+/// does not act on the directional dynamics; campaign C5 is where it is reported).
 ///
 /// ```
 /// use rollout_sim::campaign::directional::{scenario, AxisConfig, Condition, FailureCase};
@@ -263,6 +264,8 @@ pub fn scenario(
         s.stop.time_cap_s = s.stop.time_cap_s.min(RUDDER_ONLY_TIME_CAP_S);
     }
     s.recorder.rate_hz = if history { HISTORY_RATE_HZ } else { 0.0 };
+    // Directional metrics only: the tread heat and wear states do not act on the dynamics.
+    s.tread.enabled = false;
     s.name = match failure.latency_ms() {
         None => format!(
             "{}-{}-{}",
@@ -521,7 +524,7 @@ fn bisect_latency(
     })
 }
 
-/// Relative change of each [E] parameter in the sensitivity study (issue 7: ±20 %).
+/// Relative change of each \[E\] parameter in the sensitivity study (issue 7: ±20 %).
 pub const SENSITIVITY_FACTORS: [f64; 2] = [0.8, 1.2];
 
 /// An engineering-estimate parameter of the sensitivity study: name (scenario path), source
@@ -535,7 +538,7 @@ pub struct SensitivityParameter {
     pub apply: fn(&mut Scenario, f64),
 }
 
-/// The [E] parameters that matter for the directional results (those the calibration does not
+/// The \[E\] parameters that matter for the directional results (those the calibration does not
 /// fix): CG height, the steering actuator's rate limit and bandwidth, the brake-pressure lag,
 /// the heading-demand limit, and the failure time of C3.
 pub fn sensitivity_parameters() -> Vec<SensitivityParameter> {
