@@ -3,8 +3,9 @@
 //! the calibrated reference scenario with a progress bar, print each table, and write its CSV,
 //! Markdown and SVG figures into `<out>/<campaign>/`.
 //!
-//! These campaigns always run the RK4 reference integration (the setting the calibration and
-//! `docs/validation.md` were made at), whatever `--integrator` selects for the other campaigns.
+//! Like every campaign they run in the integration mode `--integrator` selects (default: the
+//! fast mode, which reproduces the RK4 reference within docs/integration.md's tolerances; the
+//! calibration itself was made with the reference, `--integrator reference`).
 
 use super::Context;
 use crate::cli::output::OutputDir;
@@ -17,7 +18,7 @@ use rollout_sim::campaign::directional::{
     self as dir, AxisConfig, CampaignRun, Condition, FailureCase, LatencyBound, RunwayCase,
     LOCKED_WHEEL_THRESHOLD_S,
 };
-use rollout_sim::{rudder_authority_nm, Sample, Scenario, Summary};
+use rollout_sim::{rudder_authority_nm, Sample, Summary};
 
 /// Metric columns shared by every campaign CSV (units in the names).
 const METRIC_COLUMNS: [&str; 14] = [
@@ -204,7 +205,7 @@ fn commit(out: OutputDir) -> Result<(), CliError> {
 
 /// C1: command-axis authority.
 pub fn authority(ctx: &Context) -> Result<(), CliError> {
-    let base = Scenario::default_scenario();
+    let base = ctx.base_scenario();
     let runs = with_progress(dir::AUTHORITY_RUNS, "authority", |p| {
         dir::authority(&base, p)
     })?;
@@ -282,7 +283,7 @@ pub fn authority(ctx: &Context) -> Result<(), CliError> {
 
 /// C2: single command axes (thesis Table 3.1), plus the calibration table.
 pub fn commands(ctx: &Context) -> Result<(), CliError> {
-    let base = Scenario::default_scenario();
+    let base = ctx.base_scenario();
     let runs = with_progress(dir::COMMANDS_RUNS, "commands", |p| dir::commands(&base, p))?;
     let csv = runs_table(&runs, false);
     let md = report_table(&runs, false);
@@ -397,7 +398,7 @@ fn sensitivity_tables(rows: &[dir::SensitivityRow]) -> (Table, Table) {
 
 /// C3: failure transients against latency.
 pub fn latency(ctx: &Context) -> Result<(), CliError> {
-    let base = Scenario::default_scenario();
+    let base = ctx.base_scenario();
     let runs = with_progress(dir::LATENCY_RUNS, "latency", |p| dir::latency(&base, p))?;
     let csv = runs_table(&runs, true);
     let md = report_table(&runs, true);
@@ -481,7 +482,7 @@ pub fn latency(ctx: &Context) -> Result<(), CliError> {
 
 /// C4: the latency requirement.
 pub fn latency_requirement(ctx: &Context) -> Result<(), CliError> {
-    let base = Scenario::default_scenario();
+    let base = ctx.base_scenario();
     let threshold = LOCKED_WHEEL_THRESHOLD_S;
     let criterion = dir::latency_criterion_text(&base, threshold);
     let reqs = with_progress(

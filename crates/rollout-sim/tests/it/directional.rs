@@ -9,14 +9,18 @@ use rollout_sim::campaign::directional::{
     commands, commands_in, latency, AxisConfig, CampaignRun, Condition, FailureCase, GustCase,
     RunwayCase,
 };
-use rollout_sim::{Scenario, Summary};
+use rollout_sim::{IntegrationMethod, Scenario, Summary};
 use std::sync::OnceLock;
 
 /// The C2 campaign on the reference scenario, run once for every test that needs it (the
 /// histories are not needed: the library is called with them, but they are small).
 fn c2() -> &'static [CampaignRun] {
     static RUNS: OnceLock<Vec<CampaignRun>> = OnceLock::new();
-    RUNS.get_or_init(|| commands(&Scenario::default_scenario(), &|| {}).expect("C2 runs"))
+    RUNS.get_or_init(|| {
+        // The campaigns' default integration mode (the fast mode; docs/integration.md).
+        let base = Scenario::default_scenario().with_integrator(IntegrationMethod::Fast);
+        commands(&base, &|| {}).expect("C2 runs")
+    })
 }
 
 fn run(c: Condition, k: AxisConfig) -> &'static Summary {
