@@ -38,55 +38,65 @@ fn locked_skid_to_rest_wears_at_most_the_archard_volume_at_the_hottest_admissibl
     // 3 m/s² (≈ 0.3 g, hard braking): it slides s = V0²/(2a) = 416.7 m in 16.7 s. Archard with
     // the hardness never below H(T_dec) bounds the worn volume by k_w·Fz·s/H(T_dec); the
     // rubber never harder than at ambient bounds it from below by k_w·Fz·s/H(T_a).
-    let p = TreadParams::reference_main();
-    let v0 = 50.0;
-    let decel = 3.0;
-    let duration = v0 / decel;
-    let distance = v0 * v0 / (2.0 * decel);
-    let n = 16_000;
-    let dt = duration / n as f64;
-    let mut m = TreadModel::new(p.clone(), AMBIENT_K).unwrap();
-    let stored0 = stored_heat_j(&p, m.state());
-    for i in 0..n {
-        let v = v0 * (1.0 - (i as f64 + 0.5) / n as f64);
-        let c = ContactSample::braking(LOCK_LOAD_N, v, 1.0, LOCK_MU, AMBIENT_K);
-        m.advance(&c, dt).unwrap();
+    //
+    // Twice: with the default T_dec = 400 °C, where the worn-off hot rubber carries enough
+    // heat away to keep this skid's layer below the limit, and with a compound decomposing at
+    // 300 °C, where the layer reaches the limit and is pinned there.
+    for (t_dec_c, pinned) in [(DECOMPOSITION_C, false), (300.0, true)] {
+        let mut p = TreadParams::reference_main();
+        p.decomposition_temp_k = t_dec_c + ZERO_C_K;
+        let v0 = 50.0;
+        let decel = 3.0;
+        let duration = v0 / decel;
+        let distance = v0 * v0 / (2.0 * decel);
+        let n = 16_000;
+        let dt = duration / n as f64;
+        let mut m = TreadModel::new(p.clone(), AMBIENT_K).unwrap();
+        let stored0 = stored_heat_j(&p, m.state());
+        for i in 0..n {
+            let v = v0 * (1.0 - (i as f64 + 0.5) / n as f64);
+            let c = ContactSample::braking(LOCK_LOAD_N, v, 1.0, LOCK_MU, AMBIENT_K);
+            m.advance(&c, dt).unwrap();
+        }
+        let s = *m.state();
+        assert_relative_eq!(s.sliding_distance_m, distance, max_relative = 1e-6);
+
+        let h_min = gent_pa(shore_a(t_dec_c)); // 400 °C: S = 24.3, 0.895 MPa
+        let h_cold = gent_pa(shore_a(AMBIENT_K - ZERO_C_K));
+        let upper = p.wear_coefficient * LOCK_LOAD_N * distance / h_min;
+        let lower = p.wear_coefficient * LOCK_LOAD_N * distance / h_cold;
+        assert!(
+            s.worn_volume_m3 <= upper * (1.0 + 1e-9),
+            "T_dec {t_dec_c} °C: worn {:.2} cm³ above the Archard bound {:.2} cm³",
+            s.worn_volume_m3 * 1e6,
+            upper * 1e6
+        );
+        assert!(s.worn_volume_m3 >= lower);
+        // One skid cannot wear through the tread (critical volume 1,256 cm³): at k_w = 2.2e-5
+        // and 400 °C, 2.2e-5·36,600 N·416.7 m/0.895 MPa = 375 cm³ at most.
+        assert!(upper < 0.5 * p.critical_volume_m3());
+
+        // The layer never exceeds the decomposition temperature; with the 300 °C compound
+        // the skid is long enough to reach it.
+        let peak_c = m.peaks().surface_k - ZERO_C_K;
+        assert!(peak_c <= t_dec_c + 0.5, "peak {peak_c} °C");
+        if pinned {
+            assert!(peak_c > t_dec_c - 10.0, "peak {peak_c} °C");
+        }
+
+        // Locked throughout: all the wear is flat spot over the footprint Fz/p.
+        let footprint = LOCK_LOAD_N / p.inflation_pressure_pa;
+        assert_relative_eq!(
+            s.flat_spot_depth_m,
+            s.worn_volume_m3 / footprint,
+            max_relative = 1e-6
+        );
+
+        // Energy: what the pinned layer does not store leaves with the decomposition products.
+        let balance = s.heat_into_tire_j - s.convected_heat_j - s.ablated_heat_j;
+        let stored = stored_heat_j(&p, &s) - stored0;
+        assert!((stored - balance).abs() <= 1e-6 * s.heat_into_tire_j);
     }
-    let s = *m.state();
-    assert_relative_eq!(s.sliding_distance_m, distance, max_relative = 1e-6);
-
-    let h_min = gent_pa(shore_a(DECOMPOSITION_C)); // S = 24.3: 0.895 MPa
-    let h_cold = gent_pa(shore_a(AMBIENT_K - ZERO_C_K));
-    let upper = p.wear_coefficient * LOCK_LOAD_N * distance / h_min;
-    let lower = p.wear_coefficient * LOCK_LOAD_N * distance / h_cold;
-    assert!(
-        s.worn_volume_m3 <= upper * (1.0 + 1e-9),
-        "worn {:.2} cm³ above the Archard bound {:.2} cm³ at H(T_dec)",
-        s.worn_volume_m3 * 1e6,
-        upper * 1e6
-    );
-    assert!(s.worn_volume_m3 >= lower);
-    // A fifth of the tread (critical volume 1,256 cm³) at most: 239 cm³.
-    assert!(upper < 0.2 * p.critical_volume_m3());
-
-    // The layer reaches the decomposition temperature (the skid is long enough to exercise
-    // the limit) and never exceeds it.
-    let peak_c = m.peaks().surface_k - ZERO_C_K;
-    assert!(peak_c > DECOMPOSITION_C - 10.0, "peak {peak_c} °C");
-    assert!(peak_c <= DECOMPOSITION_C + 0.5, "peak {peak_c} °C");
-
-    // Locked throughout: all the wear is flat spot over the footprint Fz/p.
-    let footprint = LOCK_LOAD_N / p.inflation_pressure_pa;
-    assert_relative_eq!(
-        s.flat_spot_depth_m,
-        s.worn_volume_m3 / footprint,
-        max_relative = 1e-6
-    );
-
-    // Energy: what the pinned layer does not store leaves with the decomposition products.
-    let balance = s.heat_into_tire_j - s.convected_heat_j - s.ablated_heat_j;
-    let stored = stored_heat_j(&p, &s) - stored0;
-    assert!((stored - balance).abs() <= 1e-6 * s.heat_into_tire_j);
 }
 
 /// A sample with every field given (the recorded contact of one RK4 stage).
