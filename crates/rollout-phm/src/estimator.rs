@@ -19,10 +19,10 @@ use crate::friction::MagicFormulaCurve;
 use crate::record::{LandingRecord, RunwayCondition};
 
 /// Archard wear coefficient k_w default, − \[E\]: the physical model's nominal value
-/// (`rollout_wear::TreadParams::reference_main().wear_coefficient` = 1.4e-5, calibrated there to
-/// ≈ 4 cm³ per typical dry landing, docs/wear.md). Mirrored, not imported (no `rollout-*`
-/// dependency): change both together.
-pub const DEFAULT_WEAR_COEFFICIENT: f64 = 1.4e-5;
+/// (`rollout_wear::TreadParams::reference_main().wear_coefficient` = 2.4e-5, calibrated there in
+/// the coupled simulator to a ≈ 325-landing mean tread life over the C7 mix, docs/wear.md §5).
+/// Mirrored, not imported (no `rollout-*` dependency): change both together.
+pub const DEFAULT_WEAR_COEFFICIENT: f64 = 2.4e-5;
 
 /// Tread Shore A hardness at 23 °C, − \[E\]: the physical model's `shore_a_at_23c` = 62
 /// (aircraft tread compounds 60–65).
@@ -66,7 +66,7 @@ pub struct PhmParams {
     pub dry_curve: MagicFormulaCurve,
     /// Reduced friction curve used on a wet runway (default thesis wet curve \[T\]).
     pub wet_curve: MagicFormulaCurve,
-    /// Archard wear coefficient k_w, − (default [`DEFAULT_WEAR_COEFFICIENT`] = 1.4e-5 \[E\]).
+    /// Archard wear coefficient k_w, − (default [`DEFAULT_WEAR_COEFFICIENT`] = 2.4e-5 \[E\]).
     pub wear_coefficient: f64,
     /// Constant reference tread hardness H_ref, Pa (default [`DEFAULT_REFERENCE_HARDNESS_PA`]
     /// ≈ 3.91 MPa \[D\]). The physical model lets H fall with temperature; this model does not.
@@ -82,7 +82,7 @@ pub struct PhmParams {
 }
 
 impl PhmParams {
-    /// Reference parameters: thesis curves, k_w 1.4e-5, H_ref ≈ 3.91 MPa (Shore A 62), thresholds above.
+    /// Reference parameters: thesis curves, k_w 2.4e-5, H_ref ≈ 3.91 MPa (Shore A 62), thresholds above.
     ///
     /// ```
     /// let p = rollout_phm::PhmParams::reference();

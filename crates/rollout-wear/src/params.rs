@@ -79,7 +79,9 @@ pub struct TreadParams {
     #[serde(default = "default_decomposition_temp_k")]
     pub decomposition_temp_k: f64,
     /// Archard wear coefficient k_w \[-\] in dV/dt = k_w·Fn·|V_slip|/H(T).
-    /// Default 1.4e-5 \[E\], *calibrated* to ≈ 4 cm³ per typical dry landing (docs/wear.md).
+    /// Default 2.4e-5 \[E\], *calibrated* in the coupled simulator (docs/wear.md §5): the C7
+    /// default landing mix then gives a mean tread life of ≈ 325 landings (MODEL.md §10:
+    /// 250–400) and a dry calm landing wears 2.1 cm³ per main tire.
     pub wear_coefficient: f64,
     /// Slip ratio above which the wheel counts as locked and its wear is a flat spot \[-\].
     /// Default 0.9 \[T\] (CAMPAIGNS.md locked-wheel time, λ > 0.9).
@@ -162,7 +164,7 @@ impl TreadParams {
             shore_a_slope_per_k: 0.1,
             shore_a_min: 10.0,
             decomposition_temp_k: DECOMPOSITION_TEMP_K,
-            wear_coefficient: 1.4e-5,
+            wear_coefficient: 2.4e-5,
             lock_slip_ratio: 0.9,
             lock_blend_width: 0.05,
         }

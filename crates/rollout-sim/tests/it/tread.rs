@@ -200,29 +200,88 @@ fn tread_settings_are_validated_with_their_path() {
     ));
 }
 
+/// Worn volume of the three tires, m³.
+fn total_worn_m3(out: &RunOutput) -> f64 {
+    let t = out.summary.tires.unwrap();
+    t.nose.worn_volume_m3 + t.left.worn_volume_m3 + t.right.worn_volume_m3
+}
+
+/// C5's constant-gust scenario on `runway`, with or without its failure (steering jammed in
+/// place at 5 s, differential brakes as stand-by after 1 s), recorder off.
+fn c5_constant_gust(
+    runway: rollout_sim::campaign::directional::RunwayCase,
+    failure: bool,
+) -> Scenario {
+    use rollout_sim::campaign::wear::{scenario, WearCase, WearScenario};
+    let mut s = scenario(
+        &Scenario::default_scenario(),
+        WearCase {
+            runway,
+            scenario: if failure {
+                WearScenario::ConstantGustFailure
+            } else {
+                WearScenario::ConstantGust
+            },
+        },
+    );
+    s.recorder.rate_hz = 0.0;
+    s
+}
+
+/// The dry constant-gust run without failure, shared by the two failure tests.
+fn dry_constant_gust_healthy_m3() -> f64 {
+    static OUT: OnceLock<f64> = OnceLock::new();
+    *OUT.get_or_init(|| {
+        let s = c5_constant_gust(rollout_sim::campaign::directional::RunwayCase::Dry, false);
+        total_worn_m3(&simulate(&s).unwrap())
+    })
+}
+
+#[test]
+fn jam_in_place_steering_failure_with_1s_latency_wears_more_than_no_failure() {
+    // Issue 8's acceptance check on C5's own scenarios: the constant gust with the steering
+    // jammed in place at 5 s and the stand-by differential brakes after 1 s wears the three
+    // tires more than the same run without the failure, on both runways.
+    //
+    // What it asserts is not a law of physics, and this says why it holds for the reference
+    // aircraft (docs/wear.md §9, measured with k_w = 2.4e-5 and the directional calibration):
+    // the jam costs (a) nose-tire side slip at the frozen angle (dry 0.60 against 0.35 cm³) and
+    // (b) the stand-by's correction, which moves braking slip between the mains around the
+    // antiskid's λ* without locking them. Archard wear goes with Fz·λ, so (b) adds wear only if
+    // the correction brakes the heavier main harder: here the downwind right main, which the
+    // crosswind loads to 20 kN against 10.6 kN (Σ Fz·λ +7 %; total dry 5.67 against
+    // 5.04 cm³, +12 %). Before the directional calibration the correction went to the light
+    // main and the same check failed (−2.4 %). On the wet runway the failure run leaves the
+    // runway (76 m lateral) and wears 139.5 against 9.35 cm³.
+    use rollout_sim::campaign::directional::RunwayCase;
+    for runway in [RunwayCase::Dry, RunwayCase::Wet] {
+        let healthy = match runway {
+            RunwayCase::Dry => dry_constant_gust_healthy_m3(),
+            _ => total_worn_m3(&simulate(&c5_constant_gust(runway, false)).unwrap()),
+        };
+        let failed = total_worn_m3(&simulate(&c5_constant_gust(runway, true)).unwrap());
+        assert!(
+            failed > healthy,
+            "{runway:?}: failure {failed} m³ against {healthy} m³"
+        );
+    }
+}
+
 #[test]
 fn hard_over_steering_failure_with_1s_latency_wears_more_than_no_failure() {
-    // A hard-over (runaway at the actuator's rate limit) at 5 s in the constant gust, with the
-    // stand-by differential brakes 1 s late, slews the nose wheel away from the angle that
-    // held the aircraft: the nose tire side-slips at growing slip angles, the aircraft yaws
-    // and drifts, and the mains side-slip and then brake differentially to recover. More
-    // sliding at higher loads means more Archard wear (k·Fn·s/H) than in the same run without
-    // the failure.
+    // Asserts: in the dry constant gust, a hard-over at 5 s (the nose wheel runs away at the
+    // actuator's rate limit) with the stand-by differential brakes 1 s late wears the three
+    // tires more than the same run without failure.
     //
-    // The issue's version of this check uses the C5 failure, a jam *in place* (MODEL.md
-    // §8.1): with the present (uncalibrated) parameters it does NOT hold — the jammed angle
-    // keeps countering the gust, the aircraft crabs into the wind (less side force to carry)
-    // and the antiskid keeps the stand-by braking at λ* ± Δλ without locking, so the three
-    // tires wear 2 % less (docs/wear.md, "Coupling"). It is reported, not asserted.
+    // Why it holds robustly: unlike a jam in place (previous test, whose
+    // sign depends on which main the correction brakes), the runaway slews the nose wheel
+    // away from any angle that held the aircraft, so the nose tire side-slips at growing slip
+    // angles, the aircraft yaws and drifts, and the mains side-slip and brake differentially
+    // to recover: more sliding at higher loads, more Archard wear k_w·Fn·s/H. Measured
+    // (docs/wear.md §9): 26.8 against 5.04 cm³; the aircraft leaves the runway (81 m lateral)
+    // and the left main locks for 0.46 s.
     use rollout_control::{FailureSchedule, Reconfiguration, SteeringFailureMode};
-    let mut s = Scenario::default_scenario(); // dry, constant gust
-    s.recorder.rate_hz = 0.0;
-    s.control.failure = Failure::None;
-    let total = |out: &RunOutput| {
-        let t = out.summary.tires.unwrap();
-        t.nose.worn_volume_m3 + t.left.worn_volume_m3 + t.right.worn_volume_m3
-    };
-    let healthy = total(&simulate(&s).unwrap());
+    let mut s = c5_constant_gust(rollout_sim::campaign::directional::RunwayCase::Dry, false);
     s.control.failure = Failure::Steering {
         schedule: FailureSchedule {
             time_s: 5.0,
@@ -232,6 +291,7 @@ fn hard_over_steering_failure_with_1s_latency_wears_more_than_no_failure() {
         },
         standby: Some(Reconfiguration::FixedLatency { latency_s: 1.0 }),
     };
-    let failed = total(&simulate(&s).unwrap());
+    let healthy = dry_constant_gust_healthy_m3();
+    let failed = total_worn_m3(&simulate(&s).unwrap());
     assert!(failed > healthy, "failure {failed} m³ against {healthy} m³");
 }
