@@ -1,8 +1,5 @@
 //! The binary's error type: a one-line message and the process exit code.
 
-// Shared by the subcommands; some constructors are used only once every subcommand has landed.
-#![allow(dead_code)]
-
 use std::fmt::Display;
 use std::path::Path;
 

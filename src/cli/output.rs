@@ -2,9 +2,6 @@
 //! moved into place only by [`OutputDir::commit`], so a failed run never leaves a
 //! half-finished file that looks complete.
 
-// Shared by the subcommands; some helpers are used only once every subcommand has landed.
-#![allow(dead_code)]
-
 use super::CliError;
 use std::fs;
 use std::path::{Path, PathBuf};

@@ -2,9 +2,6 @@
 //! charts and multi-panel figures, drawn with `plotters` on its SVG backend only (no font or
 //! bitmap stack). Every chart has a title, axis labels with units and a legend.
 
-// Shared by the subcommands; some helpers are used only once every subcommand has landed.
-#![allow(dead_code)]
-
 use super::CliError;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -281,13 +278,6 @@ pub struct BarChart {
     pub categories: Vec<String>,
     /// (legend label, one value per category).
     pub groups: Vec<(String, Vec<f64>)>,
-}
-
-impl BarChart {
-    /// Renders the chart as an SVG document.
-    pub fn to_svg(&self) -> Result<String, CliError> {
-        bar_panels_svg(std::slice::from_ref(self))
-    }
 }
 
 /// Renders bar charts side by side in one SVG figure.

@@ -1,8 +1,5 @@
 //! A small table type printed to the terminal and written as CSV and Markdown.
 
-// Shared by the subcommands; some helpers are used only once every subcommand has landed.
-#![allow(dead_code)]
-
 /// A table of already-formatted cells with a header row.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Table {
