@@ -34,7 +34,9 @@
 
 mod aircraft;
 
-pub(crate) use aircraft::aircraft_error_norm;
+pub(crate) use aircraft::{
+    aircraft_error_norm, not_error_controlled, wheel_speeds, ErrorControlled, Norm,
+};
 
 use crate::integrator::OdeState;
 

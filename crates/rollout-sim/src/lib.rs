@@ -131,6 +131,7 @@ mod metrics;
 mod model;
 mod recorder;
 mod rigid_body;
+mod run_state;
 mod scenario;
 mod sim;
 mod state;

@@ -2,26 +2,23 @@
 //! with the discrete controllers sampled between steps, detecting events, accumulating the
 //! metrics and streaming decimated samples to an observer.
 
-use crate::aero::aero_forces;
-use crate::aero::rudder_authority_nm;
-use crate::error::{ScenarioError, SimError};
-use crate::events::{Event, EventKind, MainWheel, StopReason};
-use crate::fast::{aircraft_error_norm, FastStepper};
-use crate::integrator::{rk4_step, steps_per_period, IntegrationMethod};
-use crate::metrics::{Authorities, AxisMoments, AxisRatios, PerWheel, Summary, Work};
+use crate::aero::{aero_forces, rudder_authority_nm};
+use crate::error::SimError;
+use crate::events::Event;
+use crate::metrics::{Authorities, Summary};
 use crate::model::{HeldCommands, ModelOutputs, Vehicle};
 use crate::recorder::{HistoryRecorder, Observer, Sample};
 use crate::rigid_body::{Attitude, MassProperties, RigidBodyState};
-use crate::scenario::{Failure, InitialGear, InitialWheelSpin, NoseWheelMode, Scenario};
+use crate::run_state::RunState;
+use crate::scenario::{InitialGear, InitialWheelSpin, Scenario};
 use crate::state::{AircraftState, MainPair, WorkLedger};
 use crate::thrust::ThrustLevel;
-use crate::tread::{TreadCoupling, TreadTracker, Treads, CM3_PER_M3, KELVIN_AT_0_C};
+use crate::tread::{TreadCoupling, Treads, CM3_PER_M3, KELVIN_AT_0_C};
 use crate::vec3::Vec3;
-use rollout_brakes::{project_brake_state, project_wheel_speed, BrakeState};
-use rollout_brakes::{Antiskid, AntiskidInput, AntiskidOutput};
+use rollout_brakes::{project_brake_state, project_wheel_speed, AntiskidOutput, BrakeState};
 use rollout_control::{
-    project_rudder, project_steering, ActuatorMode, Commands, DirectionalController, Measurements,
-    RudderActuatorState, SteeringActuatorState,
+    project_rudder, project_steering, ActuatorMode, Commands, RudderActuatorState,
+    SteeringActuatorState,
 };
 use rollout_gear::{GearLegParams, GearLegState};
 use rollout_tire::TireModel;
@@ -95,33 +92,12 @@ fn height_and_pitch(nose: &GearLegParams, main: &GearLegParams, hn: f64, hm: f64
     (h, theta)
 }
 
-/// The run's mutable discrete parts: controllers, held commands, event and metric trackers.
-struct Loop<'o, O: Observer + ?Sized> {
-    observer: &'o mut O,
-    events: Vec<Event>,
-}
-
-impl<O: Observer + ?Sized> Loop<'_, O> {
-    fn event(&mut self, time_s: f64, kind: EventKind) {
-        let e = Event { time_s, kind };
-        self.observer.event(&e);
-        self.events.push(e);
-    }
-}
-
-/// Per-wheel lock / spin-up tracking.
-#[derive(Clone, Copy, Default)]
-struct WheelTrack {
-    spun_up: bool,
-    locked: bool,
-    locked_time_s: f64,
-    peak_pressure_pa: f64,
-    slip_sum: f64,
-    slip_count: u64,
-}
-
 /// Simulates a scenario, streaming samples and events to `observer`; returns the summary and
 /// the final state. The scenario is validated first.
+///
+/// The loop is `crate::run_state::RunState`'s: one `step` per pass (time events, controller
+/// sampling, one integration step, metrics and event detection, recording) until a stop
+/// condition holds, then `finish` for the summary.
 pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observer + ?Sized>(
     scenario: &Scenario,
     main_tire: &M,
@@ -129,29 +105,40 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
     observer: &mut O,
 ) -> Result<(Summary, AircraftState), SimError> {
     scenario.validate()?;
-    let sc = scenario;
-    let method = sc.integrator.method;
-    // The fast mode's macro step is one controller period (sub-steps are its own business).
-    let h = sc.integrator.loop_step_s();
-    let mut fast = FastStepper::new();
-    let ctrl_steps = steps_per_period(h, sc.integrator.controller_rate_hz).ok_or_else(|| {
-        ScenarioError::invalid(
-            "integrator.controller_rate_hz",
-            "not a whole number of steps",
-        )
-    })?;
-    let ctrl_dt = ctrl_steps as f64 * h;
-    let rec_steps = if sc.recorder.rate_hz > 0.0 {
-        steps_per_period(h, sc.recorder.rate_hz)
-    } else {
-        None
-    };
+    let legs = MainLegs::of(scenario);
+    let vehicle = build_vehicle(scenario, &legs, main_tire, nose_tire);
+    let mut run = RunState::new(scenario, &legs, vehicle, observer)?;
+    loop {
+        run.step()?;
+        if let Some(reason) = run.stop_reason() {
+            return Ok(run.finish(reason));
+        }
+    }
+}
 
-    // Model.
-    let mut right_leg = sc.gear.main.clone();
-    right_leg.attachment_body_m[1] = right_leg.attachment_body_m[1].abs();
-    let left_leg = right_leg.mirrored();
-    let unsprung = 2.0 * right_leg.unsprung_mass_kg + sc.gear.nose.unsprung_mass_kg;
+/// The two main legs of the scenario: the right one as given (y made positive) and its mirror.
+pub(crate) struct MainLegs {
+    pub(crate) right: GearLegParams,
+    pub(crate) left: GearLegParams,
+}
+
+impl MainLegs {
+    fn of(sc: &Scenario) -> Self {
+        let mut right = sc.gear.main.clone();
+        right.attachment_body_m[1] = right.attachment_body_m[1].abs();
+        let left = right.mirrored();
+        Self { right, left }
+    }
+}
+
+/// The aircraft model of the scenario (thrust at touchdown still 0: see [`initial_thrust_n`]).
+fn build_vehicle<'a, M: TireModel + ?Sized, N: TireModel + ?Sized>(
+    sc: &'a Scenario,
+    legs: &'a MainLegs,
+    main_tire: &'a M,
+    nose_tire: &'a N,
+) -> Vehicle<'a, M, N> {
+    let unsprung = 2.0 * legs.right.unsprung_mass_kg + sc.gear.nose.unsprung_mass_kg;
     let a = &sc.aircraft;
     let mass = MassProperties::new(
         a.mass_kg,
@@ -162,16 +149,15 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
         a.ixz_kg_m2,
     );
     let ctrl = &sc.control.controller;
-    let gust_onset_s = sc.gust.onset_s().unwrap_or(f64::INFINITY);
-    let mut vehicle = Vehicle {
+    Vehicle {
         aircraft: a,
         env: &sc.environment,
         gust: &sc.gust,
         surface: sc.runway.surface(),
         mass,
         nose_leg: &sc.gear.nose,
-        right_leg: &right_leg,
-        left_leg,
+        right_leg: &legs.right,
+        left_leg: legs.left.clone(),
         brake: &sc.brakes.brake,
         main_wheel: &sc.brakes.main_wheel,
         steering: &ctrl.steering_actuator,
@@ -182,15 +168,18 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
         initial_thrust_n: 0.0,
         thrust_decay_start_s: sc.braking.brakes_on_s,
         thrust_decay_time_s: sc.thrust.decay_time_s,
-        gust_onset_s,
+        gust_onset_s: sc.gust.onset_s().unwrap_or(f64::INFINITY),
         tread: sc.tread.enabled.then_some(TreadCoupling {
             main: &sc.tread.main,
             nose: &sc.tread.nose,
             ambient_k: sc.tread.ambient_k(),
         }),
-    };
+    }
+}
 
-    // Touchdown state.
+/// The touchdown state: gear touching or in static equilibrium, the airframe at the height
+/// and pitch that put the attachment points there, wheels stopped or rolling.
+pub(crate) fn initial_state(sc: &Scenario, legs: &MainLegs) -> AircraftState {
     let g = sc.environment.gravity_m_s2;
     let init = &sc.initial;
     let (load_nose, load_main) = static_wheel_loads_n(sc);
@@ -203,14 +192,14 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
             };
             (
                 leg(&sc.gear.nose),
-                leg(&right_leg),
+                leg(&legs.right),
                 sc.gear.nose.tire.unloaded_radius_m + sc.gear.nose.extended_length_m,
-                right_leg.tire.unloaded_radius_m + right_leg.extended_length_m,
+                legs.right.tire.unloaded_radius_m + legs.right.extended_length_m,
             )
         }
         InitialGear::Static => {
             let en = sc.gear.nose.static_equilibrium_with_gravity(load_nose, g);
-            let em = right_leg.static_equilibrium_with_gravity(load_main, g);
+            let em = legs.right.static_equilibrium_with_gravity(load_main, g);
             let leg = |axle: f64| GearLegState {
                 axle_height_m: axle,
                 axle_velocity_m_s: -init.sink_rate_m_s,
@@ -224,13 +213,13 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
             )
         }
     };
-    let (cg_height, pitch) = height_and_pitch(&sc.gear.nose, &right_leg, hn, hm);
+    let (cg_height, pitch) = height_and_pitch(&sc.gear.nose, &legs.right, hn, hm);
     let psi0 = init.heading_deg.to_radians();
     let spin0 = match init.wheel_spin {
         InitialWheelSpin::Stopped => 0.0,
         InitialWheelSpin::Rolling => init.speed_m_s / sc.brakes.main_wheel.rolling_radius_m,
     };
-    let mut state = AircraftState {
+    AircraftState {
         body: RigidBodyState {
             position_runway_m: Vec3::new(0.0, init.lateral_offset_m, -cg_height),
             velocity_runway_m_s: Vec3::new(
@@ -250,384 +239,68 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
         gust_distance_m: 0.0,
         work: WorkLedger::default(),
         tread: Treads::initial(sc.tread.ambient_k()),
-    };
-    vehicle.initial_thrust_n = match sc.thrust.level {
+    }
+}
+
+/// The constant thrust at touchdown: the scenario's, or the drag at the touchdown state.
+pub(crate) fn initial_thrust_n(sc: &Scenario, state: &AircraftState) -> f64 {
+    match sc.thrust.level {
         ThrustLevel::Newtons(t) => t,
         ThrustLevel::DragAtTouchdown => {
             let att = Attitude::new(state.body.euler_rad);
             let v = att.runway_to_body(state.body.velocity_runway_m_s);
-            (-aero_forces(a, &sc.environment, v, Vec3::ZERO, Vec3::ZERO, 0.0)
-                .force_body_n
-                .x)
+            (-aero_forces(
+                &sc.aircraft,
+                &sc.environment,
+                v,
+                Vec3::ZERO,
+                Vec3::ZERO,
+                0.0,
+            )
+            .force_body_n
+            .x)
                 .max(0.0)
         }
-    };
+    }
+}
 
-    // Discrete controllers.
-    let axes = sc.control.axes;
-    let (schedule, standby) = match &sc.control.failure {
-        Failure::None => (None, None),
-        Failure::Steering { schedule, standby } => (Some(*schedule), *standby),
-    };
-    let mut controller = DirectionalController::new(ctrl.clone(), axes, schedule, standby)
-        .map_err(|e| ScenarioError::invalid("control", e.to_string()))?;
-    let mut antiskid = MainPair::new(
-        Antiskid::new(sc.brakes.antiskid.clone())
-            .map_err(|e| ScenarioError::invalid("brakes.antiskid", e.to_string()))?,
-        Antiskid::new(sc.brakes.antiskid.clone())
-            .map_err(|e| ScenarioError::invalid("brakes.antiskid", e.to_string()))?,
-    );
-    let mut held = HeldCommands::default();
-    let default_mode = if !axes.steering && sc.control.nose_wheel == NoseWheelMode::FreeCaster {
-        ActuatorMode::FreeCaster
-    } else {
-        ActuatorMode::Normal
-    };
-    held.steering_mode = default_mode;
-    let mut commands: Option<Commands> = None;
-    let mut skid_out: MainPair<Option<AntiskidOutput>> = MainPair::default();
-    let mut angle_at_failure: Option<f64> = None;
-
-    // Authorities (MODEL.md §8).
+/// The yaw-moment authorities of the scenario (MODEL.md §8).
+pub(crate) fn authorities(sc: &Scenario, legs: &MainLegs) -> Authorities {
+    let (load_nose, load_main) = static_wheel_loads_n(sc);
     let mu = sc.runway.surface().friction;
-    let ht_max = right_leg.half_track_m(right_leg.strut.max_stroke_m);
-    let authority = Authorities {
+    let ht_max = legs.right.half_track_m(legs.right.strut.max_stroke_m);
+    let ctrl = &sc.control.controller;
+    Authorities {
         steering_nm: mu * load_nose * sc.gear.nose.attachment_body_m[0],
         differential_brakes_nm: mu * load_main * ht_max,
         rudder_at_touchdown_nm: rudder_authority_nm(
-            a,
+            &sc.aircraft,
             &sc.environment,
-            init.speed_m_s,
+            sc.initial.speed_m_s,
             ctrl.rudder_actuator.max_angle_rad,
         ),
-    };
-    let rudder_max = ctrl
-        .rudder_actuator
-        .max_angle_rad
-        .abs()
-        .max(ctrl.rudder_actuator.min_angle_rad.abs());
-
-    // Trackers.
-    let mut lp = Loop {
-        observer,
-        events: Vec::new(),
-    };
-    lp.event(0.0, EventKind::Touchdown);
-    let m = &sc.metrics;
-    let mut wheels = MainPair::new(WheelTrack::default(), WheelTrack::default());
-    let mut max_yaw: f64 = 0.0;
-    let mut max_lat: f64 = 0.0;
-    let mut max_steer: f64 = 0.0;
-    let mut peaks = AxisMoments::default();
-    let mut ratios = AxisRatios::default();
-    let mut outside = false;
-    let mut exit_time: Option<f64> = None;
-    let mut brakes_on_seen = false;
-    let mut gust_seen = false;
-    let mut failure_seen = false;
-    let mut standby_seen = false;
-    let mut initial_energy: Option<f64> = None;
-    let brakes_on_s = sc.braking.brakes_on_s;
-    let mut tread_tracker = TreadTracker::new(&state.tread);
-
-    let mut k: u64 = 0;
-    let stop_reason;
-    loop {
-        let t = k as f64 * h;
-        let ground_speed = state.body.ground_speed_m_s();
-
-        // Time events and the steering actuator mode.
-        if !brakes_on_seen && t >= brakes_on_s - 1e-9 {
-            brakes_on_seen = true;
-            lp.event(t, EventKind::BrakesOn);
-        }
-        if !gust_seen && t >= gust_onset_s - 1e-9 {
-            gust_seen = true;
-            lp.event(t, EventKind::GustOnset);
-        }
-        if let Some(f) = schedule {
-            if f.has_failed(t) {
-                let angle = *angle_at_failure.get_or_insert(state.steering.angle_rad);
-                held.steering_mode = f.actuator_mode(t, angle);
-                if !failure_seen {
-                    failure_seen = true;
-                    lp.event(t, EventKind::SteeringFailure);
-                }
-            }
-        }
-
-        // Discrete controllers (zero-order hold until the next sample).
-        if k.is_multiple_of(ctrl_steps) {
-            let att = Attitude::new(state.body.euler_rad);
-            let v_body = att.runway_to_body(state.body.velocity_runway_m_s);
-            let gust = if t >= gust_onset_s {
-                sc.gust.lateral_wind_m_s(state.gust_distance_m)
-            } else {
-                0.0
-            };
-            let airspeed = (v_body - att.runway_to_body(Vec3::new(0.0, gust, 0.0))).norm();
-            let c = controller.update(&Measurements {
-                time_s: t,
-                lateral_offset_m: state.body.position_runway_m.y,
-                lateral_velocity_m_s: state.body.velocity_runway_m_s.y,
-                heading_rad: state.body.euler_rad.z,
-                yaw_rate_rad_s: state.body.rates_body_rad_s.z,
-                ground_speed_m_s: ground_speed,
-                airspeed_m_s: airspeed,
-                steering_angle_rad: state.steering.angle_rad,
-            });
-            held.rudder_rad = c.rudder_rad;
-            held.steering_rad = if axes.steering { c.steering_rad } else { 0.0 };
-            let brakes_on = t >= brakes_on_s - 1e-9;
-            let dl = c.differential_slip;
-            let db = c.active_axes.differential_brakes;
-            let w = state.wheel_speed_rad_s;
-            let input = |omega: f64, pair: f64, offset: f64| AntiskidInput {
-                time_s: t,
-                wheel_speed_rad_s: omega,
-                pair_wheel_speed_rad_s: pair,
-                ground_speed_m_s: ground_speed,
-                brakes_on,
-                demand_pa: sc.braking.demand_pa,
-                slip_offset: offset,
-                differential_active: db,
-            };
-            let ol = antiskid.left.update(&input(w.left, w.right, -dl), ctrl_dt);
-            let or = antiskid.right.update(&input(w.right, w.left, dl), ctrl_dt);
-            held.pressure_command_pa =
-                MainPair::new(ol.pressure_command_pa, or.pressure_command_pa);
-            skid_out = MainPair::new(Some(ol), Some(or));
-            commands = Some(c);
-            if !standby_seen && controller.standby_activation_time_s().is_some() {
-                standby_seen = true;
-                lp.event(t, EventKind::StandbyActivated);
-            }
-        }
-
-        // One RK4 step; the outputs are those of the first stage, at (t, state).
-        let (mut next, out) = match method {
-            IntegrationMethod::Rk4 => rk4_step(t, state, h, |tt, ss: &AircraftState| {
-                vehicle.derivative(tt, ss, &held)
-            }),
-            IntegrationMethod::Fast => {
-                let brake = vehicle.brake;
-                let mode = held.steering_mode;
-                let project = |mut s: AircraftState| {
-                    s.wheel_speed_rad_s.left = project_wheel_speed(s.wheel_speed_rad_s.left);
-                    s.wheel_speed_rad_s.right = project_wheel_speed(s.wheel_speed_rad_s.right);
-                    s.brakes.left = project_brake_state(brake, s.brakes.left);
-                    s.brakes.right = project_brake_state(brake, s.brakes.right);
-                    s.steering = project_steering(vehicle.steering, s.steering, mode);
-                    s.rudder = project_rudder(vehicle.rudder, s.rudder);
-                    s
-                };
-                fast.step(
-                    t,
-                    state,
-                    h,
-                    |tt, ss: &AircraftState| vehicle.derivative(tt, ss, &held),
-                    &aircraft_error_norm,
-                    &project,
-                )
-            }
-        };
-        let db_active = commands.is_some_and(|c| c.active_axes.differential_brakes);
-        initial_energy.get_or_insert(out.mechanical_energy_j);
-
-        // Metrics at (t, state).
-        let y = state.body.position_runway_m.y;
-        max_yaw = max_yaw.max(state.body.euler_rad.z.abs());
-        max_lat = max_lat.max(y.abs());
-        max_steer = max_steer.max(state.steering.angle_rad.abs());
-        peaks.rudder_nm = peaks.rudder_nm.max(out.aero.rudder_yaw_moment_nm.abs());
-        peaks.steering_nm = peaks.steering_nm.max(out.steering_yaw_moment_nm.abs());
-        let mb = out.brake_yaw_moment_nm.abs();
-        if db_active {
-            peaks.differential_brakes_nm = peaks.differential_brakes_nm.max(mb);
-        } else {
-            peaks.passive_brakes_nm = peaks.passive_brakes_nm.max(mb);
-        }
-        if rudder_max > 0.0 {
-            ratios.rudder = ratios.rudder.max(state.rudder.angle_rad.abs() / rudder_max);
-        }
-        if outside != (y.abs() > m.corridor_half_width_m) {
-            outside = !outside;
-            if outside {
-                exit_time.get_or_insert(t);
-                lp.event(t, EventKind::CorridorExit { lateral_m: y });
-            } else {
-                lp.event(t, EventKind::CorridorReentry);
-            }
-        }
-        for (wheel, track, c, p) in [
-            (
-                MainWheel::Left,
-                &mut wheels.left,
-                &out.main.left,
-                state.brakes.left.pressure_pa,
-            ),
-            (
-                MainWheel::Right,
-                &mut wheels.right,
-                &out.main.right,
-                state.brakes.right.pressure_pa,
-            ),
-        ] {
-            track.peak_pressure_pa = track.peak_pressure_pa.max(p);
-            if !track.spun_up && c.load_n > 0.0 && c.slip_ratio < m.spin_up_slip_ratio {
-                track.spun_up = true;
-                lp.event(t, EventKind::SpinUp { wheel });
-            }
-            let locked = track.spun_up
-                && c.slip_ratio > m.locked_slip_ratio
-                && ground_speed > m.locked_wheel_min_speed_m_s;
-            if locked {
-                track.locked_time_s += h;
-            }
-            if locked != track.locked {
-                track.locked = locked;
-                lp.event(
-                    t,
-                    if locked {
-                        EventKind::WheelLocked { wheel }
-                    } else {
-                        EventKind::WheelUnlocked { wheel }
-                    },
-                );
-            }
-            if t >= brakes_on_s + 1.0 && ground_speed > 10.0 {
-                track.slip_sum += c.slip_ratio;
-                track.slip_count += 1;
-            }
-        }
-
-        // Recording.
-        if rec_steps.is_some_and(|n| k.is_multiple_of(n)) {
-            let s = make_sample(
-                t,
-                &state,
-                &out,
-                &held,
-                commands.as_ref(),
-                &skid_out,
-                db_active,
-            );
-            lp.observer.sample(&s);
-        }
-
-        // Projections after the step, blow-up check.
-        next.wheel_speed_rad_s.left = project_wheel_speed(next.wheel_speed_rad_s.left);
-        next.wheel_speed_rad_s.right = project_wheel_speed(next.wheel_speed_rad_s.right);
-        next.brakes.left = project_brake_state(vehicle.brake, next.brakes.left);
-        next.brakes.right = project_brake_state(vehicle.brake, next.brakes.right);
-        if let Some(sub) = next.non_finite_subsystem() {
-            return Err(SimError::NonFinite {
-                time_s: t + h,
-                subsystem: sub,
-            });
-        }
-        next.steering = project_steering(vehicle.steering, next.steering, held.steering_mode);
-        next.rudder = project_rudder(vehicle.rudder, next.rudder);
-        state = next;
-        k += 1;
-        if sc.tread.enabled {
-            tread_tracker.update(k as f64 * h, &state.tread);
-        }
-
-        let t_next = k as f64 * h;
-        if state.body.ground_speed_m_s() < sc.stop.speed_m_s {
-            stop_reason = StopReason::TaxiSpeed;
-            break;
-        }
-        if t_next >= sc.stop.time_cap_s - 0.5 * h {
-            stop_reason = StopReason::TimeCap;
-            break;
-        }
     }
+}
 
-    // Final instant.
-    let t_end = k as f64 * h;
-    let (_, out) = vehicle.derivative(t_end, &state, &held);
-    let y = state.body.position_runway_m.y;
-    max_yaw = max_yaw.max(state.body.euler_rad.z.abs());
-    max_lat = max_lat.max(y.abs());
-    if rec_steps.is_some() {
-        let db_active = commands.is_some_and(|c| c.active_axes.differential_brakes);
-        let s = make_sample(
-            t_end,
-            &state,
-            &out,
-            &held,
-            commands.as_ref(),
-            &skid_out,
-            db_active,
-        );
-        lp.observer.sample(&s);
-    }
-    lp.event(
-        t_end,
-        EventKind::Stop {
-            reason: stop_reason,
-        },
-    );
-
-    ratios.steering = peaks.steering_nm / authority.steering_nm;
-    ratios.differential_brakes = peaks.differential_brakes_nm / authority.differential_brakes_nm;
-    ratios.passive_brakes = peaks.passive_brakes_nm / authority.differential_brakes_nm;
-    let locked = PerWheel {
-        left: wheels.left.locked_time_s,
-        right: wheels.right.locked_time_s,
-    };
-    let mean = |w: &WheelTrack| {
-        if w.slip_count > 0 {
-            w.slip_sum / w.slip_count as f64
-        } else {
-            0.0
-        }
-    };
-    let summary = Summary {
-        scenario: sc.name.clone(),
-        max_yaw_deg: max_yaw.to_degrees(),
-        max_lateral_m: max_lat,
-        path_m: state.body.position_runway_m.x,
-        time_s: t_end,
-        stop_reason,
-        final_speed_m_s: state.body.ground_speed_m_s(),
-        final_lateral_m: y,
-        max_locked_wheel_time_s: locked.max(),
-        locked_wheel_time_s: locked,
-        corridor_excursion: exit_time.is_some(),
-        corridor_exit_time_s: exit_time,
-        corridor_half_width_m: m.corridor_half_width_m,
-        peak_yaw_moment: peaks,
-        peak_nondimensional_yaw_moment: ratios,
-        authority,
-        max_steering_deg: max_steer.to_degrees(),
-        peak_brake_pressure_pa: PerWheel {
-            left: wheels.left.peak_pressure_pa,
-            right: wheels.right.peak_pressure_pa,
-        },
-        mean_braking_slip: PerWheel {
-            left: mean(&wheels.left),
-            right: mean(&wheels.right),
-        },
-        failure_time_s: schedule.map(|f| f.time_s).filter(|_| failure_seen),
-        standby_activation_time_s: controller.standby_activation_time_s(),
-        work: Work::new(
-            initial_energy.unwrap_or(out.mechanical_energy_j),
-            out.mechanical_energy_j,
-            &state.work,
-        ),
-        tires: sc
-            .tread
-            .enabled
-            .then(|| tread_tracker.summary(&state.tread, &sc.tread)),
-    };
-    Ok((summary, state))
+/// The state after an accepted step or sub-step brought back inside its physical limits:
+/// wheel spins ≥ 0, brake pressures in their range, actuators within their travel (and the
+/// steering actuator following its mode).
+pub(crate) fn project_state<M: ?Sized, N: ?Sized>(
+    vehicle: &Vehicle<'_, M, N>,
+    mode: ActuatorMode,
+    mut s: AircraftState,
+) -> AircraftState {
+    s.wheel_speed_rad_s.left = project_wheel_speed(s.wheel_speed_rad_s.left);
+    s.wheel_speed_rad_s.right = project_wheel_speed(s.wheel_speed_rad_s.right);
+    s.brakes.left = project_brake_state(vehicle.brake, s.brakes.left);
+    s.brakes.right = project_brake_state(vehicle.brake, s.brakes.right);
+    s.steering = project_steering(vehicle.steering, s.steering, mode);
+    s.rudder = project_rudder(vehicle.rudder, s.rudder);
+    s
 }
 
 #[allow(clippy::too_many_arguments)]
-fn make_sample(
+pub(crate) fn make_sample(
     t: f64,
     s: &AircraftState,
     o: &ModelOutputs,

@@ -8,6 +8,8 @@ use rollout_brakes::BrakeState;
 use rollout_control::{RudderActuatorState, SteeringActuatorState};
 use rollout_gear::GearLegState;
 
+use crate::fast::{not_error_controlled, wheel_speeds, ErrorControlled, Norm};
+
 /// A left/right pair of main-gear quantities.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct MainPair<T> {
@@ -97,67 +99,69 @@ impl Mul<f64> for WorkLedger {
     }
 }
 
-/// The complete integrated state of the aircraft on the runway.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
-pub struct AircraftState {
+/// Declares [`AircraftState`] from one list of its fields, and from that same list its
+/// `Add`, its `Mul<f64>` and the fast mode's error norm: every field names the function that
+/// adds its error-estimate contribution to the norm (`ErrorControlled::accumulate`, a
+/// tolerance-specific one, or `not_error_controlled` with the reason in the field's docs), so a
+/// new state field cannot join the arithmetic without a decision on its error control.
+macro_rules! aircraft_state {
+    ($($(#[doc = $doc:literal])+ $name:ident: $ty:ty => $norm:path),+ $(,)?) => {
+        /// The complete integrated state of the aircraft on the runway.
+        #[derive(Clone, Copy, Debug, PartialEq, Default)]
+        pub struct AircraftState {
+            $($(#[doc = $doc])+ pub $name: $ty,)+
+        }
+
+        impl Add for AircraftState {
+            type Output = Self;
+            #[inline]
+            fn add(self, o: Self) -> Self {
+                Self { $($name: self.$name + o.$name,)+ }
+            }
+        }
+
+        impl Mul<f64> for AircraftState {
+            type Output = Self;
+            #[inline]
+            fn mul(self, k: f64) -> Self {
+                Self { $($name: self.$name * k,)+ }
+            }
+        }
+
+        impl AircraftState {
+            /// Adds every field's scaled error `high − low` of a sub-step from `y0` to the
+            /// running max-norm `n` (the fast mode, `crate::fast`).
+            #[inline]
+            pub(crate) fn accumulate_error(low: &Self, high: &Self, y0: &Self, n: &mut Norm) {
+                $($norm(&low.$name, &high.$name, &y0.$name, n);)+
+            }
+        }
+    };
+}
+
+aircraft_state! {
     /// Rigid airframe.
-    pub body: RigidBodyState,
+    body: RigidBodyState => ErrorControlled::accumulate,
     /// Nose gear leg (unsprung mass height and velocity).
-    pub nose_leg: GearLegState,
+    nose_leg: GearLegState => ErrorControlled::accumulate,
     /// Main gear legs.
-    pub main_legs: MainPair<GearLegState>,
+    main_legs: MainPair<GearLegState> => ErrorControlled::accumulate,
     /// Main-wheel spin rates ω, rad/s (the nose wheel's spin is not a state: it rolls freely).
-    pub wheel_speed_rad_s: MainPair<f64>,
+    wheel_speed_rad_s: MainPair<f64> => wheel_speeds,
     /// Main-wheel brake hydraulics.
-    pub brakes: MainPair<BrakeState>,
+    brakes: MainPair<BrakeState> => ErrorControlled::accumulate,
     /// Rudder actuator.
-    pub rudder: RudderActuatorState,
+    rudder: RudderActuatorState => ErrorControlled::accumulate,
     /// Nose-wheel steering actuator.
-    pub steering: SteeringActuatorState,
-    /// Distance penetrated into the gust since its onset, s = ∫V dt, m.
-    pub gust_distance_m: f64,
-    /// Integrated work and dissipation.
-    pub work: WorkLedger,
+    steering: SteeringActuatorState => ErrorControlled::accumulate,
+    /// Distance penetrated into the gust since its onset, s = ∫V dt, m (not error-controlled:
+    /// it is the integral of the error-controlled ground speed).
+    gust_distance_m: f64 => not_error_controlled,
+    /// Integrated work and dissipation (not error-controlled: bookkeeping integrals of the
+    /// controlled states, carried along to second order).
+    work: WorkLedger => not_error_controlled,
     /// Per-tire tread heat and wear states (`rollout-wear`, see [`crate::Treads`]).
-    pub tread: Treads,
-}
-
-impl Add for AircraftState {
-    type Output = Self;
-    #[inline]
-    fn add(self, o: Self) -> Self {
-        Self {
-            body: self.body + o.body,
-            nose_leg: self.nose_leg + o.nose_leg,
-            main_legs: self.main_legs + o.main_legs,
-            wheel_speed_rad_s: self.wheel_speed_rad_s + o.wheel_speed_rad_s,
-            brakes: self.brakes + o.brakes,
-            rudder: self.rudder + o.rudder,
-            steering: self.steering + o.steering,
-            gust_distance_m: self.gust_distance_m + o.gust_distance_m,
-            work: self.work + o.work,
-            tread: self.tread + o.tread,
-        }
-    }
-}
-
-impl Mul<f64> for AircraftState {
-    type Output = Self;
-    #[inline]
-    fn mul(self, k: f64) -> Self {
-        Self {
-            body: self.body * k,
-            nose_leg: self.nose_leg * k,
-            main_legs: self.main_legs * k,
-            wheel_speed_rad_s: self.wheel_speed_rad_s * k,
-            brakes: self.brakes * k,
-            rudder: self.rudder * k,
-            steering: self.steering * k,
-            gust_distance_m: self.gust_distance_m * k,
-            work: self.work * k,
-            tread: self.tread * k,
-        }
-    }
+    tread: Treads => ErrorControlled::accumulate,
 }
 
 fn leg_finite(s: &GearLegState) -> bool {

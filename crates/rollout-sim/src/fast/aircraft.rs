@@ -1,8 +1,14 @@
 //! The aircraft side of the fast mode: the scaled error norm on the physical states of
 //! [`AircraftState`], which decides where the fast mode sub-steps.
 
-use crate::state::AircraftState;
+use crate::rigid_body::RigidBodyState;
+use crate::state::{AircraftState, MainPair};
+use crate::tread::Treads;
 use crate::vec3::Vec3;
+use rollout_brakes::BrakeState;
+use rollout_control::{RudderActuatorState, SteeringActuatorState};
+use rollout_gear::GearLegState;
+use rollout_wear::TreadState;
 
 /// Absolute error tolerances of the fast mode, per physical quantity \[E\]; the relative
 /// tolerance [`RELATIVE_TOLERANCE`] is added to each, scaled by the state's magnitude.
@@ -43,47 +49,95 @@ pub(crate) const RELATIVE_TOLERANCE: f64 = 1e-4;
 /// The scaled max-norm of the error estimate `high − low` of a sub-step from `y0`: the
 /// largest |highᵢ − lowᵢ|/(atolᵢ + rtol·max(|y0ᵢ|, |highᵢ|)) over the physical states (≤ 1
 /// accepts the sub-step), including each tread's temperatures, worn volume and flat spot.
-/// The work ledger, the tread's bookkeeping integrals and any state without a tolerance here
-/// are not error-controlled (they are carried along and integrated to second order).
+/// Which states count is declared once, beside the state's fields
+/// ([`AircraftState`]'s field list): the work ledger, the gust distance and the tread's
+/// bookkeeping integrals are not error-controlled (they are carried along and integrated to
+/// second order).
 pub(crate) fn aircraft_error_norm(
     low: &AircraftState,
     high: &AircraftState,
     y0: &AircraftState,
 ) -> f64 {
     let mut n = Norm(0.0);
-    let (l, h, a) = (&low.body, &high.body, &y0.body);
-    n.vec3(
-        l.position_runway_m,
-        h.position_runway_m,
-        a.position_runway_m,
-        tol::POSITION_M,
-    );
-    n.vec3(
-        l.velocity_runway_m_s,
-        h.velocity_runway_m_s,
-        a.velocity_runway_m_s,
-        tol::VELOCITY_M_S,
-    );
-    n.vec3(l.euler_rad, h.euler_rad, a.euler_rad, tol::ANGLE_RAD);
-    n.vec3(
-        l.rates_body_rad_s,
-        h.rates_body_rad_s,
-        a.rates_body_rad_s,
-        tol::RATE_RAD_S,
-    );
-    for (l, h, a) in [
-        (&low.nose_leg, &high.nose_leg, &y0.nose_leg),
-        (
-            &low.main_legs.left,
-            &high.main_legs.left,
-            &y0.main_legs.left,
-        ),
-        (
-            &low.main_legs.right,
-            &high.main_legs.right,
-            &y0.main_legs.right,
-        ),
-    ] {
+    AircraftState::accumulate_error(low, high, y0, &mut n);
+    n.0
+}
+
+/// A running scaled max-norm.
+pub(crate) struct Norm(f64);
+
+impl Norm {
+    #[inline(always)]
+    fn add(&mut self, low: f64, high: f64, y0: f64, atol: f64) {
+        let r = (high - low).abs() / (atol + RELATIVE_TOLERANCE * y0.abs().max(high.abs()));
+        // NaN propagates as a rejection (f64::max would drop it).
+        if r.is_nan() || r > self.0 {
+            self.0 = r;
+        }
+    }
+
+    #[inline(always)]
+    fn vec3(&mut self, low: Vec3, high: Vec3, y0: Vec3, atol: f64) {
+        self.add(low.x, high.x, y0.x, atol);
+        self.add(low.y, high.y, y0.y, atol);
+        self.add(low.z, high.z, y0.z, atol);
+    }
+}
+
+/// A state part whose integration error the fast mode controls, with its own tolerances.
+pub(crate) trait ErrorControlled {
+    /// Adds the scaled error `high − low` of a sub-step from `y0` to `n`.
+    fn accumulate(low: &Self, high: &Self, y0: &Self, n: &mut Norm);
+}
+
+/// The error-norm entry of a state field that is not error-controlled (the field's docs say
+/// why).
+#[inline(always)]
+pub(crate) fn not_error_controlled<T>(_: &T, _: &T, _: &T, _: &mut Norm) {}
+
+/// The error-norm entry of the main-wheel spin rates.
+#[inline(always)]
+pub(crate) fn wheel_speeds(l: &MainPair<f64>, h: &MainPair<f64>, a: &MainPair<f64>, n: &mut Norm) {
+    n.add(l.left, h.left, a.left, tol::WHEEL_SPEED_RAD_S);
+    n.add(l.right, h.right, a.right, tol::WHEEL_SPEED_RAD_S);
+}
+
+impl<T: ErrorControlled> ErrorControlled for MainPair<T> {
+    #[inline(always)]
+    fn accumulate(l: &Self, h: &Self, a: &Self, n: &mut Norm) {
+        T::accumulate(&l.left, &h.left, &a.left, n);
+        T::accumulate(&l.right, &h.right, &a.right, n);
+    }
+}
+
+impl ErrorControlled for RigidBodyState {
+    #[inline(always)]
+    fn accumulate(l: &Self, h: &Self, a: &Self, n: &mut Norm) {
+        n.vec3(
+            l.position_runway_m,
+            h.position_runway_m,
+            a.position_runway_m,
+            tol::POSITION_M,
+        );
+        n.vec3(
+            l.velocity_runway_m_s,
+            h.velocity_runway_m_s,
+            a.velocity_runway_m_s,
+            tol::VELOCITY_M_S,
+        );
+        n.vec3(l.euler_rad, h.euler_rad, a.euler_rad, tol::ANGLE_RAD);
+        n.vec3(
+            l.rates_body_rad_s,
+            h.rates_body_rad_s,
+            a.rates_body_rad_s,
+            tol::RATE_RAD_S,
+        );
+    }
+}
+
+impl ErrorControlled for GearLegState {
+    #[inline(always)]
+    fn accumulate(l: &Self, h: &Self, a: &Self, n: &mut Norm) {
         n.add(
             l.axle_height_m,
             h.axle_height_m,
@@ -104,57 +158,56 @@ pub(crate) fn aircraft_error_norm(
             tol::AXLE_VELOCITY_M_S,
         );
     }
-    let (l, h, a) = (
-        &low.wheel_speed_rad_s,
-        &high.wheel_speed_rad_s,
-        &y0.wheel_speed_rad_s,
-    );
-    n.add(l.left, h.left, a.left, tol::WHEEL_SPEED_RAD_S);
-    n.add(l.right, h.right, a.right, tol::WHEEL_SPEED_RAD_S);
-    let (l, h, a) = (&low.brakes, &high.brakes, &y0.brakes);
-    n.add(
-        l.left.pressure_pa,
-        h.left.pressure_pa,
-        a.left.pressure_pa,
-        tol::PRESSURE_PA,
-    );
-    n.add(
-        l.right.pressure_pa,
-        h.right.pressure_pa,
-        a.right.pressure_pa,
-        tol::PRESSURE_PA,
-    );
-    n.add(
-        low.rudder.angle_rad,
-        high.rudder.angle_rad,
-        y0.rudder.angle_rad,
-        tol::ACTUATOR_ANGLE_RAD,
-    );
-    n.add(
-        low.steering.angle_rad,
-        high.steering.angle_rad,
-        y0.steering.angle_rad,
-        tol::ACTUATOR_ANGLE_RAD,
-    );
-    n.add(
-        low.steering.rate_rad_s,
-        high.steering.rate_rad_s,
-        y0.steering.rate_rad_s,
-        tol::ACTUATOR_RATE_RAD_S,
-    );
-    for (l, h, a) in [
-        (&low.tread.nose, &high.tread.nose, &y0.tread.nose),
-        (
-            &low.tread.main.left,
-            &high.tread.main.left,
-            &y0.tread.main.left,
-        ),
-        (
-            &low.tread.main.right,
-            &high.tread.main.right,
-            &y0.tread.main.right,
-        ),
-    ] {
+}
+
+impl ErrorControlled for BrakeState {
+    /// The pressure (its rate state, of the second-order valve only, follows it).
+    #[inline(always)]
+    fn accumulate(l: &Self, h: &Self, a: &Self, n: &mut Norm) {
+        n.add(
+            l.pressure_pa,
+            h.pressure_pa,
+            a.pressure_pa,
+            tol::PRESSURE_PA,
+        );
+    }
+}
+
+impl ErrorControlled for RudderActuatorState {
+    #[inline(always)]
+    fn accumulate(l: &Self, h: &Self, a: &Self, n: &mut Norm) {
+        n.add(
+            l.angle_rad,
+            h.angle_rad,
+            a.angle_rad,
+            tol::ACTUATOR_ANGLE_RAD,
+        );
+    }
+}
+
+impl ErrorControlled for SteeringActuatorState {
+    #[inline(always)]
+    fn accumulate(l: &Self, h: &Self, a: &Self, n: &mut Norm) {
+        n.add(
+            l.angle_rad,
+            h.angle_rad,
+            a.angle_rad,
+            tol::ACTUATOR_ANGLE_RAD,
+        );
+        n.add(
+            l.rate_rad_s,
+            h.rate_rad_s,
+            a.rate_rad_s,
+            tol::ACTUATOR_RATE_RAD_S,
+        );
+    }
+}
+
+impl ErrorControlled for TreadState {
+    /// Temperatures, worn volume and flat spot (the friction-work, heat and sliding-distance
+    /// integrals are bookkeeping, carried along).
+    #[inline(always)]
+    fn accumulate(l: &Self, h: &Self, a: &Self, n: &mut Norm) {
         n.add(
             l.surface_temp_k,
             h.surface_temp_k,
@@ -180,26 +233,12 @@ pub(crate) fn aircraft_error_norm(
             tol::FLAT_SPOT_M,
         );
     }
-    n.0
 }
 
-/// A running scaled max-norm.
-struct Norm(f64);
-
-impl Norm {
+impl ErrorControlled for Treads {
     #[inline(always)]
-    fn add(&mut self, low: f64, high: f64, y0: f64, atol: f64) {
-        let r = (high - low).abs() / (atol + RELATIVE_TOLERANCE * y0.abs().max(high.abs()));
-        // NaN propagates as a rejection (f64::max would drop it).
-        if r.is_nan() || r > self.0 {
-            self.0 = r;
-        }
-    }
-
-    #[inline(always)]
-    fn vec3(&mut self, low: Vec3, high: Vec3, y0: Vec3, atol: f64) {
-        self.add(low.x, high.x, y0.x, atol);
-        self.add(low.y, high.y, y0.y, atol);
-        self.add(low.z, high.z, y0.z, atol);
+    fn accumulate(l: &Self, h: &Self, a: &Self, n: &mut Norm) {
+        TreadState::accumulate(&l.nose, &h.nose, &a.nose, n);
+        MainPair::accumulate(&l.main, &h.main, &a.main, n);
     }
 }

@@ -1,0 +1,528 @@
+//! The run loop's state, in pieces: [`RunState`] holds the model, the integrated state, the
+//! discrete controllers and the trackers of one run, and its short methods are the parts of
+//! one loop pass — time events, controller sampling, one integration step, metrics and
+//! event detection, recording, acceptance of the step — and [`RunState::finish`], which
+//! makes the summary.
+
+use crate::error::{ScenarioError, SimError};
+use crate::events::{Event, EventKind, MainWheel, StopReason};
+use crate::fast::{aircraft_error_norm, FastStepper};
+use crate::integrator::{rk4_step, steps_per_period, IntegrationMethod};
+use crate::metrics::{Authorities, AxisMoments, AxisRatios, PerWheel, Summary, Work};
+use crate::model::{ContactOutput, HeldCommands, ModelOutputs, Vehicle};
+use crate::recorder::Observer;
+use crate::rigid_body::Attitude;
+use crate::scenario::{Failure, NoseWheelMode, Scenario};
+use crate::sim::{
+    authorities, initial_state, initial_thrust_n, make_sample, project_state, MainLegs,
+};
+use crate::state::{AircraftState, MainPair};
+use crate::tread::TreadTracker;
+use crate::vec3::Vec3;
+use rollout_brakes::{Antiskid, AntiskidInput, AntiskidOutput};
+use rollout_control::{
+    ActuatorMode, Commands, DirectionalController, FailureSchedule, Measurements,
+};
+use rollout_tire::TireModel;
+
+/// Tolerance on the comparison of the loop time with a scheduled instant (brakes on, gust
+/// onset), s: absorbs the rounding of k·h.
+const SCHEDULE_TOLERANCE_S: f64 = 1e-9;
+
+/// Per-wheel lock / spin-up tracking.
+#[derive(Clone, Copy, Default)]
+struct WheelTrack {
+    spun_up: bool,
+    locked: bool,
+    locked_time_s: f64,
+    peak_pressure_pa: f64,
+    slip_sum: f64,
+    slip_count: u64,
+}
+
+impl WheelTrack {
+    fn mean_slip(&self) -> f64 {
+        if self.slip_count > 0 {
+            self.slip_sum / self.slip_count as f64
+        } else {
+            0.0
+        }
+    }
+}
+
+/// The discrete controllers of a run and the commands they hold between samples.
+struct Controllers {
+    controller: DirectionalController,
+    antiskid: MainPair<Antiskid>,
+    schedule: Option<FailureSchedule>,
+    held: HeldCommands,
+    commands: Option<Commands>,
+    skid_out: MainPair<Option<AntiskidOutput>>,
+    angle_at_failure: Option<f64>,
+}
+
+impl Controllers {
+    fn new(sc: &Scenario) -> Result<Self, ScenarioError> {
+        let axes = sc.control.axes;
+        let (schedule, standby) = match &sc.control.failure {
+            Failure::None => (None, None),
+            Failure::Steering { schedule, standby } => (Some(*schedule), *standby),
+        };
+        let controller =
+            DirectionalController::new(sc.control.controller.clone(), axes, schedule, standby)
+                .map_err(|e| ScenarioError::invalid("control", e.to_string()))?;
+        let antiskid = || {
+            Antiskid::new(sc.brakes.antiskid.clone())
+                .map_err(|e| ScenarioError::invalid("brakes.antiskid", e.to_string()))
+        };
+        let mut held = HeldCommands::default();
+        if !axes.steering && sc.control.nose_wheel == NoseWheelMode::FreeCaster {
+            held.steering_mode = ActuatorMode::FreeCaster;
+        }
+        Ok(Self {
+            controller,
+            antiskid: MainPair::new(antiskid()?, antiskid()?),
+            schedule,
+            held,
+            commands: None,
+            skid_out: MainPair::default(),
+            angle_at_failure: None,
+        })
+    }
+
+    /// Whether the differential-brake axis is active (per the last commands).
+    fn differential_active(&self) -> bool {
+        self.commands
+            .is_some_and(|c| c.active_axes.differential_brakes)
+    }
+}
+
+/// Running peaks and integrals of the summary metrics.
+#[derive(Default)]
+struct MetricTracker {
+    wheels: MainPair<WheelTrack>,
+    max_yaw: f64,
+    max_lat: f64,
+    max_steer: f64,
+    peaks: AxisMoments,
+    ratios: AxisRatios,
+    initial_energy: Option<f64>,
+}
+
+/// Which one-off events have been logged, and the corridor state.
+#[derive(Default)]
+struct EventFlags {
+    brakes_on: bool,
+    gust: bool,
+    failure: bool,
+    standby: bool,
+    outside_corridor: bool,
+    corridor_exit_time_s: Option<f64>,
+}
+
+/// One run in progress (see the module docs). Built by [`RunState::new`] at the touchdown
+/// state; the loop calls [`step`](Self::step) until [`stop_reason`](Self::stop_reason) gives
+/// one, then [`finish`](Self::finish).
+pub(crate) struct RunState<'a, M: ?Sized, N: ?Sized, O: ?Sized> {
+    sc: &'a Scenario,
+    vehicle: Vehicle<'a, M, N>,
+    observer: &'a mut O,
+    method: IntegrationMethod,
+    /// Loop step, s (the RK4 step, or one controller period in the fast mode).
+    h: f64,
+    ctrl_steps: u64,
+    ctrl_dt: f64,
+    rec_steps: Option<u64>,
+    /// Loop steps done: the state is at t = k·h.
+    k: u64,
+    fast: FastStepper,
+    state: AircraftState,
+    ctl: Controllers,
+    metrics: MetricTracker,
+    flags: EventFlags,
+    tread: TreadTracker,
+    authority: Authorities,
+    rudder_max_rad: f64,
+}
+
+impl<'a, M, N, O> RunState<'a, M, N, O>
+where
+    M: TireModel + ?Sized,
+    N: TireModel + ?Sized,
+    O: Observer + ?Sized,
+{
+    /// The run at touchdown (logs the touchdown event).
+    pub(crate) fn new(
+        sc: &'a Scenario,
+        legs: &MainLegs,
+        mut vehicle: Vehicle<'a, M, N>,
+        observer: &'a mut O,
+    ) -> Result<Self, ScenarioError> {
+        // The fast mode's macro step is one controller period (sub-steps are its own business).
+        let h = sc.integrator.loop_step_s();
+        let ctrl_steps =
+            steps_per_period(h, sc.integrator.controller_rate_hz).ok_or_else(|| {
+                ScenarioError::invalid(
+                    "integrator.controller_rate_hz",
+                    "not a whole number of steps",
+                )
+            })?;
+        let rec_steps = if sc.recorder.rate_hz > 0.0 {
+            steps_per_period(h, sc.recorder.rate_hz)
+        } else {
+            None
+        };
+        let state = initial_state(sc, legs);
+        vehicle.initial_thrust_n = initial_thrust_n(sc, &state);
+        let ctl = Controllers::new(sc)?;
+        let rudder = &sc.control.controller.rudder_actuator;
+        let mut run = Self {
+            sc,
+            vehicle,
+            observer,
+            method: sc.integrator.method,
+            h,
+            ctrl_steps,
+            ctrl_dt: ctrl_steps as f64 * h,
+            rec_steps,
+            k: 0,
+            fast: FastStepper::new(),
+            ctl,
+            metrics: MetricTracker::default(),
+            flags: EventFlags::default(),
+            tread: TreadTracker::new(&state.tread),
+            authority: authorities(sc, legs),
+            rudder_max_rad: rudder.max_angle_rad.abs().max(rudder.min_angle_rad.abs()),
+            state,
+        };
+        run.event(0.0, EventKind::Touchdown);
+        Ok(run)
+    }
+
+    /// Time of the current state, s.
+    fn time_s(&self) -> f64 {
+        self.k as f64 * self.h
+    }
+
+    fn event(&mut self, time_s: f64, kind: EventKind) {
+        self.observer.event(&Event { time_s, kind });
+    }
+
+    /// One loop pass from the current state: the time events, the controllers (on their
+    /// sample instants), one integration step, the metrics and events at the step's start,
+    /// the recording, and the step's acceptance.
+    pub(crate) fn step(&mut self) -> Result<(), SimError> {
+        self.time_events();
+        if self.k.is_multiple_of(self.ctrl_steps) {
+            self.sample_controllers();
+        }
+        let (next, out) = self.integrate();
+        self.observe(&out);
+        if self.rec_steps.is_some_and(|n| self.k.is_multiple_of(n)) {
+            self.record(&out);
+        }
+        self.accept(next)
+    }
+
+    /// Events due at the current time (brakes on, gust onset, steering failure) and the
+    /// steering actuator's mode after a failure.
+    fn time_events(&mut self) {
+        let t = self.time_s();
+        if !self.flags.brakes_on && t >= self.sc.braking.brakes_on_s - SCHEDULE_TOLERANCE_S {
+            self.flags.brakes_on = true;
+            self.event(t, EventKind::BrakesOn);
+        }
+        if !self.flags.gust && t >= self.vehicle.gust_onset_s - SCHEDULE_TOLERANCE_S {
+            self.flags.gust = true;
+            self.event(t, EventKind::GustOnset);
+        }
+        if let Some(f) = self.ctl.schedule {
+            if f.has_failed(t) {
+                let angle = *self
+                    .ctl
+                    .angle_at_failure
+                    .get_or_insert(self.state.steering.angle_rad);
+                self.ctl.held.steering_mode = f.actuator_mode(t, angle);
+                if !self.flags.failure {
+                    self.flags.failure = true;
+                    self.event(t, EventKind::SteeringFailure);
+                }
+            }
+        }
+    }
+
+    /// Samples the discrete controllers at the current state: the heading loop and the
+    /// antiskids; their outputs are held (zero-order hold) until the next sample.
+    fn sample_controllers(&mut self) {
+        let t = self.time_s();
+        let sc = self.sc;
+        let state = &self.state;
+        let ground_speed = state.body.ground_speed_m_s();
+        let att = Attitude::new(state.body.euler_rad);
+        let v_body = att.runway_to_body(state.body.velocity_runway_m_s);
+        let gust = if t >= self.vehicle.gust_onset_s {
+            sc.gust.lateral_wind_m_s(state.gust_distance_m)
+        } else {
+            0.0
+        };
+        let airspeed = (v_body - att.runway_to_body(Vec3::new(0.0, gust, 0.0))).norm();
+        let c = self.ctl.controller.update(&Measurements {
+            time_s: t,
+            lateral_offset_m: state.body.position_runway_m.y,
+            lateral_velocity_m_s: state.body.velocity_runway_m_s.y,
+            heading_rad: state.body.euler_rad.z,
+            yaw_rate_rad_s: state.body.rates_body_rad_s.z,
+            ground_speed_m_s: ground_speed,
+            airspeed_m_s: airspeed,
+            steering_angle_rad: state.steering.angle_rad,
+        });
+        let held = &mut self.ctl.held;
+        held.rudder_rad = c.rudder_rad;
+        held.steering_rad = if sc.control.axes.steering {
+            c.steering_rad
+        } else {
+            0.0
+        };
+        let brakes_on = t >= sc.braking.brakes_on_s - SCHEDULE_TOLERANCE_S;
+        let dl = c.differential_slip;
+        let w = state.wheel_speed_rad_s;
+        let input = |omega: f64, pair: f64, offset: f64| AntiskidInput {
+            time_s: t,
+            wheel_speed_rad_s: omega,
+            pair_wheel_speed_rad_s: pair,
+            ground_speed_m_s: ground_speed,
+            brakes_on,
+            demand_pa: sc.braking.demand_pa,
+            slip_offset: offset,
+            differential_active: c.active_axes.differential_brakes,
+        };
+        let skid = &mut self.ctl.antiskid;
+        let ol = skid.left.update(&input(w.left, w.right, -dl), self.ctrl_dt);
+        let or = skid.right.update(&input(w.right, w.left, dl), self.ctrl_dt);
+        held.pressure_command_pa = MainPair::new(ol.pressure_command_pa, or.pressure_command_pa);
+        self.ctl.skid_out = MainPair::new(Some(ol), Some(or));
+        self.ctl.commands = Some(c);
+        if !self.flags.standby && self.ctl.controller.standby_activation_time_s().is_some() {
+            self.flags.standby = true;
+            self.event(t, EventKind::StandbyActivated);
+        }
+    }
+
+    /// One loop step of the integrator from the current state under the held commands: the
+    /// next state (not yet projected) and the model's outputs at the current state.
+    fn integrate(&mut self) -> (AircraftState, ModelOutputs) {
+        let (t, h) = (self.time_s(), self.h);
+        let vehicle = &self.vehicle;
+        let held = &self.ctl.held;
+        let f = |tt: f64, ss: &AircraftState| vehicle.derivative(tt, ss, held);
+        match self.method {
+            IntegrationMethod::Rk4 => rk4_step(t, self.state, h, f),
+            IntegrationMethod::Fast => {
+                let project = |s| project_state(vehicle, held.steering_mode, s);
+                self.fast
+                    .step(t, self.state, h, f, &aircraft_error_norm, &project)
+            }
+        }
+    }
+
+    /// Accumulates the metrics of the current state and its model outputs and detects the
+    /// state events at it (corridor exit and re-entry, wheel spin-up, lock and unlock).
+    /// Called once per loop step (one RK4 step in the reference mode, one controller period
+    /// in the fast mode), before the step is accepted.
+    fn observe(&mut self, out: &ModelOutputs) {
+        let db_active = self.ctl.differential_active();
+        let m = &mut self.metrics;
+        m.initial_energy.get_or_insert(out.mechanical_energy_j);
+        let s = &self.state;
+        let y = s.body.position_runway_m.y;
+        m.max_yaw = m.max_yaw.max(s.body.euler_rad.z.abs());
+        m.max_lat = m.max_lat.max(y.abs());
+        m.max_steer = m.max_steer.max(s.steering.angle_rad.abs());
+        let peaks = &mut m.peaks;
+        peaks.rudder_nm = peaks.rudder_nm.max(out.aero.rudder_yaw_moment_nm.abs());
+        peaks.steering_nm = peaks.steering_nm.max(out.steering_yaw_moment_nm.abs());
+        let mb = out.brake_yaw_moment_nm.abs();
+        if db_active {
+            peaks.differential_brakes_nm = peaks.differential_brakes_nm.max(mb);
+        } else {
+            peaks.passive_brakes_nm = peaks.passive_brakes_nm.max(mb);
+        }
+        if self.rudder_max_rad > 0.0 {
+            m.ratios.rudder = m
+                .ratios
+                .rudder
+                .max(s.rudder.angle_rad.abs() / self.rudder_max_rad);
+        }
+        let (pl, pr) = (s.brakes.left.pressure_pa, s.brakes.right.pressure_pa);
+        self.detect_corridor(y);
+        self.track_wheel(MainWheel::Left, &out.main.left, pl);
+        self.track_wheel(MainWheel::Right, &out.main.right, pr);
+    }
+
+    /// Corridor exit and re-entry events at lateral offset `y`.
+    fn detect_corridor(&mut self, y: f64) {
+        let t = self.time_s();
+        let outside = y.abs() > self.sc.metrics.corridor_half_width_m;
+        if self.flags.outside_corridor != outside {
+            self.flags.outside_corridor = outside;
+            if outside {
+                self.flags.corridor_exit_time_s.get_or_insert(t);
+                self.event(t, EventKind::CorridorExit { lateral_m: y });
+            } else {
+                self.event(t, EventKind::CorridorReentry);
+            }
+        }
+    }
+
+    /// One main wheel's pressure peak, spin-up, lock/unlock events, locked time and braking
+    /// slip mean.
+    fn track_wheel(&mut self, wheel: MainWheel, c: &ContactOutput, pressure_pa: f64) {
+        let t = self.time_s();
+        let m = &self.sc.metrics;
+        let ground_speed = self.state.body.ground_speed_m_s();
+        let brakes_on_s = self.sc.braking.brakes_on_s;
+        let track = match wheel {
+            MainWheel::Left => &mut self.metrics.wheels.left,
+            MainWheel::Right => &mut self.metrics.wheels.right,
+        };
+        track.peak_pressure_pa = track.peak_pressure_pa.max(pressure_pa);
+        let spun_up = !track.spun_up && c.load_n > 0.0 && c.slip_ratio < m.spin_up_slip_ratio;
+        if spun_up {
+            track.spun_up = true;
+        }
+        let locked = track.spun_up
+            && c.slip_ratio > m.locked_slip_ratio
+            && ground_speed > m.locked_wheel_min_speed_m_s;
+        if locked {
+            track.locked_time_s += self.h;
+        }
+        let lock_changed = locked != track.locked;
+        track.locked = locked;
+        if t >= brakes_on_s + 1.0 && ground_speed > 10.0 {
+            track.slip_sum += c.slip_ratio;
+            track.slip_count += 1;
+        }
+        if spun_up {
+            self.event(t, EventKind::SpinUp { wheel });
+        }
+        if lock_changed {
+            let kind = if locked {
+                EventKind::WheelLocked { wheel }
+            } else {
+                EventKind::WheelUnlocked { wheel }
+            };
+            self.event(t, kind);
+        }
+    }
+
+    /// Streams one sample of the current state to the observer.
+    fn record(&mut self, out: &ModelOutputs) {
+        let s = make_sample(
+            self.time_s(),
+            &self.state,
+            out,
+            &self.ctl.held,
+            self.ctl.commands.as_ref(),
+            &self.ctl.skid_out,
+            self.ctl.differential_active(),
+        );
+        self.observer.sample(&s);
+    }
+
+    /// Takes the integrated step: projects it inside the physical limits, checks that it is
+    /// finite, advances the time and the tread peaks.
+    fn accept(&mut self, next: AircraftState) -> Result<(), SimError> {
+        let next = project_state(&self.vehicle, self.ctl.held.steering_mode, next);
+        if let Some(sub) = next.non_finite_subsystem() {
+            return Err(SimError::NonFinite {
+                time_s: self.time_s() + self.h,
+                subsystem: sub,
+            });
+        }
+        self.state = next;
+        self.k += 1;
+        if self.sc.tread.enabled {
+            self.tread.update(self.time_s(), &self.state.tread);
+        }
+        Ok(())
+    }
+
+    /// Why the run ends at the current state, if it does.
+    pub(crate) fn stop_reason(&self) -> Option<StopReason> {
+        if self.state.body.ground_speed_m_s() < self.sc.stop.speed_m_s {
+            Some(StopReason::TaxiSpeed)
+        } else if self.time_s() >= self.sc.stop.time_cap_s - 0.5 * self.h {
+            Some(StopReason::TimeCap)
+        } else {
+            None
+        }
+    }
+
+    /// The final instant (metrics, last sample, stop event) and the summary; returns it with
+    /// the final state.
+    pub(crate) fn finish(mut self, reason: StopReason) -> (Summary, AircraftState) {
+        let t_end = self.time_s();
+        let (_, out) = self.vehicle.derivative(t_end, &self.state, &self.ctl.held);
+        let y = self.state.body.position_runway_m.y;
+        let m = &mut self.metrics;
+        m.max_yaw = m.max_yaw.max(self.state.body.euler_rad.z.abs());
+        m.max_lat = m.max_lat.max(y.abs());
+        if self.rec_steps.is_some() {
+            self.record(&out);
+        }
+        self.event(t_end, EventKind::Stop { reason });
+        let summary = self.summary(reason, &out);
+        (summary, self.state)
+    }
+
+    fn summary(&self, reason: StopReason, out: &ModelOutputs) -> Summary {
+        let (sc, m, state) = (self.sc, &self.metrics, &self.state);
+        let authority = self.authority;
+        let mut ratios = m.ratios;
+        ratios.steering = m.peaks.steering_nm / authority.steering_nm;
+        ratios.differential_brakes =
+            m.peaks.differential_brakes_nm / authority.differential_brakes_nm;
+        ratios.passive_brakes = m.peaks.passive_brakes_nm / authority.differential_brakes_nm;
+        let per_wheel = |f: fn(&WheelTrack) -> f64| PerWheel {
+            left: f(&m.wheels.left),
+            right: f(&m.wheels.right),
+        };
+        let locked = per_wheel(|w| w.locked_time_s);
+        Summary {
+            scenario: sc.name.clone(),
+            max_yaw_deg: m.max_yaw.to_degrees(),
+            max_lateral_m: m.max_lat,
+            path_m: state.body.position_runway_m.x,
+            time_s: self.time_s(),
+            stop_reason: reason,
+            final_speed_m_s: state.body.ground_speed_m_s(),
+            final_lateral_m: state.body.position_runway_m.y,
+            max_locked_wheel_time_s: locked.max(),
+            locked_wheel_time_s: locked,
+            corridor_excursion: self.flags.corridor_exit_time_s.is_some(),
+            corridor_exit_time_s: self.flags.corridor_exit_time_s,
+            corridor_half_width_m: sc.metrics.corridor_half_width_m,
+            peak_yaw_moment: m.peaks,
+            peak_nondimensional_yaw_moment: ratios,
+            authority,
+            max_steering_deg: m.max_steer.to_degrees(),
+            peak_brake_pressure_pa: per_wheel(|w| w.peak_pressure_pa),
+            mean_braking_slip: per_wheel(WheelTrack::mean_slip),
+            failure_time_s: self
+                .ctl
+                .schedule
+                .map(|f| f.time_s)
+                .filter(|_| self.flags.failure),
+            standby_activation_time_s: self.ctl.controller.standby_activation_time_s(),
+            work: Work::new(
+                m.initial_energy.unwrap_or(out.mechanical_energy_j),
+                out.mechanical_energy_j,
+                &state.work,
+            ),
+            tires: sc
+                .tread
+                .enabled
+                .then(|| self.tread.summary(&state.tread, &sc.tread)),
+        }
+    }
+}
