@@ -30,10 +30,11 @@
 //! # Model (MODEL.md §2–§5, §9)
 //!
 //! State ([`AircraftState`], one typed `Copy` struct per subsystem): rigid airframe (CG
-//! position and velocity in the runway frame, Euler angles 3-2-1, body rates), three gear legs
-//! (unsprung-mass heights and velocities), two main-wheel spins, two brake pressures, rudder
-//! and steering actuators, the distance penetrated into the gust, the integrated work terms
-//! ([`WorkLedger`]) and the three tires' tread heat and wear states ([`Treads`]).
+//! position and velocity in the runway frame, Euler angles 3-2-1, body rates), the gear legs
+//! (unsprung-mass heights and velocities; [`PerLeg`] slots in the layout's order), the braked
+//! wheels' spins, one brake pressure per brake channel ([`PerChannel`]), rudder and steering
+//! actuators, the distance penetrated into the gust, the integrated work terms
+//! ([`WorkLedger`]) and every tire's tread heat and wear state.
 //!
 //! - Airframe ([`rigid_body_derivative`]): M·r̈ = F in the runway frame with M = diag(m, m,
 //!   m − Σm_unsprung) (the unsprung masses ride with the airframe horizontally and on their
@@ -127,6 +128,7 @@ mod events;
 mod fast;
 mod gust;
 mod integrator;
+mod layout;
 mod metrics;
 mod model;
 mod recorder;
@@ -135,6 +137,7 @@ mod run_state;
 mod scenario;
 mod sim;
 mod state;
+mod statics;
 mod thrust;
 mod tread;
 mod vec3;
@@ -166,9 +169,12 @@ pub use scenario::{
     TIME_CAP_S, TOUCHDOWN_SPEED_M_S,
 };
 pub use sim::{simulate, simulate_observed, simulate_with_tires, static_wheel_loads_n, RunOutput};
-pub use state::{AircraftState, MainPair, WorkLedger};
+pub use state::{
+    AircraftState, PerChannel, PerLeg, Slots, WorkLedger, MAX_BRAKE_CHANNELS, MAX_LEGS,
+};
+pub use statics::static_leg_loads_n;
 pub use thrust::{thrust_n, ThrustLevel, ThrustSettings, MAX_STATIC_THRUST_N, THRUST_DECAY_TIME_S};
 pub use tread::{
-    PerTire, TireWear, TreadRates, TreadSettings, Treads, AMBIENT_ISA_C, CM3_PER_M3, KELVIN_AT_0_C,
+    PerTire, TireWear, TreadRates, TreadSettings, AMBIENT_ISA_C, CM3_PER_M3, KELVIN_AT_0_C,
 };
 pub use vec3::Vec3;

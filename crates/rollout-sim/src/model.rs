@@ -31,11 +31,13 @@
 use crate::aero::{aero_forces, AeroOutput};
 use crate::aircraft::{AircraftParams, Environment};
 use crate::gust::Gust;
+use crate::layout::{GearLayout, LegModel, TireSlot};
 use crate::rigid_body::{rigid_body_derivative, Attitude, MassProperties};
-use crate::state::{AircraftState, MainPair, WorkLedger};
+use crate::state::{AircraftState, PerChannel, PerLeg, WorkLedger, MAX_LEGS};
 use crate::thrust::thrust_n;
-use crate::tread::{PerTire, TreadCoupling, TreadRates, Treads};
+use crate::tread::{TreadCoupling, TreadRates};
 use crate::vec3::Vec3;
+use rollout_brakes::BrakeState;
 use rollout_brakes::{
     applied_brake_torque_nm, brake_torque_nm, pressure_derivative, wheel_acceleration, BrakeParams,
     WheelParams,
@@ -46,6 +48,7 @@ use rollout_control::{
 };
 use rollout_gear::{leg_derivative, GearLegOutput, GearLegParams, GearLegState, LegKinematics};
 use rollout_tire::{ContactInput, Surface, TireModel};
+use rollout_wear::TreadState;
 
 /// Commands held (zero-order hold) between controller samples, across the RK4 stages.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -56,8 +59,8 @@ pub struct HeldCommands {
     pub steering_rad: f64,
     /// Steering actuator mode (healthy, jammed, runaway, free caster).
     pub steering_mode: ActuatorMode,
-    /// Brake pressure commands from the antiskid, Pa.
-    pub pressure_command_pa: MainPair<f64>,
+    /// Brake pressure commands from the antiskids, Pa, per brake channel.
+    pub pressure_command_pa: PerChannel<f64>,
 }
 
 impl Default for HeldCommands {
@@ -66,7 +69,7 @@ impl Default for HeldCommands {
             rudder_rad: 0.0,
             steering_rad: 0.0,
             steering_mode: ActuatorMode::Normal,
-            pressure_command_pa: MainPair::default(),
+            pressure_command_pa: PerChannel::default(),
         }
     }
 }
@@ -104,10 +107,8 @@ pub struct ContactOutput {
 /// Everything the model computes at one evaluation that the recorder and metrics need.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct ModelOutputs {
-    /// Nose contact.
-    pub nose: ContactOutput,
-    /// Main contacts.
-    pub main: MainPair<ContactOutput>,
+    /// Tire contacts, per gear leg in the layout's order.
+    pub contacts: PerLeg<ContactOutput>,
     /// Aerodynamics.
     pub aero: AeroOutput,
     /// Thrust, N.
@@ -116,18 +117,19 @@ pub struct ModelOutputs {
     pub gust_m_s: f64,
     /// Ground speed, m/s.
     pub ground_speed_m_s: f64,
-    /// Steering yaw moment: nose tire side force × its arm, body axes, N·m.
+    /// Steering yaw moment: the steered tires' side forces × their arms, body axes, N·m.
     pub steering_yaw_moment_nm: f64,
-    /// Brake yaw moment (Fx,left·ht_left − Fx,right·ht_right), N·m.
+    /// Brake yaw moment of the braked tires, Σ −sign(yᵢ)·Fx,ᵢ·htᵢ (Fx,left·ht_left −
+    /// Fx,right·ht_right on the tricycle), N·m.
     pub brake_yaw_moment_nm: f64,
-    /// Caster angle the free nose wheel would trail to, rad.
+    /// Caster angle the free steered wheel would trail to, rad.
     pub caster_angle_rad: f64,
     /// Mechanical energy of the aircraft: airframe kinetic and potential energy, unsprung
-    /// masses' kinetic and potential energy, elastic energy stored in the legs, main-wheel
-    /// spin energy, J.
+    /// masses' kinetic and potential energy, elastic energy stored in the legs, braked
+    /// wheels' spin energy, J.
     pub mechanical_energy_j: f64,
-    /// Tread heat and wear rates per tire (zero when the tread model is off).
-    pub tread: PerTire<TreadRates>,
+    /// Tread heat and wear rates per tire, per leg (zero when the tread model is off).
+    pub tread: PerLeg<TreadRates>,
 }
 
 /// The aircraft model of one scenario, with everything precomputed that does not change
@@ -138,9 +140,7 @@ pub struct Vehicle<'a, M: ?Sized, N: ?Sized> {
     pub(crate) gust: &'a Gust,
     pub(crate) surface: Surface,
     pub(crate) mass: MassProperties,
-    pub(crate) nose_leg: &'a GearLegParams,
-    pub(crate) right_leg: &'a GearLegParams,
-    pub(crate) left_leg: GearLegParams,
+    pub(crate) layout: &'a GearLayout,
     pub(crate) brake: &'a BrakeParams,
     pub(crate) main_wheel: &'a WheelParams,
     pub(crate) steering: &'a SteeringActuatorParams,
@@ -157,6 +157,7 @@ pub struct Vehicle<'a, M: ?Sized, N: ?Sized> {
 }
 
 /// Kinematics of one leg's attachment point and contact geometry.
+#[derive(Clone, Copy, Default)]
 struct LegGeometry {
     attachment_body: Vec3,
     height_m: f64,
@@ -187,10 +188,11 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
         }
     }
 
-    /// The tangential contact of one tire. `lateral_sign` is +1 right, −1 left, 0 nose.
-    /// Returns the contact, its point of application (body axes), the rolling-resistance
-    /// moment on a main wheel (0 on the nose) and the rolling-resistance force on the nose
-    /// wheel along its heading (0 on a main wheel).
+    /// The tangential contact of one tire: leg `leg` of the layout, with its wheel's spin
+    /// and rolling radius if it is braked (`None`: rolling freely). Returns the contact, its
+    /// point of application (body axes), the rolling-resistance moment on a braked wheel (0
+    /// otherwise) and the rolling-resistance force on a free wheel along its heading (0 on a
+    /// braked wheel).
     #[allow(clippy::too_many_arguments)]
     #[inline]
     fn contact<T: TireModel + ?Sized>(
@@ -200,9 +202,9 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
         s: &AircraftState,
         v_body: Vec3,
         geo: &LegGeometry,
-        leg: &GearLegState,
+        state: &GearLegState,
         out: &GearLegOutput,
-        lateral_sign: f64,
+        leg: &LegModel,
         steer_rad: f64,
         wheel: Option<(f64, f64)>,
     ) -> (ContactOutput, Vec3, f64, f64) {
@@ -211,19 +213,19 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
         let mut contact = geo.attachment_body;
         contact.z += geo.height_m / cos_tilt;
         let mut centre = geo.attachment_body;
-        centre.z += (geo.height_m - leg.axle_height_m) / cos_tilt;
-        if lateral_sign != 0.0 {
-            contact.y = lateral_sign * out.half_track_m;
+        centre.z += (geo.height_m - state.axle_height_m) / cos_tilt;
+        if leg.lateral_sign != 0.0 {
+            contact.y = leg.lateral_sign * out.half_track_m;
             centre.y = contact.y;
         }
         let w = s.body.rates_body_rad_s;
         let mut v_centre_body = v_body + w.cross(centre);
         v_centre_body.x += out.walk_velocity_m_s;
         let v_heading = att.runway_to_heading(att.body_to_runway(v_centre_body));
-        let (sin_d, cos_d) = if lateral_sign == 0.0 {
+        let (sin_d, cos_d) = if leg.steered {
             steer_rad.sin_cos()
         } else {
-            (0.0, 1.0) // main wheels are not steered
+            (0.0, 1.0)
         };
         let vx = cos_d * v_heading.x + sin_d * v_heading.y;
         let vy = -sin_d * v_heading.x + cos_d * v_heading.y;
@@ -274,6 +276,10 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
 
     /// The derivative of the whole state at time `t_s` under held commands, and the model's
     /// outputs at that point.
+    ///
+    /// Sums over the legs run in the layout's order, starting from the first term (not from
+    /// 0), so that the tricycle's sums are the same floating-point operations whatever the
+    /// number of legs.
     #[inline(always)]
     pub fn derivative(
         &self,
@@ -310,125 +316,112 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
             t_s,
         );
 
-        // Gear legs (vertical).
-        let params: [&GearLegParams; 3] = [self.nose_leg, &self.left_leg, self.right_leg];
-        let states: [&GearLegState; 3] = [&s.nose_leg, &s.main_legs.left, &s.main_legs.right];
-        let geo: [LegGeometry; 3] = params.map(|p| self.leg_geometry(&att, s, v_body, p));
-        let mut leg_out = [GearLegOutput::default(); 3];
-        for i in 0..3 {
+        let legs = self.layout.legs();
+        let re = self.main_wheel.rolling_radius_m;
+        let omega = &s.wheel_speed_rad_s;
+        let steer = s.steering.angle_rad;
+        let mut geo = [LegGeometry::default(); MAX_LEGS];
+        let mut leg_out = [GearLegOutput::default(); MAX_LEGS];
+        let mut contacts = PerLeg::<ContactOutput>::default();
+        let mut points = [Vec3::ZERO; MAX_LEGS];
+        let mut rolling_moment = [0.0; MAX_LEGS];
+        let mut rolling_force = [0.0; MAX_LEGS];
+        for (i, leg) in legs.iter().enumerate() {
+            // Gear leg (vertical).
+            geo[i] = self.leg_geometry(&att, s, v_body, &leg.params);
             let kin = LegKinematics {
                 attachment_height_m: geo[i].height_m,
                 attachment_velocity_m_s: geo[i].up_velocity_m_s,
                 longitudinal_force_n: 0.0,
             };
-            leg_out[i] = leg_derivative(params[i], states[i], &kin, g);
-        }
-
-        // Tires.
-        let re = self.main_wheel.rolling_radius_m;
-        let omega = s.wheel_speed_rad_s;
-        let steer = s.steering.angle_rad;
-        let (nose, nose_point, _, nose_rr_force) = self.contact(
-            self.nose_tire,
-            &att,
-            s,
-            v_body,
-            &geo[0],
-            states[0],
-            &leg_out[0],
-            0.0,
-            steer,
-            None,
-        );
-        let (mut left, left_point, left_roll, _) = self.contact(
-            self.main_tire,
-            &att,
-            s,
-            v_body,
-            &geo[1],
-            states[1],
-            &leg_out[1],
-            -1.0,
-            0.0,
-            Some((omega.left, re)),
-        );
-        let (mut right, right_point, right_roll, _) = self.contact(
-            self.main_tire,
-            &att,
-            s,
-            v_body,
-            &geo[2],
-            states[2],
-            &leg_out[2],
-            1.0,
-            0.0,
-            Some((omega.right, re)),
-        );
-        // Gear walk feeds the ground force back into the main legs: re-evaluate them.
-        for (i, c) in [(1usize, &mut left), (2usize, &mut right)] {
-            if params[i].gear_walk.is_some() {
+            leg_out[i] = leg_derivative(&leg.params, &s.legs[i], &kin, g);
+            // Tire.
+            let wheel = leg.brake_channel.map(|_| (omega[i], re));
+            let steer_i = if leg.steered { steer } else { 0.0 };
+            let (g_i, s_i, o_i) = (&geo[i], &s.legs[i], &leg_out[i]);
+            (contacts[i], points[i], rolling_moment[i], rolling_force[i]) = match leg.tire {
+                TireSlot::Main => self.contact(
+                    self.main_tire,
+                    &att,
+                    s,
+                    v_body,
+                    g_i,
+                    s_i,
+                    o_i,
+                    leg,
+                    steer_i,
+                    wheel,
+                ),
+                TireSlot::Nose => self.contact(
+                    self.nose_tire,
+                    &att,
+                    s,
+                    v_body,
+                    g_i,
+                    s_i,
+                    o_i,
+                    leg,
+                    steer_i,
+                    wheel,
+                ),
+            };
+            // Gear walk feeds the ground force back into the leg: re-evaluate it.
+            if leg.params.gear_walk.is_some() {
                 let kin = LegKinematics {
-                    attachment_height_m: geo[i].height_m,
-                    attachment_velocity_m_s: geo[i].up_velocity_m_s,
-                    longitudinal_force_n: c.force_body_n.x,
+                    longitudinal_force_n: contacts[i].force_body_n.x,
+                    ..kin
                 };
-                leg_out[i] = leg_derivative(params[i], states[i], &kin, g);
-                c.force_body_n.x = leg_out[i].longitudinal_force_on_airframe_n;
+                leg_out[i] = leg_derivative(&leg.params, &s.legs[i], &kin, g);
+                contacts[i].force_body_n.x = leg_out[i].longitudinal_force_on_airframe_n;
             }
         }
 
-        // Wheel spin and brakes.
-        let wheel = |c: &mut ContactOutput, omega: f64, pressure: f64, rolling: f64| {
-            let ground = -c.fx_n * re;
-            let capacity = brake_torque_nm(self.brake, pressure);
-            c.brake_torque_nm = applied_brake_torque_nm(omega, ground, capacity, rolling);
-            wheel_acceleration(self.main_wheel, omega, ground, capacity, rolling)
-        };
-        let left_accel = wheel(&mut left, omega.left, s.brakes.left.pressure_pa, left_roll);
-        let right_accel = wheel(
-            &mut right,
-            omega.right,
-            s.brakes.right.pressure_pa,
-            right_roll,
-        );
+        // Wheel spin and brakes of the braked legs.
+        let mut wheel_d = PerLeg::<f64>::default();
+        for (i, leg) in legs.iter().enumerate() {
+            if let Some(ch) = leg.brake_channel {
+                let c = &mut contacts[i];
+                let ground = -c.fx_n * re;
+                let capacity = brake_torque_nm(self.brake, s.brakes[ch].pressure_pa);
+                let rolling = rolling_moment[i];
+                c.brake_torque_nm = applied_brake_torque_nm(omega[i], ground, capacity, rolling);
+                wheel_d[i] =
+                    wheel_acceleration(self.main_wheel, omega[i], ground, capacity, rolling);
+            }
+        }
+        let mut brakes_d = PerChannel::<BrakeState>::default();
+        for ch in 0..self.layout.channels().len() {
+            brakes_d[ch] =
+                pressure_derivative(self.brake, &s.brakes[ch], held.pressure_command_pa[ch]);
+        }
 
         // Tread heat and wear (crate::tread): actual slip velocities, Fx without rolling
-        // resistance; the nose wheel rolls freely (no longitudinal slip).
-        let (tread_d, tread_rates) = match &self.tread {
-            Some(tc) => {
-                let (dn, rn) = tc.tire(tc.nose, &s.tread.nose, &nose, 0.0, 0.0);
-                let (dl, rl) = tc.tire(
-                    tc.main,
-                    &s.tread.main.left,
-                    &left,
-                    left.rolling_speed_m_s - omega.left * re,
-                    left.fx_n,
-                );
-                let (dr, rr) = tc.tire(
-                    tc.main,
-                    &s.tread.main.right,
-                    &right,
-                    right.rolling_speed_m_s - omega.right * re,
-                    right.fx_n,
-                );
-                (
-                    Treads {
-                        nose: dn,
-                        main: MainPair::new(dl, dr),
-                    },
-                    PerTire {
-                        nose: rn,
-                        left: rl,
-                        right: rr,
-                    },
-                )
+        // resistance; a free wheel rolls freely (no longitudinal slip).
+        // TreadState::initial(0) is the zero vector.
+        let mut tread_d = PerLeg::splat(TreadState::initial(0.0));
+        let mut tread_rates = PerLeg::<TreadRates>::default();
+        if let Some(tc) = &self.tread {
+            for (i, leg) in legs.iter().enumerate() {
+                let c = &contacts[i];
+                let (vsx, fx) = match leg.brake_channel {
+                    Some(_) => (c.rolling_speed_m_s - omega[i] * re, c.fx_n),
+                    None => (0.0, 0.0),
+                };
+                let params = match leg.tire {
+                    TireSlot::Main => tc.main,
+                    TireSlot::Nose => tc.nose,
+                };
+                (tread_d[i], tread_rates[i]) = tc.tire(params, &s.tread[i], c, vsx, fx);
             }
-            // Treads::initial(0) is the zero vector: the states stay where they are.
-            None => (Treads::initial(0.0), PerTire::default()),
-        };
+        }
+        // (Off, the zero derivative keeps the treads where they are.)
 
         // Actuators; a free-castering wheel trails into its velocity (α = 0).
-        let caster = steer + nose.slip_angle_rad;
+        let caster = steer
+            + self
+                .layout
+                .caster_leg()
+                .map_or(0.0, |i| contacts[i].slip_angle_rad);
         let steering_d = steering_derivative(
             self.steering,
             &s.steering,
@@ -442,18 +435,14 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
         let mut force_body = aero.force_body_n;
         force_body.x += thrust;
         let mut moment = aero.moment_body_nm;
-        for (c, p) in [
-            (&nose, nose_point),
-            (&left, left_point),
-            (&right, right_point),
-        ] {
-            force_body = force_body + c.force_body_n;
-            moment = moment + p.cross(c.force_body_n);
+        for i in 0..legs.len() {
+            force_body = force_body + contacts[i].force_body_n;
+            moment = moment + points[i].cross(contacts[i].force_body_n);
         }
         let mut force_runway = att.body_to_runway(force_body);
         let mut gear_dissipation = 0.0;
         let mut leg_energy = 0.0;
-        for i in 0..3 {
+        for (i, leg) in legs.iter().enumerate() {
             let o = &leg_out[i];
             let strut = Vec3::new(0.0, 0.0, -o.strut_force_n);
             force_runway = force_runway + strut;
@@ -463,59 +452,77 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
                 + o.tire_damping_power_w
                 + o.end_stop_power_w
                 + o.walk_damping_power_w;
-            let m_u = params[i].unsprung_mass_kg;
-            let v_u = states[i].axle_velocity_m_s;
-            leg_energy += o.spring_energy_j + m_u * (0.5 * v_u * v_u + g * states[i].axle_height_m);
+            let m_u = leg.params.unsprung_mass_kg;
+            let v_u = s.legs[i].axle_velocity_m_s;
+            leg_energy += o.spring_energy_j + m_u * (0.5 * v_u * v_u + g * s.legs[i].axle_height_m);
         }
         force_runway.z += self.mass.vertical_mass_kg * g;
         let body_d = rigid_body_derivative(&self.mass, &s.body, &att, force_runway, moment);
 
         // Work ledger: the power of every force at its point of application. The ground's
-        // tangential forces act on the airframe at the contacts and on the main wheels as
-        // −Fx·Re; their total power is minus the slip (and nose rolling-resistance) loss.
-        let power_at = |c: &ContactOutput, p: Vec3| c.force_body_n.dot(v_body + w.cross(p));
-        let ground_power = power_at(&nose, nose_point)
-            + power_at(&left, left_point)
-            + power_at(&right, right_point)
-            - left.fx_n * re * omega.left
-            - right.fx_n * re * omega.right;
-        let nose_rr_w = -nose_rr_force * nose.rolling_speed_m_s;
+        // tangential forces act on the airframe at the contacts and on the braked wheels as
+        // −Fx·Re; their total power is minus the slip (and free-wheel rolling-resistance) loss.
+        let power_at = |i: usize| contacts[i].force_body_n.dot(v_body + w.cross(points[i]));
+        let braked = || {
+            legs.iter()
+                .enumerate()
+                .filter(|(_, l)| l.brake_channel.is_some())
+        };
+        let free = || {
+            legs.iter()
+                .enumerate()
+                .filter(|(_, l)| l.brake_channel.is_none())
+        };
+        let mut ground_power = sum_from_first((0..legs.len()).map(power_at));
+        for (i, _) in braked() {
+            ground_power -= contacts[i].fx_n * re * omega[i];
+        }
+        let free_rr_w =
+            sum_from_first(free().map(|(i, _)| -rolling_force[i] * contacts[i].rolling_speed_m_s));
+        let brakes_j =
+            sum_from_first(braked().map(|(i, _)| contacts[i].brake_torque_nm * omega[i]));
+        let wheel_rr_w = sum_from_first(braked().map(|(i, _)| rolling_moment[i] * omega[i]));
         let work = WorkLedger {
-            brakes_j: left.brake_torque_nm * omega.left + right.brake_torque_nm * omega.right,
-            tire_slip_j: -ground_power - nose_rr_w,
-            rolling_resistance_j: left_roll * omega.left + right_roll * omega.right + nose_rr_w,
+            brakes_j,
+            tire_slip_j: -ground_power - free_rr_w,
+            rolling_resistance_j: wheel_rr_w + free_rr_w,
             gear_dissipation_j: gear_dissipation,
             aero_j: aero.force_body_n.dot(v_body) + aero.moment_body_nm.dot(w),
             thrust_j: thrust * v_body.x,
         };
 
         let j = self.main_wheel.inertia_kg_m2;
+        let spin_sq = sum_from_first(braked().map(|(i, _)| omega[i] * omega[i]));
         let energy = self.mass.kinetic_energy_j(&s.body)
             - self.mass.vertical_mass_kg * g * s.body.position_runway_m.z
             + leg_energy
-            + 0.5 * j * (omega.left * omega.left + omega.right * omega.right);
+            + 0.5 * j * spin_sq;
 
         let derivative = AircraftState {
             body: body_d,
-            nose_leg: leg_out[0].derivative,
-            main_legs: MainPair::new(leg_out[1].derivative, leg_out[2].derivative),
-            wheel_speed_rad_s: MainPair::new(left_accel, right_accel),
-            brakes: MainPair::new(
-                pressure_derivative(self.brake, &s.brakes.left, held.pressure_command_pa.left),
-                pressure_derivative(self.brake, &s.brakes.right, held.pressure_command_pa.right),
-            ),
+            legs: PerLeg::from_fn(|i| leg_out[i].derivative),
+            wheel_speed_rad_s: wheel_d,
+            brakes: brakes_d,
             rudder: rudder_d,
             steering: steering_d,
             gust_distance_m: if gust_on { ground_speed } else { 0.0 },
             work,
             tread: tread_d,
         };
+        let steered = legs.iter().enumerate().filter(|(_, l)| l.steered);
         let outputs = ModelOutputs {
-            steering_yaw_moment_nm: nose_point.x * nose.force_body_n.y
-                - nose_point.y * nose.force_body_n.x,
-            brake_yaw_moment_nm: left.fx_n * left.half_track_m - right.fx_n * right.half_track_m,
-            nose,
-            main: MainPair::new(left, right),
+            steering_yaw_moment_nm: sum_from_first(steered.map(|(i, _)| {
+                points[i].x * contacts[i].force_body_n.y - points[i].y * contacts[i].force_body_n.x
+            })),
+            brake_yaw_moment_nm: sum_from_first(braked().map(|(i, l)| {
+                let m = contacts[i].fx_n * contacts[i].half_track_m;
+                if l.lateral_sign < 0.0 {
+                    m
+                } else {
+                    -m
+                }
+            })),
+            contacts,
             aero,
             thrust_n: thrust,
             gust_m_s: gust,
@@ -526,4 +533,12 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
         };
         (derivative, outputs)
     }
+}
+
+/// The sum of the terms in order, starting from the first one (0 when there is none): the
+/// same floating-point operations as writing the terms out, a + b + c.
+#[inline(always)]
+fn sum_from_first(mut terms: impl Iterator<Item = f64>) -> f64 {
+    let first = terms.next().unwrap_or(0.0);
+    terms.fold(first, |acc, x| acc + x)
 }

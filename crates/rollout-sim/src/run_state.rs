@@ -8,15 +8,16 @@ use crate::error::{ScenarioError, SimError};
 use crate::events::{Event, EventKind, MainWheel, StopReason};
 use crate::fast::{aircraft_error_norm, FastStepper};
 use crate::integrator::{rk4_step, steps_per_period, IntegrationMethod};
+use crate::layout::{GearLayout, LEFT_MAIN, RIGHT_MAIN};
 use crate::metrics::{Authorities, AxisMoments, AxisRatios, PerWheel, Summary, Work};
 use crate::model::{ContactOutput, HeldCommands, ModelOutputs, Vehicle};
 use crate::recorder::Observer;
 use crate::rigid_body::Attitude;
 use crate::scenario::{Failure, NoseWheelMode, Scenario};
 use crate::sim::{
-    authorities, initial_state, initial_thrust_n, make_sample, project_state, MainLegs,
+    authorities, initial_state, initial_thrust_n, layout_static_loads_n, make_sample, project_state,
 };
-use crate::state::{AircraftState, MainPair};
+use crate::state::{AircraftState, MAX_BRAKE_CHANNELS, MAX_LEGS};
 use crate::tread::TreadTracker;
 use crate::vec3::Vec3;
 use rollout_brakes::{Antiskid, AntiskidInput, AntiskidOutput};
@@ -53,16 +54,17 @@ impl WheelTrack {
 /// The discrete controllers of a run and the commands they hold between samples.
 struct Controllers {
     controller: DirectionalController,
-    antiskid: MainPair<Antiskid>,
+    /// One antiskid per brake channel.
+    antiskid: Vec<Antiskid>,
     schedule: Option<FailureSchedule>,
     held: HeldCommands,
     commands: Option<Commands>,
-    skid_out: MainPair<Option<AntiskidOutput>>,
+    skid_out: [Option<AntiskidOutput>; MAX_BRAKE_CHANNELS],
     angle_at_failure: Option<f64>,
 }
 
 impl Controllers {
-    fn new(sc: &Scenario) -> Result<Self, ScenarioError> {
+    fn new(sc: &Scenario, layout: &GearLayout) -> Result<Self, ScenarioError> {
         let axes = sc.control.axes;
         let (schedule, standby) = match &sc.control.failure {
             Failure::None => (None, None),
@@ -81,11 +83,15 @@ impl Controllers {
         }
         Ok(Self {
             controller,
-            antiskid: MainPair::new(antiskid()?, antiskid()?),
+            antiskid: layout
+                .channels()
+                .iter()
+                .map(|_| antiskid())
+                .collect::<Result<_, _>>()?,
             schedule,
             held,
             commands: None,
-            skid_out: MainPair::default(),
+            skid_out: [None; MAX_BRAKE_CHANNELS],
             angle_at_failure: None,
         })
     }
@@ -100,7 +106,8 @@ impl Controllers {
 /// Running peaks and integrals of the summary metrics.
 #[derive(Default)]
 struct MetricTracker {
-    wheels: MainPair<WheelTrack>,
+    /// Per leg (the braked legs' slots are used).
+    wheels: [WheelTrack; MAX_LEGS],
     max_yaw: f64,
     max_lat: f64,
     max_steer: f64,
@@ -154,7 +161,7 @@ where
     /// The run at touchdown (logs the touchdown event).
     pub(crate) fn new(
         sc: &'a Scenario,
-        legs: &MainLegs,
+        layout: &GearLayout,
         mut vehicle: Vehicle<'a, M, N>,
         observer: &'a mut O,
     ) -> Result<Self, ScenarioError> {
@@ -172,9 +179,10 @@ where
         } else {
             None
         };
-        let state = initial_state(sc, legs);
+        let state = initial_state(sc, layout)?;
+        let loads = layout_static_loads_n(sc, layout)?;
         vehicle.initial_thrust_n = initial_thrust_n(sc, &state);
-        let ctl = Controllers::new(sc)?;
+        let ctl = Controllers::new(sc, layout)?;
         let rudder = &sc.control.controller.rudder_actuator;
         let mut run = Self {
             sc,
@@ -191,7 +199,7 @@ where
             metrics: MetricTracker::default(),
             flags: EventFlags::default(),
             tread: TreadTracker::new(&state.tread),
-            authority: authorities(sc, legs),
+            authority: authorities(sc, layout, &loads),
             rudder_max_rad: rudder.max_angle_rad.abs().max(rudder.min_angle_rad.abs()),
             state,
         };
@@ -285,22 +293,32 @@ where
         };
         let brakes_on = t >= sc.braking.brakes_on_s - SCHEDULE_TOLERANCE_S;
         let dl = c.differential_slip;
-        let w = state.wheel_speed_rad_s;
-        let input = |omega: f64, pair: f64, offset: f64| AntiskidInput {
-            time_s: t,
-            wheel_speed_rad_s: omega,
-            pair_wheel_speed_rad_s: pair,
-            ground_speed_m_s: ground_speed,
-            brakes_on,
-            demand_pa: sc.braking.demand_pa,
-            slip_offset: offset,
-            differential_active: c.active_axes.differential_brakes,
+        let layout = self.vehicle.layout;
+        // A channel's antiskid sees the mean spin of the wheels it brakes.
+        let channel_speed = |ch: usize| {
+            let legs = &layout.channels()[ch].legs;
+            legs.iter()
+                .map(|&i| state.wheel_speed_rad_s[i])
+                .sum::<f64>()
+                / legs.len() as f64
         };
-        let skid = &mut self.ctl.antiskid;
-        let ol = skid.left.update(&input(w.left, w.right, -dl), self.ctrl_dt);
-        let or = skid.right.update(&input(w.right, w.left, dl), self.ctrl_dt);
-        held.pressure_command_pa = MainPair::new(ol.pressure_command_pa, or.pressure_command_pa);
-        self.ctl.skid_out = MainPair::new(Some(ol), Some(or));
+        for (ch, channel) in layout.channels().iter().enumerate() {
+            let o = self.ctl.antiskid[ch].update(
+                &AntiskidInput {
+                    time_s: t,
+                    wheel_speed_rad_s: channel_speed(ch),
+                    pair_wheel_speed_rad_s: channel_speed(channel.pair),
+                    ground_speed_m_s: ground_speed,
+                    brakes_on,
+                    demand_pa: sc.braking.demand_pa,
+                    slip_offset: channel.differential_sign * dl,
+                    differential_active: c.active_axes.differential_brakes,
+                },
+                self.ctrl_dt,
+            );
+            held.pressure_command_pa[ch] = o.pressure_command_pa;
+            self.ctl.skid_out[ch] = Some(o);
+        }
         self.ctl.commands = Some(c);
         if !self.flags.standby && self.ctl.controller.standby_activation_time_s().is_some() {
             self.flags.standby = true;
@@ -353,10 +371,13 @@ where
                 .rudder
                 .max(s.rudder.angle_rad.abs() / self.rudder_max_rad);
         }
-        let (pl, pr) = (s.brakes.left.pressure_pa, s.brakes.right.pressure_pa);
         self.detect_corridor(y);
-        self.track_wheel(MainWheel::Left, &out.main.left, pl);
-        self.track_wheel(MainWheel::Right, &out.main.right, pr);
+        for (i, leg) in self.vehicle.layout.legs().iter().enumerate() {
+            if let Some(ch) = leg.brake_channel {
+                let pressure_pa = self.state.brakes[ch].pressure_pa;
+                self.track_wheel(i, &out.contacts[i], pressure_pa);
+            }
+        }
     }
 
     /// Corridor exit and re-entry events at lateral offset `y`.
@@ -374,17 +395,19 @@ where
         }
     }
 
-    /// One main wheel's pressure peak, spin-up, lock/unlock events, locked time and braking
-    /// slip mean.
-    fn track_wheel(&mut self, wheel: MainWheel, c: &ContactOutput, pressure_pa: f64) {
+    /// One braked wheel's (leg `leg`) pressure peak, spin-up, lock/unlock events, locked time
+    /// and braking slip mean.
+    fn track_wheel(&mut self, leg: usize, c: &ContactOutput, pressure_pa: f64) {
+        let wheel = if leg == LEFT_MAIN {
+            MainWheel::Left
+        } else {
+            MainWheel::Right
+        };
         let t = self.time_s();
         let m = &self.sc.metrics;
         let ground_speed = self.state.body.ground_speed_m_s();
         let brakes_on_s = self.sc.braking.brakes_on_s;
-        let track = match wheel {
-            MainWheel::Left => &mut self.metrics.wheels.left,
-            MainWheel::Right => &mut self.metrics.wheels.right,
-        };
+        let track = &mut self.metrics.wheels[leg];
         track.peak_pressure_pa = track.peak_pressure_pa.max(pressure_pa);
         let spun_up = !track.spun_up && c.load_n > 0.0 && c.slip_ratio < m.spin_up_slip_ratio;
         if spun_up {
@@ -484,8 +507,8 @@ where
             m.peaks.differential_brakes_nm / authority.differential_brakes_nm;
         ratios.passive_brakes = m.peaks.passive_brakes_nm / authority.differential_brakes_nm;
         let per_wheel = |f: fn(&WheelTrack) -> f64| PerWheel {
-            left: f(&m.wheels.left),
-            right: f(&m.wheels.right),
+            left: f(&m.wheels[LEFT_MAIN]),
+            right: f(&m.wheels[RIGHT_MAIN]),
         };
         let locked = per_wheel(|w| w.locked_time_s);
         Summary {

@@ -3,25 +3,30 @@
 //! metrics and streaming decimated samples to an observer.
 
 use crate::aero::{aero_forces, rudder_authority_nm};
-use crate::error::SimError;
+use crate::error::{ScenarioError, SimError};
 use crate::events::Event;
+use crate::layout::{
+    GearLayout, LegModel, LEFT_CHANNEL, LEFT_MAIN, NOSE, RIGHT_CHANNEL, RIGHT_MAIN,
+};
 use crate::metrics::{Authorities, Summary};
 use crate::model::{HeldCommands, ModelOutputs, Vehicle};
 use crate::recorder::{HistoryRecorder, Observer, Sample};
 use crate::rigid_body::{Attitude, MassProperties, RigidBodyState};
 use crate::run_state::RunState;
 use crate::scenario::{InitialGear, InitialWheelSpin, Scenario};
-use crate::state::{AircraftState, MainPair, WorkLedger};
+use crate::state::{AircraftState, PerChannel, PerLeg, WorkLedger, MAX_BRAKE_CHANNELS};
+use crate::statics::static_leg_loads_n;
 use crate::thrust::ThrustLevel;
-use crate::tread::{TreadCoupling, Treads, CM3_PER_M3, KELVIN_AT_0_C};
+use crate::tread::{TreadCoupling, CM3_PER_M3, KELVIN_AT_0_C};
 use crate::vec3::Vec3;
 use rollout_brakes::{project_brake_state, project_wheel_speed, AntiskidOutput, BrakeState};
 use rollout_control::{
     project_rudder, project_steering, ActuatorMode, Commands, RudderActuatorState,
     SteeringActuatorState,
 };
-use rollout_gear::{GearLegParams, GearLegState};
+use rollout_gear::GearLegState;
 use rollout_tire::TireModel;
+use rollout_wear::TreadState;
 
 /// Everything a run produces.
 #[derive(Clone, Debug, PartialEq)]
@@ -73,6 +78,11 @@ pub fn simulate_with_tires<M: TireModel + ?Sized, N: TireModel + ?Sized>(
 }
 
 /// Static wheel loads from the gear geometry: (nose, each main), N.
+///
+/// The tricycle's case of [`static_leg_loads_n`]: the lever rule between the nose and the
+/// main legs, W·(−x_main)/(x_nose − x_main) on the nose and half the rest on each main leg.
+/// A geometry that cannot stand (the CG outside the legs) gives negative loads here;
+/// [`simulate`] rejects it.
 pub fn static_wheel_loads_n(scenario: &Scenario) -> (f64, f64) {
     let w = scenario.aircraft.mass_kg * scenario.environment.gravity_m_s2;
     let xn = scenario.gear.nose.attachment_body_m[0];
@@ -80,16 +90,50 @@ pub fn static_wheel_loads_n(scenario: &Scenario) -> (f64, f64) {
     (w * -xm / (xn - xm), 0.5 * w * xn / (xn - xm))
 }
 
-/// Airframe height h and pitch θ that put the nose and main attachment points at heights
-/// `hn`, `hm` (level in roll): h + x·sinθ − z·cosθ = H for both legs.
-fn height_and_pitch(nose: &GearLegParams, main: &GearLegParams, hn: f64, hm: f64) -> (f64, f64) {
-    let [xn, _, zn] = nose.attachment_body_m;
-    let [xm, _, zm] = main.attachment_body_m;
-    let (a, b, d) = (xn - xm, zn - zm, hn - hm);
+/// The static load on each leg of the layout, N (`crate::statics`).
+pub(crate) fn layout_static_loads_n(
+    sc: &Scenario,
+    layout: &GearLayout,
+) -> Result<Vec<f64>, ScenarioError> {
+    let w = sc.aircraft.mass_kg * sc.environment.gravity_m_s2;
+    let xy: Vec<[f64; 2]> = layout
+        .legs()
+        .iter()
+        .map(|l| [l.params.attachment_body_m[0], l.params.attachment_body_m[1]])
+        .collect();
+    static_leg_loads_n(w, &xy, "gear")
+}
+
+/// Airframe height h and pitch θ that put two attachment points (x, z) (body axes) at
+/// heights `h_front`, `h_rear` (level in roll): h + x·sinθ − z·cosθ = H for both.
+fn height_and_pitch(front: [f64; 2], rear: [f64; 2], h_front: f64, h_rear: f64) -> (f64, f64) {
+    let [xn, zn] = front;
+    let [xm, zm] = rear;
+    let (a, b, d) = (xn - xm, zn - zm, h_front - h_rear);
     let r = (a * a + b * b).sqrt();
     let theta = b.atan2(a) + (d / r).clamp(-1.0, 1.0).asin();
-    let h = hm - xm * theta.sin() + zm * theta.cos();
+    let h = h_rear - xm * theta.sin() + zm * theta.cos();
     (h, theta)
+}
+
+/// The airframe height and pitch (level in roll) that put the legs' attachment points at
+/// the heights `attachment_height_m`: the mean attachment (x, z) and height of the legs
+/// ahead of the CG against those of the legs at or behind it (on the tricycle, exactly the
+/// nose and main legs).
+fn airframe_height_and_pitch(layout: &GearLayout, attachment_height_m: &[f64]) -> (f64, f64) {
+    let mean = |ahead: bool| {
+        let (mut x, mut z, mut h, mut n) = (0.0, 0.0, 0.0, 0.0);
+        for (leg, hi) in layout.legs().iter().zip(attachment_height_m) {
+            let [xi, _, zi] = leg.params.attachment_body_m;
+            if (xi > 0.0) == ahead {
+                (x, z, h, n) = (x + xi, z + zi, h + hi, n + 1.0);
+            }
+        }
+        ([x / n, z / n], h / n)
+    };
+    let (front, h_front) = mean(true);
+    let (rear, h_rear) = mean(false);
+    height_and_pitch(front, rear, h_front, h_rear)
 }
 
 /// Simulates a scenario, streaming samples and events to `observer`; returns the summary and
@@ -105,9 +149,9 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
     observer: &mut O,
 ) -> Result<(Summary, AircraftState), SimError> {
     scenario.validate()?;
-    let legs = MainLegs::of(scenario);
-    let vehicle = build_vehicle(scenario, &legs, main_tire, nose_tire);
-    let mut run = RunState::new(scenario, &legs, vehicle, observer)?;
+    let layout = GearLayout::tricycle(scenario);
+    let vehicle = build_vehicle(scenario, &layout, main_tire, nose_tire);
+    let mut run = RunState::new(scenario, &layout, vehicle, observer)?;
     loop {
         run.step()?;
         if let Some(reason) = run.stop_reason() {
@@ -116,29 +160,18 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
     }
 }
 
-/// The two main legs of the scenario: the right one as given (y made positive) and its mirror.
-pub(crate) struct MainLegs {
-    pub(crate) right: GearLegParams,
-    pub(crate) left: GearLegParams,
-}
-
-impl MainLegs {
-    fn of(sc: &Scenario) -> Self {
-        let mut right = sc.gear.main.clone();
-        right.attachment_body_m[1] = right.attachment_body_m[1].abs();
-        let left = right.mirrored();
-        Self { right, left }
-    }
-}
-
 /// The aircraft model of the scenario (thrust at touchdown still 0: see [`initial_thrust_n`]).
 fn build_vehicle<'a, M: TireModel + ?Sized, N: TireModel + ?Sized>(
     sc: &'a Scenario,
-    legs: &'a MainLegs,
+    layout: &'a GearLayout,
     main_tire: &'a M,
     nose_tire: &'a N,
 ) -> Vehicle<'a, M, N> {
-    let unsprung = 2.0 * legs.right.unsprung_mass_kg + sc.gear.nose.unsprung_mass_kg;
+    let unsprung: f64 = layout
+        .legs()
+        .iter()
+        .map(|l| l.params.unsprung_mass_kg)
+        .sum();
     let a = &sc.aircraft;
     let mass = MassProperties::new(
         a.mass_kg,
@@ -155,9 +188,7 @@ fn build_vehicle<'a, M: TireModel + ?Sized, N: TireModel + ?Sized>(
         gust: &sc.gust,
         surface: sc.runway.surface(),
         mass,
-        nose_leg: &sc.gear.nose,
-        right_leg: &legs.right,
-        left_leg: legs.left.clone(),
+        layout,
         brake: &sc.brakes.brake,
         main_wheel: &sc.brakes.main_wheel,
         steering: &ctrl.steering_actuator,
@@ -178,48 +209,48 @@ fn build_vehicle<'a, M: TireModel + ?Sized, N: TireModel + ?Sized>(
 }
 
 /// The touchdown state: gear touching or in static equilibrium, the airframe at the height
-/// and pitch that put the attachment points there, wheels stopped or rolling.
-pub(crate) fn initial_state(sc: &Scenario, legs: &MainLegs) -> AircraftState {
+/// and pitch that put the attachment points there, braked wheels stopped or rolling.
+pub(crate) fn initial_state(
+    sc: &Scenario,
+    layout: &GearLayout,
+) -> Result<AircraftState, ScenarioError> {
     let g = sc.environment.gravity_m_s2;
     let init = &sc.initial;
-    let (load_nose, load_main) = static_wheel_loads_n(sc);
-    let (nose_leg0, main_leg0, hn, hm) = match init.gear {
-        InitialGear::Touching => {
-            let leg = |p: &GearLegParams| GearLegState {
-                axle_height_m: p.tire.unloaded_radius_m,
-                axle_velocity_m_s: -init.sink_rate_m_s,
-                ..GearLegState::default()
-            };
-            (
-                leg(&sc.gear.nose),
-                leg(&legs.right),
-                sc.gear.nose.tire.unloaded_radius_m + sc.gear.nose.extended_length_m,
-                legs.right.tire.unloaded_radius_m + legs.right.extended_length_m,
-            )
-        }
-        InitialGear::Static => {
-            let en = sc.gear.nose.static_equilibrium_with_gravity(load_nose, g);
-            let em = legs.right.static_equilibrium_with_gravity(load_main, g);
-            let leg = |axle: f64| GearLegState {
-                axle_height_m: axle,
-                axle_velocity_m_s: -init.sink_rate_m_s,
-                ..GearLegState::default()
-            };
-            (
-                leg(en.axle_height_m),
-                leg(em.axle_height_m),
-                en.attachment_height_m,
-                em.attachment_height_m,
-            )
-        }
-    };
-    let (cg_height, pitch) = height_and_pitch(&sc.gear.nose, &legs.right, hn, hm);
+    let loads = layout_static_loads_n(sc, layout)?;
+    let mut legs = PerLeg::<GearLegState>::default();
+    let mut attachment_height_m = Vec::with_capacity(layout.legs().len());
+    for (i, leg) in layout.legs().iter().enumerate() {
+        let p = &leg.params;
+        let (axle, attachment) = match init.gear {
+            InitialGear::Touching => (
+                p.tire.unloaded_radius_m,
+                p.tire.unloaded_radius_m + p.extended_length_m,
+            ),
+            InitialGear::Static => {
+                let e = p.static_equilibrium_with_gravity(loads[i], g);
+                (e.axle_height_m, e.attachment_height_m)
+            }
+        };
+        legs[i] = GearLegState {
+            axle_height_m: axle,
+            axle_velocity_m_s: -init.sink_rate_m_s,
+            ..GearLegState::default()
+        };
+        attachment_height_m.push(attachment);
+    }
+    let (cg_height, pitch) = airframe_height_and_pitch(layout, &attachment_height_m);
     let psi0 = init.heading_deg.to_radians();
     let spin0 = match init.wheel_spin {
         InitialWheelSpin::Stopped => 0.0,
         InitialWheelSpin::Rolling => init.speed_m_s / sc.brakes.main_wheel.rolling_radius_m,
     };
-    AircraftState {
+    let mut wheel_speed_rad_s = PerLeg::<f64>::default();
+    for (i, leg) in layout.legs().iter().enumerate() {
+        if leg.brake_channel.is_some() {
+            wheel_speed_rad_s[i] = spin0;
+        }
+    }
+    Ok(AircraftState {
         body: RigidBodyState {
             position_runway_m: Vec3::new(0.0, init.lateral_offset_m, -cg_height),
             velocity_runway_m_s: Vec3::new(
@@ -230,16 +261,15 @@ pub(crate) fn initial_state(sc: &Scenario, legs: &MainLegs) -> AircraftState {
             euler_rad: Vec3::new(0.0, pitch, psi0),
             rates_body_rad_s: Vec3::ZERO,
         },
-        nose_leg: nose_leg0,
-        main_legs: MainPair::new(main_leg0, main_leg0),
-        wheel_speed_rad_s: MainPair::new(spin0, spin0),
-        brakes: MainPair::new(BrakeState::default(), BrakeState::default()),
+        legs,
+        wheel_speed_rad_s,
+        brakes: PerChannel::<BrakeState>::default(),
         rudder: RudderActuatorState::default(),
         steering: SteeringActuatorState::default(),
         gust_distance_m: 0.0,
         work: WorkLedger::default(),
-        tread: Treads::initial(sc.tread.ambient_k()),
-    }
+        tread: PerLeg::splat(TreadState::initial(sc.tread.ambient_k())),
+    })
 }
 
 /// The constant thrust at touchdown: the scenario's, or the drag at the touchdown state.
@@ -264,15 +294,32 @@ pub(crate) fn initial_thrust_n(sc: &Scenario, state: &AircraftState) -> f64 {
     }
 }
 
-/// The yaw-moment authorities of the scenario (MODEL.md §8).
-pub(crate) fn authorities(sc: &Scenario, legs: &MainLegs) -> Authorities {
-    let (load_nose, load_main) = static_wheel_loads_n(sc);
+/// The yaw-moment authorities of the scenario (MODEL.md §8): μ·Σ Fz,static·x over the
+/// steered legs; μ·Σ Fz,static·half-track at full stroke over the legs braked by the
+/// right-hand channels (one side's full braking).
+pub(crate) fn authorities(sc: &Scenario, layout: &GearLayout, loads: &[f64]) -> Authorities {
     let mu = sc.runway.surface().friction;
-    let ht_max = legs.right.half_track_m(legs.right.strut.max_stroke_m);
+    let legs = layout.legs();
+    let steering_nm = sum_from_first(
+        legs.iter()
+            .zip(loads)
+            .filter(|(l, _)| l.steered)
+            .map(|(l, f)| mu * f * l.params.attachment_body_m[0]),
+    );
+    let right_side = |l: &LegModel| {
+        l.brake_channel
+            .is_some_and(|c| layout.channels()[c].differential_sign > 0.0)
+    };
+    let differential_brakes_nm = sum_from_first(
+        legs.iter()
+            .zip(loads)
+            .filter(|(l, _)| right_side(l))
+            .map(|(l, f)| mu * f * l.params.half_track_m(l.params.strut.max_stroke_m)),
+    );
     let ctrl = &sc.control.controller;
     Authorities {
-        steering_nm: mu * load_nose * sc.gear.nose.attachment_body_m[0],
-        differential_brakes_nm: mu * load_main * ht_max,
+        steering_nm,
+        differential_brakes_nm,
         rudder_at_touchdown_nm: rudder_authority_nm(
             &sc.aircraft,
             &sc.environment,
@@ -280,6 +327,12 @@ pub(crate) fn authorities(sc: &Scenario, legs: &MainLegs) -> Authorities {
             ctrl.rudder_actuator.max_angle_rad,
         ),
     }
+}
+
+/// The sum of the terms in order from the first one (0 when there is none).
+fn sum_from_first(mut terms: impl Iterator<Item = f64>) -> f64 {
+    let first = terms.next().unwrap_or(0.0);
+    terms.fold(first, |acc, x| acc + x)
 }
 
 /// The state after an accepted step or sub-step brought back inside its physical limits:
@@ -290,10 +343,14 @@ pub(crate) fn project_state<M: ?Sized, N: ?Sized>(
     mode: ActuatorMode,
     mut s: AircraftState,
 ) -> AircraftState {
-    s.wheel_speed_rad_s.left = project_wheel_speed(s.wheel_speed_rad_s.left);
-    s.wheel_speed_rad_s.right = project_wheel_speed(s.wheel_speed_rad_s.right);
-    s.brakes.left = project_brake_state(vehicle.brake, s.brakes.left);
-    s.brakes.right = project_brake_state(vehicle.brake, s.brakes.right);
+    for (i, leg) in vehicle.layout.legs().iter().enumerate() {
+        if leg.brake_channel.is_some() {
+            s.wheel_speed_rad_s[i] = project_wheel_speed(s.wheel_speed_rad_s[i]);
+        }
+    }
+    for ch in 0..vehicle.layout.channels().len() {
+        s.brakes[ch] = project_brake_state(vehicle.brake, s.brakes[ch]);
+    }
     s.steering = project_steering(vehicle.steering, s.steering, mode);
     s.rudder = project_rudder(vehicle.rudder, s.rudder);
     s
@@ -306,12 +363,19 @@ pub(crate) fn make_sample(
     o: &ModelOutputs,
     held: &HeldCommands,
     c: Option<&Commands>,
-    skid: &MainPair<Option<AntiskidOutput>>,
+    skid: &[Option<AntiskidOutput>; MAX_BRAKE_CHANNELS],
     db_active: bool,
 ) -> Sample {
     let b = &s.body;
     let v_body = Attitude::new(b.euler_rad).runway_to_body(b.velocity_runway_m_s);
-    let (l, r) = (&o.main.left, &o.main.right);
+    let (n, l, r) = (
+        &o.contacts[NOSE],
+        &o.contacts[LEFT_MAIN],
+        &o.contacts[RIGHT_MAIN],
+    );
+    let (tn, tl, tr) = (&s.tread[NOSE], &s.tread[LEFT_MAIN], &s.tread[RIGHT_MAIN]);
+    let (rn, rl, rr) = (&o.tread[NOSE], &o.tread[LEFT_MAIN], &o.tread[RIGHT_MAIN]);
+    let (bl, br) = (LEFT_CHANNEL, RIGHT_CHANNEL);
     let brake_moment = o.brake_yaw_moment_nm;
     Sample {
         time_s: t,
@@ -334,29 +398,29 @@ pub(crate) fn make_sample(
         yaw_moment_demand_nm: c.map_or(0.0, |c| c.yaw_moment_demand_nm),
         slip_left: l.slip_ratio,
         slip_right: r.slip_ratio,
-        slip_target_left: skid.left.map_or(0.0, |a| a.slip_target),
-        slip_target_right: skid.right.map_or(0.0, |a| a.slip_target),
-        slip_angle_nose_deg: o.nose.slip_angle_rad.to_degrees(),
+        slip_target_left: skid[bl].map_or(0.0, |a| a.slip_target),
+        slip_target_right: skid[br].map_or(0.0, |a| a.slip_target),
+        slip_angle_nose_deg: n.slip_angle_rad.to_degrees(),
         slip_angle_left_deg: l.slip_angle_rad.to_degrees(),
         slip_angle_right_deg: r.slip_angle_rad.to_degrees(),
-        pressure_left_pa: s.brakes.left.pressure_pa,
-        pressure_right_pa: s.brakes.right.pressure_pa,
-        pressure_command_left_pa: held.pressure_command_pa.left,
-        pressure_command_right_pa: held.pressure_command_pa.right,
-        wheel_speed_left_rad_s: s.wheel_speed_rad_s.left,
-        wheel_speed_right_rad_s: s.wheel_speed_rad_s.right,
-        load_nose_n: o.nose.load_n,
+        pressure_left_pa: s.brakes[bl].pressure_pa,
+        pressure_right_pa: s.brakes[br].pressure_pa,
+        pressure_command_left_pa: held.pressure_command_pa[bl],
+        pressure_command_right_pa: held.pressure_command_pa[br],
+        wheel_speed_left_rad_s: s.wheel_speed_rad_s[LEFT_MAIN],
+        wheel_speed_right_rad_s: s.wheel_speed_rad_s[RIGHT_MAIN],
+        load_nose_n: n.load_n,
         load_left_n: l.load_n,
         load_right_n: r.load_n,
-        fx_nose_n: o.nose.fx_n,
+        fx_nose_n: n.fx_n,
         fx_left_n: l.fx_n,
         fx_right_n: r.fx_n,
-        fy_nose_n: o.nose.fy_n,
+        fy_nose_n: n.fy_n,
         fy_left_n: l.fy_n,
         fy_right_n: r.fy_n,
         brake_torque_left_nm: l.brake_torque_nm,
         brake_torque_right_nm: r.brake_torque_nm,
-        stroke_nose_m: o.nose.stroke_m,
+        stroke_nose_m: n.stroke_m,
         stroke_left_m: l.stroke_m,
         stroke_right_m: r.stroke_m,
         half_track_left_m: l.half_track_m,
@@ -368,20 +432,20 @@ pub(crate) fn make_sample(
         yaw_moment_passive_brakes_nm: if db_active { 0.0 } else { brake_moment },
         yaw_moment_aero_nm: o.aero.moment_body_nm.z,
         differential_brakes_active: if db_active { 1.0 } else { 0.0 },
-        tread_temp_nose_c: s.tread.nose.surface_temp_k - KELVIN_AT_0_C,
-        tread_temp_left_c: s.tread.main.left.surface_temp_k - KELVIN_AT_0_C,
-        tread_temp_right_c: s.tread.main.right.surface_temp_k - KELVIN_AT_0_C,
-        tread_bulk_temp_nose_c: s.tread.nose.bulk_temp_k - KELVIN_AT_0_C,
-        tread_bulk_temp_left_c: s.tread.main.left.bulk_temp_k - KELVIN_AT_0_C,
-        tread_bulk_temp_right_c: s.tread.main.right.bulk_temp_k - KELVIN_AT_0_C,
-        heat_flux_nose_w_m2: o.tread.nose.heat_flux_w_m2,
-        heat_flux_left_w_m2: o.tread.left.heat_flux_w_m2,
-        heat_flux_right_w_m2: o.tread.right.heat_flux_w_m2,
-        worn_volume_nose_cm3: s.tread.nose.worn_volume_m3 * CM3_PER_M3,
-        worn_volume_left_cm3: s.tread.main.left.worn_volume_m3 * CM3_PER_M3,
-        worn_volume_right_cm3: s.tread.main.right.worn_volume_m3 * CM3_PER_M3,
-        wear_rate_nose_cm3_s: o.tread.nose.wear_rate_m3_s * CM3_PER_M3,
-        wear_rate_left_cm3_s: o.tread.left.wear_rate_m3_s * CM3_PER_M3,
-        wear_rate_right_cm3_s: o.tread.right.wear_rate_m3_s * CM3_PER_M3,
+        tread_temp_nose_c: tn.surface_temp_k - KELVIN_AT_0_C,
+        tread_temp_left_c: tl.surface_temp_k - KELVIN_AT_0_C,
+        tread_temp_right_c: tr.surface_temp_k - KELVIN_AT_0_C,
+        tread_bulk_temp_nose_c: tn.bulk_temp_k - KELVIN_AT_0_C,
+        tread_bulk_temp_left_c: tl.bulk_temp_k - KELVIN_AT_0_C,
+        tread_bulk_temp_right_c: tr.bulk_temp_k - KELVIN_AT_0_C,
+        heat_flux_nose_w_m2: rn.heat_flux_w_m2,
+        heat_flux_left_w_m2: rl.heat_flux_w_m2,
+        heat_flux_right_w_m2: rr.heat_flux_w_m2,
+        worn_volume_nose_cm3: tn.worn_volume_m3 * CM3_PER_M3,
+        worn_volume_left_cm3: tl.worn_volume_m3 * CM3_PER_M3,
+        worn_volume_right_cm3: tr.worn_volume_m3 * CM3_PER_M3,
+        wear_rate_nose_cm3_s: rn.wear_rate_m3_s * CM3_PER_M3,
+        wear_rate_left_cm3_s: rl.wear_rate_m3_s * CM3_PER_M3,
+        wear_rate_right_cm3_s: rr.wear_rate_m3_s * CM3_PER_M3,
     }
 }

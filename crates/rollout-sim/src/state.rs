@@ -2,49 +2,82 @@
 //! [`AircraftState`], each with the `Add`/`Mul<f64>` an integrator needs.
 
 use crate::rigid_body::RigidBodyState;
-use crate::tread::Treads;
+use crate::tread::{AMBIENT_ISA_C, KELVIN_AT_0_C};
 use core::ops::{Add, Mul};
 use rollout_brakes::BrakeState;
 use rollout_control::{RudderActuatorState, SteeringActuatorState};
 use rollout_gear::GearLegState;
+use rollout_wear::TreadState;
 
 use crate::fast::{not_error_controlled, wheel_speeds, ErrorControlled, Norm};
 
-/// A left/right pair of main-gear quantities.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
-pub struct MainPair<T> {
-    /// Left main gear (body y < 0).
-    pub left: T,
-    /// Right main gear (body y > 0).
-    pub right: T,
-}
+/// Most gear legs a layout may have \[E\] (the state holds this many leg slots whatever the
+/// layout, so that it stays `Copy` and allocation-free; the slots past the layout's legs stay
+/// zero).
+pub const MAX_LEGS: usize = 6;
+/// Most brake channels (hydraulic lines, each with its antiskid) a layout may have \[E\].
+pub const MAX_BRAKE_CHANNELS: usize = 4;
 
-impl<T> MainPair<T> {
-    /// A pair from its two members.
-    pub const fn new(left: T, right: T) -> Self {
-        Self { left, right }
+/// A fixed-capacity array of per-item values (per gear leg, per brake channel) with the
+/// element-wise `Add`/`Mul<f64>` an integrator needs. Index it with the item's position in
+/// the layout.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Slots<T, const N: usize>(pub [T; N]);
+
+/// One value per gear leg, in the layout's order ([`MAX_LEGS`] slots).
+pub type PerLeg<T> = Slots<T, MAX_LEGS>;
+/// One value per brake channel, in the layout's order ([`MAX_BRAKE_CHANNELS`] slots).
+pub type PerChannel<T> = Slots<T, MAX_BRAKE_CHANNELS>;
+
+impl<T: Copy, const N: usize> Slots<T, N> {
+    /// Every slot set to `value`.
+    pub const fn splat(value: T) -> Self {
+        Self([value; N])
     }
 }
 
-impl<T: Add<Output = T>> Add for MainPair<T> {
+impl<T: Default, const N: usize> Default for Slots<T, N> {
+    fn default() -> Self {
+        Self(core::array::from_fn(|_| T::default()))
+    }
+}
+
+impl<T, const N: usize> core::ops::Index<usize> for Slots<T, N> {
+    type Output = T;
+    #[inline(always)]
+    fn index(&self, i: usize) -> &T {
+        &self.0[i]
+    }
+}
+
+impl<T, const N: usize> core::ops::IndexMut<usize> for Slots<T, N> {
+    #[inline(always)]
+    fn index_mut(&mut self, i: usize) -> &mut T {
+        &mut self.0[i]
+    }
+}
+
+impl<T: Copy + Add<Output = T>, const N: usize> Add for Slots<T, N> {
     type Output = Self;
     #[inline]
     fn add(self, o: Self) -> Self {
-        Self {
-            left: self.left + o.left,
-            right: self.right + o.right,
+        let mut r = self;
+        for (a, b) in r.0.iter_mut().zip(o.0) {
+            *a = *a + b;
         }
+        r
     }
 }
 
-impl<T: Mul<f64, Output = T>> Mul<f64> for MainPair<T> {
+impl<T: Copy + Mul<f64, Output = T>, const N: usize> Mul<f64> for Slots<T, N> {
     type Output = Self;
     #[inline]
     fn mul(self, k: f64) -> Self {
-        Self {
-            left: self.left * k,
-            right: self.right * k,
+        let mut r = self;
+        for a in r.0.iter_mut() {
+            *a = *a * k;
         }
+        r
     }
 }
 
@@ -107,7 +140,7 @@ impl Mul<f64> for WorkLedger {
 macro_rules! aircraft_state {
     ($($(#[doc = $doc:literal])+ $name:ident: $ty:ty => $norm:path),+ $(,)?) => {
         /// The complete integrated state of the aircraft on the runway.
-        #[derive(Clone, Copy, Debug, PartialEq, Default)]
+        #[derive(Clone, Copy, Debug, PartialEq)]
         pub struct AircraftState {
             $($(#[doc = $doc])+ pub $name: $ty,)+
         }
@@ -142,14 +175,13 @@ macro_rules! aircraft_state {
 aircraft_state! {
     /// Rigid airframe.
     body: RigidBodyState => ErrorControlled::accumulate,
-    /// Nose gear leg (unsprung mass height and velocity).
-    nose_leg: GearLegState => ErrorControlled::accumulate,
-    /// Main gear legs.
-    main_legs: MainPair<GearLegState> => ErrorControlled::accumulate,
-    /// Main-wheel spin rates ω, rad/s (the nose wheel's spin is not a state: it rolls freely).
-    wheel_speed_rad_s: MainPair<f64> => wheel_speeds,
-    /// Main-wheel brake hydraulics.
-    brakes: MainPair<BrakeState> => ErrorControlled::accumulate,
+    /// Gear legs (unsprung mass height and velocity, gear walk), in the layout's order.
+    legs: PerLeg<GearLegState> => ErrorControlled::accumulate,
+    /// Wheel spin rates ω of the braked legs, rad/s (an unbraked wheel's spin is not a state:
+    /// it rolls freely, and its slot stays 0).
+    wheel_speed_rad_s: PerLeg<f64> => wheel_speeds,
+    /// Brake hydraulics, one per brake channel.
+    brakes: PerChannel<BrakeState> => ErrorControlled::accumulate,
     /// Rudder actuator.
     rudder: RudderActuatorState => ErrorControlled::accumulate,
     /// Nose-wheel steering actuator.
@@ -160,8 +192,33 @@ aircraft_state! {
     /// Integrated work and dissipation (not error-controlled: bookkeeping integrals of the
     /// controlled states, carried along to second order).
     work: WorkLedger => not_error_controlled,
-    /// Per-tire tread heat and wear states (`rollout-wear`, see [`crate::Treads`]).
-    tread: Treads => ErrorControlled::accumulate,
+    /// Per-tire tread heat and wear states (`rollout-wear`, see `crate::tread`), per leg.
+    tread: PerLeg<TreadState> => ErrorControlled::accumulate,
+}
+
+impl Default for AircraftState {
+    /// Everything at rest and zero, the treads cold at the ISA ambient temperature.
+    fn default() -> Self {
+        Self {
+            body: RigidBodyState::default(),
+            legs: PerLeg::default(),
+            wheel_speed_rad_s: PerLeg::default(),
+            brakes: PerChannel::default(),
+            rudder: RudderActuatorState::default(),
+            steering: SteeringActuatorState::default(),
+            gust_distance_m: 0.0,
+            work: WorkLedger::default(),
+            tread: PerLeg::splat(TreadState::initial(AMBIENT_ISA_C + KELVIN_AT_0_C)),
+        }
+    }
+}
+
+impl<T, const N: usize> Slots<T, N> {
+    /// The slots from a function of their index.
+    #[inline(always)]
+    pub fn from_fn(f: impl FnMut(usize) -> T) -> Self {
+        Self(core::array::from_fn(f))
+    }
 }
 
 fn leg_finite(s: &GearLegState) -> bool {
@@ -177,27 +234,16 @@ impl AircraftState {
         if !self.body.is_finite() {
             return Some("rigid body");
         }
-        if !leg_finite(&self.nose_leg) {
-            return Some("nose gear leg");
+        if !self.legs.0.iter().all(leg_finite) {
+            return Some("gear leg");
         }
-        if !leg_finite(&self.main_legs.left) {
-            return Some("left main gear leg");
+        if !self.wheel_speed_rad_s.0.iter().all(|w| w.is_finite()) {
+            return Some("wheel spin");
         }
-        if !leg_finite(&self.main_legs.right) {
-            return Some("right main gear leg");
-        }
-        if !self.wheel_speed_rad_s.left.is_finite() {
-            return Some("left main wheel");
-        }
-        if !self.wheel_speed_rad_s.right.is_finite() {
-            return Some("right main wheel");
-        }
-        let b = &self.brakes;
-        if !(b.left.pressure_pa.is_finite() && b.left.pressure_rate_pa_s.is_finite()) {
-            return Some("left brake");
-        }
-        if !(b.right.pressure_pa.is_finite() && b.right.pressure_rate_pa_s.is_finite()) {
-            return Some("right brake");
+        let brake_finite =
+            |b: &BrakeState| b.pressure_pa.is_finite() && b.pressure_rate_pa_s.is_finite();
+        if !self.brakes.0.iter().all(brake_finite) {
+            return Some("brake");
         }
         if !self.rudder.angle_rad.is_finite() {
             return Some("rudder actuator");
@@ -208,7 +254,7 @@ impl AircraftState {
         if !self.gust_distance_m.is_finite() {
             return Some("gust");
         }
-        if !self.tread.is_finite() {
+        if !self.tread.0.iter().all(TreadState::is_finite) {
             return Some("tire tread");
         }
         None

@@ -18,9 +18,9 @@
 //! wears from lateral slip only (docs/wear.md, "Coupling").
 
 use crate::error::{check_range, ScenarioError};
+use crate::layout::{LEFT_MAIN, NOSE, RIGHT_MAIN};
 use crate::model::ContactOutput;
-use crate::state::MainPair;
-use core::ops::{Add, Mul};
+use crate::state::{PerLeg, MAX_LEGS};
 use rollout_wear::{evaluate, ContactSample, PeakTracker, TreadParams, TreadState};
 use serde::{Deserialize, Serialize};
 
@@ -74,66 +74,6 @@ impl TreadSettings {
         self.nose
             .validate()
             .map_err(|e| ScenarioError::invalid(format!("{path}.nose"), e.to_string()))
-    }
-}
-
-/// The tread states of the three tires, integrated with the aircraft state.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Treads {
-    /// Nose tire.
-    pub nose: TreadState,
-    /// Main tires.
-    pub main: MainPair<TreadState>,
-}
-
-impl Treads {
-    /// Three fresh, cold treads at `ambient_k`.
-    ///
-    /// ```
-    /// use rollout_sim::Treads;
-    /// let t = Treads::initial(288.15);
-    /// assert!((t.main.left.surface_temp_k - 288.15).abs() < 1e-12);
-    /// ```
-    pub fn initial(ambient_k: f64) -> Self {
-        let s = TreadState::initial(ambient_k);
-        Self {
-            nose: s,
-            main: MainPair::new(s, s),
-        }
-    }
-
-    /// `true` when every tread state is finite.
-    pub fn is_finite(&self) -> bool {
-        self.nose.is_finite() && self.main.left.is_finite() && self.main.right.is_finite()
-    }
-}
-
-impl Default for Treads {
-    /// Cold treads at the ISA ambient temperature.
-    fn default() -> Self {
-        Self::initial(AMBIENT_ISA_C + KELVIN_AT_0_C)
-    }
-}
-
-impl Add for Treads {
-    type Output = Self;
-    #[inline]
-    fn add(self, o: Self) -> Self {
-        Self {
-            nose: self.nose + o.nose,
-            main: self.main + o.main,
-        }
-    }
-}
-
-impl Mul<f64> for Treads {
-    type Output = Self;
-    #[inline]
-    fn mul(self, k: f64) -> Self {
-        Self {
-            nose: self.nose * k,
-            main: self.main * k,
-        }
     }
 }
 
@@ -239,31 +179,24 @@ pub struct TireWear {
     pub worn_fraction_of_critical: f64,
 }
 
-/// Running peaks of the three treads (updated after every step).
+/// Running peaks of the treads, per leg (updated after every step).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct TreadTracker {
-    peaks: [PeakTracker; 3],
-    peak_time_s: [f64; 3],
+    peaks: [PeakTracker; MAX_LEGS],
+    peak_time_s: [f64; MAX_LEGS],
 }
 
 impl TreadTracker {
-    pub(crate) fn new(t: &Treads) -> Self {
+    pub(crate) fn new(t: &PerLeg<TreadState>) -> Self {
         Self {
-            peaks: [
-                PeakTracker::new(&t.nose),
-                PeakTracker::new(&t.main.left),
-                PeakTracker::new(&t.main.right),
-            ],
-            peak_time_s: [0.0; 3],
+            peaks: core::array::from_fn(|i| PeakTracker::new(&t[i])),
+            peak_time_s: [0.0; MAX_LEGS],
         }
     }
 
     #[inline]
-    pub(crate) fn update(&mut self, time_s: f64, t: &Treads) {
-        for (i, s) in [&t.nose, &t.main.left, &t.main.right]
-            .into_iter()
-            .enumerate()
-        {
+    pub(crate) fn update(&mut self, time_s: f64, t: &PerLeg<TreadState>) {
+        for (i, s) in t.0.iter().enumerate() {
             if s.surface_temp_k > self.peaks[i].surface_k {
                 self.peak_time_s[i] = time_s;
             }
@@ -271,22 +204,29 @@ impl TreadTracker {
         }
     }
 
-    pub(crate) fn summary(&self, t: &Treads, settings: &TreadSettings) -> PerTire<TireWear> {
-        let one = |i: usize, s: &TreadState, p: &TreadParams| TireWear {
-            peak_surface_temp_c: self.peaks[i].surface_k - KELVIN_AT_0_C,
-            peak_surface_time_s: self.peak_time_s[i],
-            peak_bulk_temp_c: self.peaks[i].bulk_k - KELVIN_AT_0_C,
-            worn_volume_m3: s.worn_volume_m3,
-            flat_spot_depth_m: s.flat_spot_depth_m,
-            friction_work_j: s.friction_work_j,
-            heat_into_tire_j: s.heat_into_tire_j,
-            sliding_distance_m: s.sliding_distance_m,
-            worn_fraction_of_critical: s.worn_volume_m3 / p.critical_volume_m3(),
+    pub(crate) fn summary(
+        &self,
+        t: &PerLeg<TreadState>,
+        settings: &TreadSettings,
+    ) -> PerTire<TireWear> {
+        let one = |i: usize, p: &TreadParams| {
+            let s = &t[i];
+            TireWear {
+                peak_surface_temp_c: self.peaks[i].surface_k - KELVIN_AT_0_C,
+                peak_surface_time_s: self.peak_time_s[i],
+                peak_bulk_temp_c: self.peaks[i].bulk_k - KELVIN_AT_0_C,
+                worn_volume_m3: s.worn_volume_m3,
+                flat_spot_depth_m: s.flat_spot_depth_m,
+                friction_work_j: s.friction_work_j,
+                heat_into_tire_j: s.heat_into_tire_j,
+                sliding_distance_m: s.sliding_distance_m,
+                worn_fraction_of_critical: s.worn_volume_m3 / p.critical_volume_m3(),
+            }
         };
         PerTire {
-            nose: one(0, &t.nose, &settings.nose),
-            left: one(1, &t.main.left, &settings.main),
-            right: one(2, &t.main.right, &settings.main),
+            nose: one(NOSE, &settings.nose),
+            left: one(LEFT_MAIN, &settings.main),
+            right: one(RIGHT_MAIN, &settings.main),
         }
     }
 }

@@ -2,8 +2,7 @@
 //! [`AircraftState`], which decides where the fast mode sub-steps.
 
 use crate::rigid_body::RigidBodyState;
-use crate::state::{AircraftState, MainPair};
-use crate::tread::Treads;
+use crate::state::{AircraftState, PerLeg, Slots, MAX_LEGS};
 use crate::vec3::Vec3;
 use rollout_brakes::BrakeState;
 use rollout_control::{RudderActuatorState, SteeringActuatorState};
@@ -95,18 +94,21 @@ pub(crate) trait ErrorControlled {
 #[inline(always)]
 pub(crate) fn not_error_controlled<T>(_: &T, _: &T, _: &T, _: &mut Norm) {}
 
-/// The error-norm entry of the main-wheel spin rates.
+/// The error-norm entry of the wheel spin rates (every slot: unused ones stay 0).
 #[inline(always)]
-pub(crate) fn wheel_speeds(l: &MainPair<f64>, h: &MainPair<f64>, a: &MainPair<f64>, n: &mut Norm) {
-    n.add(l.left, h.left, a.left, tol::WHEEL_SPEED_RAD_S);
-    n.add(l.right, h.right, a.right, tol::WHEEL_SPEED_RAD_S);
+pub(crate) fn wheel_speeds(l: &PerLeg<f64>, h: &PerLeg<f64>, a: &PerLeg<f64>, n: &mut Norm) {
+    for i in 0..MAX_LEGS {
+        n.add(l[i], h[i], a[i], tol::WHEEL_SPEED_RAD_S);
+    }
 }
 
-impl<T: ErrorControlled> ErrorControlled for MainPair<T> {
+impl<T: ErrorControlled, const N: usize> ErrorControlled for Slots<T, N> {
+    /// Every slot (the unused ones stay 0 and add nothing).
     #[inline(always)]
     fn accumulate(l: &Self, h: &Self, a: &Self, n: &mut Norm) {
-        T::accumulate(&l.left, &h.left, &a.left, n);
-        T::accumulate(&l.right, &h.right, &a.right, n);
+        for i in 0..N {
+            T::accumulate(&l[i], &h[i], &a[i], n);
+        }
     }
 }
 
@@ -232,13 +234,5 @@ impl ErrorControlled for TreadState {
             a.flat_spot_depth_m,
             tol::FLAT_SPOT_M,
         );
-    }
-}
-
-impl ErrorControlled for Treads {
-    #[inline(always)]
-    fn accumulate(l: &Self, h: &Self, a: &Self, n: &mut Norm) {
-        TreadState::accumulate(&l.nose, &h.nose, &a.nose, n);
-        MainPair::accumulate(&l.main, &h.main, &a.main, n);
     }
 }

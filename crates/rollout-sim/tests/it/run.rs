@@ -151,3 +151,40 @@ fn runs_are_send_and_can_go_in_parallel() {
         .collect();
     assert_eq!(paths[0].to_bits(), paths[1].to_bits());
 }
+
+/// Standing in static equilibrium, the first sample's tire loads are the statics of the gear
+/// geometry, computed here by hand: W = m·g; the lever rule between the nose leg (x_n ahead
+/// of the CG) and the main legs (x_m behind it) puts W·(−x_m)/(x_n − x_m) on the nose and half
+/// of W·x_n/(x_n − x_m) on each main leg.
+#[test]
+fn static_start_carries_the_hand_computed_leg_loads() {
+    use rollout_sim::InitialGear;
+    let mut s = short_default(0.01);
+    s.initial.gear = InitialGear::Static;
+    let w = 4536.0 * 9.80665; // reference mass and standard gravity
+    let (x_nose, x_main) = (4.19, -0.740); // attachment x of the reference nose and main legs
+    let same = |a: f64, b: f64| (a - b).abs() < 1e-12;
+    assert!(same(s.aircraft.mass_kg, 4536.0));
+    assert!(same(s.gear.nose.attachment_body_m[0], x_nose));
+    assert!(same(s.gear.main.attachment_body_m[0], x_main));
+    let nose = w * -x_main / (x_nose - x_main); // ≈ 6,677 N
+    let main = 0.5 * w * x_nose / (x_nose - x_main); // ≈ 18,903 N
+    let out = simulate(&s).unwrap();
+    let first = &out.history[0];
+    let within = |got: f64, hand: f64| (got - hand).abs() <= 0.01 * hand;
+    assert!(
+        within(first.load_nose_n, nose),
+        "{} vs {nose}",
+        first.load_nose_n
+    );
+    assert!(
+        within(first.load_left_n, main),
+        "{} vs {main}",
+        first.load_left_n
+    );
+    assert!(
+        within(first.load_right_n, main),
+        "{} vs {main}",
+        first.load_right_n
+    );
+}

@@ -150,7 +150,7 @@ fn the_tread_model_does_not_feed_back_on_the_dynamics() {
         off.final_state.wheel_speed_rad_s
     );
     // Off, the treads stay cold and unworn.
-    let t = off.final_state.tread.main.left;
+    let t = off.final_state.tread[1]; // the left main tire (legs: nose, left main, right main)
     assert_relative_eq!(t.surface_temp_k, s.tread.ambient_k(), max_relative = 1e-15);
     assert!(t.worn_volume_m3.abs() < 1e-30);
 }
