@@ -1,12 +1,4 @@
-//! End-to-end tests of the `rollout` binary and facade (one integration-test binary).
+//! Integration tests of the `rollout` facade's own library code (the jet-life composition).
+//! The command-line program is tested end to end in the `rollout-cli` package.
 
-mod common;
-
-mod brakes;
-mod campaign;
-mod campaign_wear;
-mod gear;
 mod life;
-mod run;
-mod scenario;
-mod tire;

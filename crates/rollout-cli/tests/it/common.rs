@@ -13,6 +13,11 @@ pub fn rollout(args: &[&str]) -> Output {
         .expect("the rollout binary starts")
 }
 
+/// The repository's root folder (this package lives in `crates/rollout-cli`).
+pub fn repo_root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
 /// The binary's stdout as text.
 pub fn stdout(out: &Output) -> String {
     String::from_utf8_lossy(&out.stdout).into_owned()

@@ -24,7 +24,7 @@ fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<String>>) {
 /// so equality is the tolerance; a mismatch prints both sides.
 fn check_docs_blocks(out: &std::path::Path, files: &[&str]) {
     const END: &str = "<!-- END generated -->";
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/validation.md");
+    let path = crate::common::repo_root().join("docs/validation.md");
     let mut doc = std::fs::read_to_string(&path).expect("docs/validation.md exists");
     let bless = std::env::var("ROLLOUT_BLESS").is_ok_and(|v| v == "1");
     let mut failures = Vec::new();

@@ -1,0 +1,13 @@
+//! End-to-end tests of the `rollout` binary (one integration-test binary).
+
+mod common;
+
+mod brakes;
+mod campaign;
+mod campaign_wear;
+mod gear;
+mod life;
+mod run;
+mod scenario;
+mod tire;
+mod workspace;
