@@ -3,13 +3,14 @@
 //! Table 2.1, pure longitudinal slip); prints the settled slip, the stop and the locked-wheel
 //! time, and writes the histories as CSV and SVG.
 
-use super::output::OutputDir;
+use super::args::SurfaceArg;
+use super::output::{pretty_json, OutputDir};
 use super::plot::{panels_svg, LineChart, Series};
 use super::table::Table;
 use super::CliError;
 use rollout_brakes::rig::{self, RigParams, RigRun};
 use rollout_brakes::{AntiskidMode, BrakeError};
-use rollout_tire::{ContactInput, MagicFormula, Surface, TireModel};
+use rollout_tire::{ContactInput, MagicFormula, TireModel};
 use std::path::PathBuf;
 
 /// The settled-slip window opens this long after brakes-on, s (the 0.5 s settling time of
@@ -32,16 +33,6 @@ enum Command {
     /// Single-wheel braking rig (or a left/right pair with --differential-slip) from the
     /// initial speed to taxi speed (1 m/s) under the antiskid.
     Rig(RigArgs),
-}
-
-/// Runway surface of the rig.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
-#[serde(rename_all = "lowercase")]
-enum SurfaceArg {
-    /// Dry runway (μ 0.8; Magic Formula peak 0.86).
-    Dry,
-    /// Wet runway (μ 0.4; Magic Formula peak 0.43).
-    Wet,
 }
 
 /// `rollout brakes rig` arguments. Every override is validated by the library.
@@ -138,17 +129,6 @@ pub fn run(args: Args) -> Result<(), CliError> {
     }
 }
 
-fn pretty(v: &impl serde::Serialize) -> Result<String, CliError> {
-    serde_json::to_string_pretty(v).map_err(|e| CliError::failed(format!("JSON output: {e}")))
-}
-
-fn surface_of(s: SurfaceArg) -> Surface {
-    match s {
-        SurfaceArg::Dry => Surface::dry(),
-        SurfaceArg::Wet => Surface::wet(),
-    }
-}
-
 fn wheel_names(run: &RigRun) -> Vec<&'static str> {
     if run.wheels.len() == 1 {
         vec!["wheel"]
@@ -159,7 +139,7 @@ fn wheel_names(run: &RigRun) -> Vec<&'static str> {
 
 fn run_rig(a: RigArgs) -> Result<(), CliError> {
     let params = a.params()?;
-    let surface = surface_of(a.surface);
+    let surface = a.surface.surface();
     let tire = MagicFormula::thesis_main_gear();
     let load = params.normal_load_n;
     // μ(λ) of the Magic Formula at pure longitudinal slip: |Fx|/Fz (rolling resistance is
@@ -247,7 +227,7 @@ fn run_rig(a: RigArgs) -> Result<(), CliError> {
 
     let mut out = OutputDir::create(&a.out)?;
     out.write("history.csv", history_table(&run, &names).to_csv())?;
-    out.write("summary.json", pretty(&summary)?)?;
+    out.write("summary.json", pretty_json(&summary)?)?;
     out.write("rig.svg", rig_svg(&run, &params, &names, a.surface)?)?;
     let written = out.commit()?;
 
@@ -256,7 +236,7 @@ fn run_rig(a: RigArgs) -> Result<(), CliError> {
             .iter()
             .map(|p| p.display().to_string())
             .collect::<Vec<_>>());
-        println!("{}", pretty(&summary)?);
+        println!("{}", pretty_json(&summary)?);
     } else {
         let surface_name = format!("{:?}", a.surface).to_lowercase();
         println!(

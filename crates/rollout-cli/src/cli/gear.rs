@@ -2,7 +2,7 @@
 //! printed as text or JSON; the drop test also writes its load–stroke curve and time histories
 //! as CSV and SVG.
 
-use super::output::OutputDir;
+use super::output::{pretty_json, OutputDir};
 use super::plot::{panels_svg, LineChart, Series};
 use super::table::Table;
 use super::CliError;
@@ -190,7 +190,7 @@ fn run_static(a: StaticArgs) -> Result<(), CliError> {
             "half_track_m": eq.half_track_m,
             "parameters": params,
         });
-        println!("{}", pretty(&doc)?);
+        println!("{}", pretty_json(&doc)?);
     } else {
         let s = &params.strut;
         let mut t = Table::new(["quantity", "value", "unit"]);
@@ -235,10 +235,6 @@ fn run_static(a: StaticArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-fn pretty(v: &impl serde::Serialize) -> Result<String, CliError> {
-    serde_json::to_string_pretty(v).map_err(|e| CliError::failed(format!("JSON output: {e}")))
-}
-
 fn run_drop(a: DropArgs) -> Result<(), CliError> {
     let params = a.strut.apply(a.gear)?;
     let mut config = DropTestConfig::for_static_load(a.gear.static_load_n(), a.sink_rate);
@@ -273,7 +269,7 @@ fn run_drop(a: DropArgs) -> Result<(), CliError> {
         "bottomed": bottomed,
         "parameters": params,
     });
-    out.write("summary.json", pretty(&summary_doc)?)?;
+    out.write("summary.json", pretty_json(&summary_doc)?)?;
     let written = out.commit()?;
 
     if a.json {
@@ -282,7 +278,7 @@ fn run_drop(a: DropArgs) -> Result<(), CliError> {
             .iter()
             .map(|p| p.display().to_string())
             .collect::<Vec<_>>());
-        println!("{}", pretty(&doc)?);
+        println!("{}", pretty_json(&doc)?);
     } else {
         let mut t = Table::new(["quantity", "value", "unit"]);
         for (name, value, unit) in [

@@ -5,12 +5,12 @@
 //! (simulation and PHM), and the RUL at successive maintenance checks. Nothing is written when
 //! an input is invalid or a simulation fails.
 
-use super::output::OutputDir;
+use super::output::{pretty_json, OutputDir};
 use super::plot::{LineChart, Series};
+use super::progress::Progress;
 use super::run::Integrator;
 use super::table::Table;
 use super::CliError;
-use indicatif::{ProgressBar, ProgressStyle};
 use rollout::life::{
     jet_life, simulate_conditions, LifeConfig, LifeError, LifeReport, DEFAULT_CHECKS_EVERY,
     DEFAULT_DISPERSED_RUNS, DEFAULT_SEED,
@@ -68,24 +68,13 @@ pub(crate) fn life_error(e: LifeError) -> CliError {
     }
 }
 
-/// A progress bar on stderr (hidden when stderr is not a terminal).
-pub(crate) fn progress_bar(len: usize, message: &'static str) -> ProgressBar {
-    let bar = ProgressBar::new(len as u64);
-    if let Ok(style) =
-        ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} landings, {elapsed}")
-    {
-        bar.set_style(style.progress_chars("=> "));
-    }
-    bar.set_message(message);
-    bar
-}
-
 /// Simulates the landings and builds the life, with a progress bar.
 pub(crate) fn compute(config: &LifeConfig) -> Result<LifeReport, CliError> {
     config.validate().map_err(life_error)?;
-    let bar = progress_bar(config.simulation_count(), "simulating");
-    let landings = simulate_conditions(config, &|_| bar.inc(1)).map_err(life_error)?;
-    bar.finish_and_clear();
+    let progress = Progress::new(config.simulation_count(), "life", "landings");
+    let landings = simulate_conditions(config, &|_| progress.inc());
+    progress.finish();
+    let landings = landings.map_err(life_error)?;
     jet_life(config, &landings).map_err(life_error)
 }
 
@@ -294,9 +283,7 @@ pub(crate) fn text_report(r: &LifeReport) -> String {
 
 /// Writes every table and figure of a jet life into `dir`.
 pub(crate) fn write_life(dir: &mut OutputDir, r: &LifeReport) -> Result<(), CliError> {
-    let json = serde_json::to_string_pretty(&json_summary(r))
-        .map_err(|e| CliError::failed(format!("life report: {e}")))?;
-    dir.write("life.json", format!("{json}\n"))?;
+    dir.write("life.json", format!("{}\n", pretty_json(&json_summary(r))?))?;
     for (name, t) in [
         ("conditions", conditions_table(r)),
         ("rul", rul_table(r)),

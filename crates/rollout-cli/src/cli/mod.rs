@@ -3,9 +3,11 @@
 //!
 //! Each subcommand module exposes `Args` (clap) and `run(Args) -> Result<(), CliError>`.
 
+pub mod args;
 pub mod error;
 pub mod output;
 pub mod plot;
+pub mod progress;
 pub mod table;
 
 pub mod brakes;

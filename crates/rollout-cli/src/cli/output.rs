@@ -3,6 +3,7 @@
 //! half-finished file that looks complete.
 
 use super::CliError;
+use serde::Serialize;
 use std::fs;
 use std::path::{Path, PathBuf};
 
@@ -78,4 +79,9 @@ impl Drop for OutputDir {
             let _ = fs::remove_dir_all(&self.staging);
         }
     }
+}
+
+/// `value` as pretty-printed JSON (the form of every summary file and `--json` output).
+pub fn pretty_json(value: &impl Serialize) -> Result<String, CliError> {
+    serde_json::to_string_pretty(value).map_err(|e| CliError::failed(format!("JSON output: {e}")))
 }

@@ -4,7 +4,7 @@
 //! (SVG, including the per-tire tread temperature, heat flux, worn volume and wear rate) into
 //! DIR. Nothing is written when the scenario is invalid or the run fails.
 
-use super::output::OutputDir;
+use super::output::{pretty_json, OutputDir};
 use super::plot::{panels_svg, LineChart, Series};
 use super::table::Table;
 use super::CliError;
@@ -72,9 +72,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
 
     let mut dir = OutputDir::create(&args.out)?;
     dir.write("time_history.csv", history_csv(&out.history))?;
-    let summary_json = serde_json::to_string_pretty(&out.summary)
-        .map_err(|e| CliError::failed(format!("summary: {e}")))?;
-    dir.write("summary.json", format!("{summary_json}\n"))?;
+    dir.write("summary.json", format!("{}\n", pretty_json(&out.summary)?))?;
     dir.write("events.txt", event_log(&out))?;
     dir.write("scenario.ron", scenario.to_ron())?;
     for (name, svg) in plots(&out, scenario.metrics.corridor_half_width_m)? {

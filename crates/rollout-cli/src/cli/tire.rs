@@ -1,5 +1,6 @@
 //! `rollout tire`: the thesis's tire-curve comparisons (CSV + SVG) or one force evaluation.
 
+use super::args::{ModelArg, SurfaceArg};
 use super::output::OutputDir;
 use super::plot::{panels_svg, LineChart, Series};
 use super::table::Table;
@@ -24,36 +25,6 @@ const MAX_PLOT_SLIP_ANGLE_DEG: f64 = 30.0;
 const COMBINED_SLIP_ANGLES_DEG: [f64; 5] = [0.0, 2.0, 5.0, 10.0, 20.0];
 /// Slip ratios of the combined-slip μy(α) family.
 const COMBINED_SLIP_RATIOS: [f64; 6] = [0.0, 0.05, 0.1, 0.2, 0.5, 1.0];
-
-/// Tire model of a point evaluation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-enum ModelArg {
-    /// Magic Formula, Table 2.1 main-gear coefficients, combined slip.
-    MagicFormula,
-    /// Nose-gear tanh cornering law (no longitudinal slip force).
-    NoseCornering,
-    /// Dugoff model.
-    Dugoff,
-}
-
-impl ModelArg {
-    fn kind(self) -> TireModelKind {
-        match self {
-            Self::MagicFormula => TireModelKind::MagicFormula,
-            Self::NoseCornering => TireModelKind::NoseCornering,
-            Self::Dugoff => TireModelKind::Dugoff,
-        }
-    }
-}
-
-/// Runway condition of a point evaluation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-enum SurfaceArg {
-    /// Dry runway, μ = 0.8.
-    Dry,
-    /// Wet runway, μ = 0.4.
-    Wet,
-}
 
 /// Arguments of `rollout tire`.
 ///
@@ -185,11 +156,8 @@ fn point(args: &Args) -> Result<(), CliError> {
             "--load <N> is required for a point evaluation (allowed range [0, inf] N)",
         ));
     };
-    let kind = args.model.unwrap_or(ModelArg::MagicFormula).kind();
-    let condition = match args.surface.unwrap_or(SurfaceArg::Dry) {
-        SurfaceArg::Dry => SurfaceCondition::Dry,
-        SurfaceArg::Wet => SurfaceCondition::Wet,
-    };
+    let kind = args.model.unwrap_or_default().kind();
+    let condition = args.surface.unwrap_or_default().condition();
     let friction = args
         .friction
         .unwrap_or_else(|| condition.reference_friction());

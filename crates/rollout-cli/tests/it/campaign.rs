@@ -69,6 +69,8 @@ fn commands_campaign_writes_table_3_1_for_every_condition() {
     let dir = temp_dir("campaign-commands");
     let out = rollout(&["campaign", "commands", "--out", dir.to_str().unwrap()]);
     assert!(out.status.success(), "{}", stderr(&out));
+    // Progress goes to a non-terminal stderr as plain lines.
+    crate::common::assert_progress_done(&stderr(&out), "commands");
     let c = dir.join("commands");
     for f in [
         "commands.csv",

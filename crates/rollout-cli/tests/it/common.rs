@@ -35,3 +35,17 @@ pub fn temp_dir(name: &str) -> PathBuf {
     std::fs::create_dir_all(&dir).expect("temp dir");
     dir
 }
+
+/// Checks that `stderr` (not a terminal in tests) holds the plain closing progress line of
+/// `what`: `<what>: <n>/<n> <unit> (<t> s)` with all `n` steps done.
+pub fn assert_progress_done(stderr: &str, what: &str) {
+    let prefix = format!("{what}: ");
+    let done = stderr.lines().filter_map(|l| l.strip_prefix(&prefix)).any(|rest| {
+        let counts = rest.split_whitespace().next().unwrap_or("");
+        matches!(counts.split_once('/'), Some((a, b)) if a == b && a.parse::<u64>().is_ok_and(|n| n > 0))
+    });
+    assert!(
+        done,
+        "no finished `{what}` progress line in stderr:\n{stderr}"
+    );
+}

@@ -10,9 +10,9 @@
 use super::Context;
 use crate::cli::output::OutputDir;
 use crate::cli::plot::{bar_panels_svg, panels_svg, BarChart, LineChart, Series};
+use crate::cli::progress::Progress;
 use crate::cli::table::Table;
 use crate::cli::CliError;
-use indicatif::{ProgressBar, ProgressStyle};
 use rollout_sim::calibration::calibration_table_markdown;
 use rollout_sim::campaign::directional::{
     self as dir, AxisConfig, CampaignRun, Condition, FailureCase, LatencyBound, RunwayCase,
@@ -134,27 +134,16 @@ fn report_table(runs: &[CampaignRun], with_latency: bool) -> Table {
     t
 }
 
-fn progress_bar(len: usize, what: &str) -> ProgressBar {
-    let bar = ProgressBar::new(len as u64);
-    if let Ok(style) =
-        ProgressStyle::with_template("{msg:>22} [{bar:30}] {pos}/{len} runs {elapsed}")
-    {
-        bar.set_style(style.progress_chars("=> "));
-    }
-    bar.set_message(what.to_owned());
-    bar
-}
-
 /// Runs `f` with a progress bar of `len` ticks.
 fn with_progress<R>(
     len: usize,
     what: &str,
     f: impl FnOnce(&(dyn Fn() + Sync)) -> Result<R, rollout_sim::SimError>,
 ) -> Result<R, CliError> {
-    let bar = progress_bar(len, what);
-    let tick = || bar.inc(1);
+    let progress = Progress::new(len, what, "runs");
+    let tick = || progress.inc();
     let out = f(&tick).map_err(|e| CliError::failed(format!("campaign `{what}`: {e}")));
-    bar.finish_and_clear();
+    progress.finish();
     out
 }
 

@@ -3,9 +3,10 @@
 //! thesis Figs 4.28–4.32 and Table 4.6), both computed by [`rollout::life`].
 
 use super::Context;
-use crate::cli::life::{compute, life_error, progress_bar, text_report, write_life};
+use crate::cli::life::{compute, life_error, text_report, write_life};
 use crate::cli::output::OutputDir;
 use crate::cli::plot::{bar_panels_svg, BarChart};
+use crate::cli::progress::Progress;
 use crate::cli::table::Table;
 use crate::cli::CliError;
 use rollout::life::{
@@ -17,9 +18,10 @@ use rollout::life::{
 pub fn phm(ctx: &Context) -> Result<(), CliError> {
     let mut config = LifeConfig::reference();
     config.dispersion = Dispersion::none();
-    let bar = progress_bar(config.simulation_count(), "campaign phm");
-    let landings = simulate_conditions(&config, &|_| bar.inc(1)).map_err(life_error)?;
-    bar.finish_and_clear();
+    let progress = Progress::new(config.simulation_count(), "phm", "landings");
+    let landings = simulate_conditions(&config, &|_| progress.inc());
+    progress.finish();
+    let landings = landings.map_err(life_error)?;
     let rows = verify_phm(&landings);
 
     let table = phm_table(&rows);

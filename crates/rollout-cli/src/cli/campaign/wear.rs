@@ -10,9 +10,9 @@
 use super::Context;
 use crate::cli::output::OutputDir;
 use crate::cli::plot::{bar_panels_svg, panels_svg, BarChart, LineChart, Series};
+use crate::cli::progress::Progress;
 use crate::cli::table::Table;
 use crate::cli::CliError;
-use indicatif::{ProgressBar, ProgressStyle};
 use rollout_sim::campaign::directional::RunwayCase;
 use rollout_sim::campaign::wear::{
     self as c5, WearRow, WearRun, WearScenario, FAILURE_LATENCY_S, WEAR_RUNS,
@@ -27,17 +27,6 @@ const ZOOM_SPACING_S: f64 = 5e-4;
 const FULL_SPACING_S: f64 = 1e-2;
 /// Point spacing of the full-run panels inside the first second (keeps the spin-up peak), s.
 const FULL_EARLY_SPACING_S: f64 = 1e-3;
-
-fn progress_bar(len: usize) -> ProgressBar {
-    let bar = ProgressBar::new(len as u64);
-    if let Ok(style) =
-        ProgressStyle::with_template("{msg:>22} [{bar:30}] {pos}/{len} runs {elapsed}")
-    {
-        bar.set_style(style.progress_chars("=> "));
-    }
-    bar.set_message("wear");
-    bar
-}
 
 /// The full CSV table (every column of [`WearRow::COLUMNS`]).
 fn csv_table(rows: &[WearRow]) -> Table {
@@ -217,10 +206,10 @@ fn figure(
 /// C5: tire heat and wear per scenario.
 pub fn wear(ctx: &Context) -> Result<(), CliError> {
     let base = ctx.base_scenario();
-    let bar = progress_bar(WEAR_RUNS);
-    let tick = || bar.inc(1);
+    let progress = Progress::new(WEAR_RUNS, "wear", "runs");
+    let tick = || progress.inc();
     let runs = c5::wear(&base, &tick);
-    bar.finish_and_clear();
+    progress.finish();
     let runs = runs.map_err(|e| CliError::failed(format!("campaign `wear`: {e}")))?;
     let rows = c5::rows(&runs);
     let report = report_table(&rows);
