@@ -1,5 +1,5 @@
 //! Benchmark against NASA ProgPy 1.9: the one-state tread-wear Monte Carlo RUL problem of
-//! `shared/bench/progpy_rul.py`, solved with `rollout-phm`'s seeded Monte Carlo.
+//! `examples/peers/progpy_rul.py`, solved with `rollout-phm`'s seeded Monte Carlo.
 //!
 //! Problem (one time unit = one landing): worn volume V₀ ~ N(20, 1) cm³, V += 0.35 + N(0, 0.1)
 //! cm³ per landing (ProgPy's `normal_process_noise`: x += dt·N(0, σ)), removal at V ≥ 100 cm³;
