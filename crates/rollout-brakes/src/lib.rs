@@ -74,3 +74,8 @@ pub use hydraulics::{
 };
 pub use notch::NotchParams;
 pub use wheel::{applied_brake_torque_nm, project_wheel_speed, wheel_acceleration, WheelParams};
+
+/// The example of this crate's README.md, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

@@ -160,3 +160,8 @@ pub use params::{
     REFERENCE_NOSE_CORNERING_PER_RAD, REFERENCE_NOSE_LOAD_N, REFERENCE_SLIP_FORCE_SLOPE,
     REFERENCE_SPAN_M, REFERENCE_WING_AREA_M2, SEA_LEVEL_AIR_DENSITY_KG_M3, STEERING_AUTHORITY_NM,
 };
+
+/// The example of this crate's README.md, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

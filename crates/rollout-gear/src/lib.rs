@@ -105,3 +105,8 @@ pub use tire::{
 };
 pub use track::{TrackGeometry, MAIN_HALF_TRACK_COMPRESSED_M, MAIN_HALF_TRACK_EXTENDED_M};
 pub use walk::GearWalkParams;
+
+/// The example of this crate's README.md, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

@@ -96,3 +96,8 @@ pub use metrics::{
 };
 pub use mix::{ConditionShare, LandingMix, SHARE_SUM_TOLERANCE};
 pub use record::{LandingRecord, RunwayCondition, TireChannel, MIN_RECORD_SAMPLES};
+
+/// The example of this crate's README.md, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

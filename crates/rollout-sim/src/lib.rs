@@ -171,3 +171,8 @@ pub use tread::{
     PerTire, TireWear, TreadRates, TreadSettings, Treads, AMBIENT_ISA_C, CM3_PER_M3, KELVIN_AT_0_C,
 };
 pub use vec3::Vec3;
+
+/// The example of this crate's README.md, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

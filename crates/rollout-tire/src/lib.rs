@@ -7,7 +7,7 @@
 //! contact speed, runway surface) → its wheel-frame forces. It knows nothing of wheels, brakes,
 //! aircraft, integrators or files, and depends on no other `rollout-*` crate (only `serde` and
 //! `thiserror`), so it can be embedded in anyone's vehicle simulator — see
-//! `examples/tire_in_vehicle.rs` in the workspace root. Every model is a pure function of
+//! this crate's `examples/tire_in_vehicle.rs`. Every model is a pure function of
 //! (parameters, input); models hold no state.
 //!
 //! # Conventions (MODEL.md §1)
@@ -121,3 +121,8 @@ pub use nose::{CorneringStiffness, NoseCornering};
 pub use surface::{
     Surface, SurfaceCondition, DRY_RUNWAY_FRICTION, MAX_RUNWAY_FRICTION, WET_RUNWAY_FRICTION,
 };
+
+/// The example of this crate's README.md, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

@@ -79,3 +79,8 @@ pub use patch::{ContactPatch, PatchSource, AREA_FACTOR, LENGTH_FACTOR};
 pub use sample::{ContactSample, AMBIENT_MAX_K, AMBIENT_MIN_K, MAX_SPEED_M_S};
 pub use state::TreadState;
 pub use stepper::{rk4_step, TreadModel, MAX_SUBSTEP_S};
+
+/// The example of this crate's README.md, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

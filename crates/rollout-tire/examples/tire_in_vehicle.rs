@@ -2,7 +2,7 @@
 //! (bicycle) vehicle braking in a steady turn, with the tire models swapped through the
 //! `TireModel` trait, including a user-written model checked by the conformance suite.
 //!
-//! Run with `cargo run --release --example tire_in_vehicle`. Only `rollout_tire` is used: no
+//! Run with `cargo run --release -p rollout-tire --example tire_in_vehicle`. Only `rollout_tire` is used: no
 //! other `rollout-*` crate, no simulator.
 
 use rollout_tire::{
