@@ -34,6 +34,8 @@ pub(crate) struct LegModel {
     pub(crate) brake_channel: Option<usize>,
     /// Tire model.
     pub(crate) tire: TireSlot,
+    /// The scenario field the leg comes from (for error messages).
+    pub(crate) path: &'static str,
 }
 
 /// One brake channel: a hydraulic line with its antiskid, braking the legs that name it.
@@ -83,6 +85,7 @@ impl GearLayout {
             steered: false,
             brake_channel: Some(channel),
             tire: TireSlot::Main,
+            path: "gear.main",
         };
         let legs = vec![
             LegModel {
@@ -91,6 +94,7 @@ impl GearLayout {
                 steered: true,
                 brake_channel: None,
                 tire: TireSlot::Nose,
+                path: "gear.nose",
             },
             main(left, -1.0, LEFT_CHANNEL),
             main(right, 1.0, RIGHT_CHANNEL),

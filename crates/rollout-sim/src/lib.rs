@@ -172,7 +172,7 @@ pub use sim::{simulate, simulate_observed, simulate_with_tires, static_wheel_loa
 pub use state::{
     AircraftState, PerChannel, PerLeg, Slots, WorkLedger, MAX_BRAKE_CHANNELS, MAX_LEGS,
 };
-pub use statics::static_leg_loads_n;
+pub use statics::{static_leg_loads_n, StaticsError};
 pub use thrust::{thrust_n, ThrustLevel, ThrustSettings, MAX_STATIC_THRUST_N, THRUST_DECAY_TIME_S};
 pub use tread::{
     PerTire, TireWear, TreadRates, TreadSettings, AMBIENT_ISA_C, CM3_PER_M3, KELVIN_AT_0_C,

@@ -167,6 +167,32 @@ sample! {
     wear_rate_right_cm3_s,
 }
 
+impl Sample {
+    /// How many of the last [`COLUMNS`](Self::COLUMNS) belong to the tread heat and wear
+    /// model (surface and bulk temperatures, heat flux, worn volume, wear rate per tire):
+    /// with the model off they carry nothing, and [`columns`](Self::columns) leaves them out.
+    pub const TREAD_COLUMN_COUNT: usize = 15;
+
+    /// The column names of a history recorded with the tread model on (`tread`) or off.
+    ///
+    /// ```
+    /// use rollout_sim::Sample;
+    /// assert_eq!(Sample::columns(true), Sample::COLUMNS);
+    /// assert!(!Sample::columns(false).iter().any(|c| c.starts_with("tread_")));
+    /// ```
+    pub fn columns(tread: bool) -> &'static [&'static str] {
+        let dropped = if tread { 0 } else { Self::TREAD_COLUMN_COUNT };
+        &Self::COLUMNS[..Self::COLUMNS.len() - dropped]
+    }
+
+    /// The values in [`columns(tread)`](Self::columns) order.
+    pub fn values_for(&self, tread: bool) -> Vec<f64> {
+        let mut v = self.values();
+        v.truncate(Self::columns(tread).len());
+        v
+    }
+}
+
 /// Receives the run as it happens: decimated samples and events.
 pub trait Observer {
     /// A new sample at the recording rate.
@@ -200,4 +226,24 @@ pub struct NoObserver;
 impl Observer for NoObserver {
     fn sample(&mut self, _: &Sample) {}
     fn event(&mut self, _: &Event) {}
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Sample;
+
+    /// The columns left out without the tread model are exactly the tread model's.
+    #[test]
+    fn tread_columns_are_the_trailing_ones() {
+        let tread = |c: &str| {
+            ["tread_", "heat_flux_", "worn_volume_", "wear_rate_"]
+                .iter()
+                .any(|p| c.starts_with(p))
+        };
+        let n = Sample::COLUMNS.len() - Sample::TREAD_COLUMN_COUNT;
+        assert!(Sample::COLUMNS[..n].iter().all(|c| !tread(c)));
+        assert!(Sample::COLUMNS[n..].iter().all(|c| tread(c)));
+        let v = Sample::default().values_for(false);
+        assert_eq!(v.len(), Sample::columns(false).len());
+    }
 }

@@ -15,7 +15,7 @@ use crate::rigid_body::{Attitude, MassProperties, RigidBodyState};
 use crate::run_state::RunState;
 use crate::scenario::{InitialGear, InitialWheelSpin, Scenario};
 use crate::state::{AircraftState, PerChannel, PerLeg, WorkLedger, MAX_BRAKE_CHANNELS};
-use crate::statics::static_leg_loads_n;
+use crate::statics::{static_leg_loads_n, StaticsError};
 use crate::thrust::ThrustLevel;
 use crate::tread::{TreadCoupling, CM3_PER_M3, KELVIN_AT_0_C};
 use crate::vec3::Vec3;
@@ -101,7 +101,13 @@ pub(crate) fn layout_static_loads_n(
         .iter()
         .map(|l| [l.params.attachment_body_m[0], l.params.attachment_body_m[1]])
         .collect();
-    static_leg_loads_n(w, &xy, "gear")
+    static_leg_loads_n(w, &xy).map_err(|e| {
+        let path = match e {
+            StaticsError::LegPulls { leg, .. } => layout.legs()[leg].path,
+            _ => "gear",
+        };
+        ScenarioError::invalid(path, e.to_string())
+    })
 }
 
 /// Airframe height h and pitch θ that put two attachment points (x, z) (body axes) at

@@ -21,48 +21,64 @@
 //! rule: station s carries W·(−x_o)/(x_s − x_o), x_o the other station, shared equally by its
 //! legs — written out that way, it is the hand computation exactly.
 
-use crate::error::ScenarioError;
+use thiserror::Error;
 
 /// Relative size of the determinant of the balance equations below which the legs count as on
 /// one line (no lateral or no fore-aft support), \[-\] \[E\].
 const COLLINEAR_TOLERANCE: f64 = 1e-9;
 
+/// Why a set of gear legs cannot carry the airframe at rest.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum StaticsError {
+    /// Fewer than three legs.
+    #[error("{count} gear legs cannot stand: at least three are needed")]
+    TooFewLegs {
+        /// How many legs there are.
+        count: usize,
+    },
+    /// The legs stand on one line.
+    #[error("the gear legs stand on one line: the airframe would tip over")]
+    Collinear,
+    /// A leg would have to pull the airframe down: the CG is outside the legs' support.
+    #[error("leg {leg} would carry {load_n} N at rest: the CG is outside the legs' support")]
+    LegPulls {
+        /// Position of the leg in the list.
+        leg: usize,
+        /// The load it would carry, N (≤ 0).
+        load_n: f64,
+    },
+}
+
 /// The static load on each leg, N, in the order of `positions_xy_m` (body x forward, y right,
 /// relative to the CG, m), for the weight `weight_n` (module docs).
 ///
-/// Errors (naming `path`): fewer than three legs, legs on one line, or a leg that would have
-/// to pull (the CG outside the legs' support polygon).
+/// Errors: fewer than three legs, legs on one line, or a leg that would have to pull (the CG
+/// outside the legs' support polygon).
 ///
 /// ```
 /// use rollout_sim::static_leg_loads_n;
 /// // a tricycle: nose 4 m ahead, mains 1 m behind at ±1.5 m; lever rule W·1/5 on the nose
-/// let f = static_leg_loads_n(1000.0, &[[4.0, 0.0], [-1.0, -1.5], [-1.0, 1.5]], "gear").unwrap();
+/// let f = static_leg_loads_n(1000.0, &[[4.0, 0.0], [-1.0, -1.5], [-1.0, 1.5]]).unwrap();
 /// assert!((f[0] - 200.0).abs() < 1e-9 && (f[1] - 400.0).abs() < 1e-9);
 /// ```
 pub fn static_leg_loads_n(
     weight_n: f64,
     positions_xy_m: &[[f64; 2]],
-    path: &str,
-) -> Result<Vec<f64>, ScenarioError> {
-    let n = positions_xy_m.len();
-    if n < 3 {
-        return Err(ScenarioError::invalid(
-            path,
-            format!("{n} gear legs cannot stand: at least three are needed"),
-        ));
+) -> Result<Vec<f64>, StaticsError> {
+    let count = positions_xy_m.len();
+    if count < 3 {
+        return Err(StaticsError::TooFewLegs { count });
     }
     let loads = match two_stations(positions_xy_m) {
         Some((x_a, x_b)) => lever_rule(weight_n, positions_xy_m, x_a, x_b),
-        None => planar_distribution(weight_n, positions_xy_m, path)?,
+        None => planar_distribution(weight_n, positions_xy_m)?,
     };
     if let Some(i) = loads.iter().position(|f| f.is_nan() || *f <= 0.0) {
-        return Err(ScenarioError::invalid(
-            format!("{path}[{i}]"),
-            format!(
-                "the leg would carry {} N at rest: the CG is outside the legs' support",
-                loads[i]
-            ),
-        ));
+        return Err(StaticsError::LegPulls {
+            leg: i,
+            load_n: loads[i],
+        });
     }
     Ok(loads)
 }
@@ -94,11 +110,7 @@ fn lever_rule(weight_n: f64, p: &[[f64; 2]], x_a: f64, x_b: f64) -> Vec<f64> {
 }
 
 /// Fᵢ = a + b·xᵢ + c·yᵢ from the three balances (Cramer's rule on the 3×3 system).
-fn planar_distribution(
-    weight_n: f64,
-    p: &[[f64; 2]],
-    path: &str,
-) -> Result<Vec<f64>, ScenarioError> {
+fn planar_distribution(weight_n: f64, p: &[[f64; 2]]) -> Result<Vec<f64>, StaticsError> {
     let (mut sx, mut sy, mut sxx, mut sxy, mut syy) = (0.0, 0.0, 0.0, 0.0, 0.0);
     for &[x, y] in p {
         sx += x;
@@ -113,10 +125,7 @@ fn planar_distribution(
     let det = det3(m);
     let scale = n * sxx * syy;
     if det.is_nan() || det.abs() <= COLLINEAR_TOLERANCE * scale {
-        return Err(ScenarioError::invalid(
-            path,
-            "the gear legs stand on one line: the airframe would tip over",
-        ));
+        return Err(StaticsError::Collinear);
     }
     let column = |k: usize| {
         let mut mk = m;
@@ -150,7 +159,7 @@ mod tests {
     /// Σ Fy = 0 gives 2B = 3C, B + C = 4W/5: C = 0.32·W, B = 0.48·W.
     #[test]
     fn three_asymmetric_legs_are_statically_determinate() {
-        let f = static_leg_loads_n(W, &[[4.0, 0.0], [-1.0, -2.0], [-1.0, 3.0]], "gear").unwrap();
+        let f = static_leg_loads_n(W, &[[4.0, 0.0], [-1.0, -2.0], [-1.0, 3.0]]).unwrap();
         assert!(close(f[0], 0.2 * W, 1e-12), "{f:?}");
         assert!(close(f[1], 0.48 * W, 1e-12), "{f:?}");
         assert!(close(f[2], 0.32 * W, 1e-12), "{f:?}");
@@ -164,7 +173,7 @@ mod tests {
     #[test]
     fn four_legs_balance_the_weight_without_moment() {
         let p = [[4.0, 0.0], [-6.0, 0.0], [-1.0, -2.0], [-1.0, 2.0]];
-        let f = static_leg_loads_n(W, &p, "gear").unwrap();
+        let f = static_leg_loads_n(W, &p).unwrap();
         let a = W / (4.0 - 16.0 / 54.0);
         let b = 4.0 * a / 54.0;
         for (fi, [x, _]) in f.iter().zip(p) {
@@ -178,16 +187,16 @@ mod tests {
 
     #[test]
     fn legs_on_one_line_or_too_few_are_rejected() {
-        let line = static_leg_loads_n(W, &[[4.0, 0.0], [-1.0, 0.0], [-2.0, 0.0]], "gear");
-        assert!(matches!(line, Err(ScenarioError::Invalid { ref path, .. }) if path == "gear"));
-        let two = static_leg_loads_n(W, &[[4.0, 0.0], [-1.0, 0.0]], "gear");
-        assert!(matches!(two, Err(ScenarioError::Invalid { .. })));
+        let line = static_leg_loads_n(W, &[[4.0, 0.0], [-1.0, 0.0], [-2.0, 0.0]]);
+        assert!(matches!(line, Err(StaticsError::Collinear)));
+        let two = static_leg_loads_n(W, &[[4.0, 0.0], [-1.0, 0.0]]);
+        assert!(matches!(two, Err(StaticsError::TooFewLegs { count: 2 })));
     }
 
     /// The CG behind the main legs: the nose leg would have to pull down.
     #[test]
     fn cg_outside_the_support_is_rejected() {
-        let r = static_leg_loads_n(W, &[[4.0, 0.0], [1.0, -2.0], [1.0, 2.0]], "gear");
-        assert!(matches!(r, Err(ScenarioError::Invalid { ref path, .. }) if path == "gear[0]"));
+        let r = static_leg_loads_n(W, &[[4.0, 0.0], [1.0, -2.0], [1.0, 2.0]]);
+        assert!(matches!(r, Err(StaticsError::LegPulls { leg: 0, .. })));
     }
 }

@@ -1,8 +1,8 @@
 //! `rollout run [SCENARIO.ron] [--out DIR] [--json]`: simulate one landing roll-out (the
 //! embedded default scenario without a file), print the summary and the event log, and write
 //! the time history (CSV), the summary (JSON), the event log, the scenario used and the plots
-//! (SVG, including the per-tire tread temperature, heat flux, worn volume and wear rate) into
-//! DIR. Nothing is written when the scenario is invalid or the run fails.
+//! (SVG; with the tread model on, the per-tire tread temperature, heat flux, worn volume and
+//! wear rate too, as in the history's columns) into DIR. Nothing is written when the scenario is invalid or the run fails.
 
 use super::output::{pretty_json, OutputDir};
 use super::plot::{panels_svg, LineChart, Series};
@@ -71,11 +71,18 @@ pub fn run(args: Args) -> Result<(), CliError> {
     })?;
 
     let mut dir = OutputDir::create(&args.out)?;
-    dir.write("time_history.csv", history_csv(&out.history))?;
+    dir.write(
+        "time_history.csv",
+        history_csv(&out.history, scenario.tread.enabled),
+    )?;
     dir.write("summary.json", format!("{}\n", pretty_json(&out.summary)?))?;
     dir.write("events.txt", event_log(&out))?;
     dir.write("scenario.ron", scenario.to_ron())?;
-    for (name, svg) in plots(&out, scenario.metrics.corridor_half_width_m)? {
+    for (name, svg) in plots(
+        &out,
+        scenario.metrics.corridor_half_width_m,
+        scenario.tread.enabled,
+    )? {
         dir.write(name, svg)?;
     }
     let written = dir.commit()?;
@@ -205,11 +212,16 @@ fn event_log(out: &RunOutput) -> String {
     out.events.iter().map(|e| format!("{e}\n")).collect()
 }
 
-fn history_csv(history: &[Sample]) -> String {
-    let mut s = Sample::COLUMNS.join(",");
+/// The time history as CSV; the tread model's columns only when it is on (`tread`).
+fn history_csv(history: &[Sample], tread: bool) -> String {
+    let mut s = Sample::columns(tread).join(",");
     s.push('\n');
     for row in history {
-        let cells: Vec<String> = row.values().iter().map(|v| format!("{v}")).collect();
+        let cells: Vec<String> = row
+            .values_for(tread)
+            .iter()
+            .map(|v| format!("{v}"))
+            .collect();
         s.push_str(&cells.join(","));
         s.push('\n');
     }
@@ -224,7 +236,13 @@ fn series(
     history.iter().map(|s| (x(s), y(s))).collect()
 }
 
-fn plots(out: &RunOutput, corridor_m: f64) -> Result<Vec<(&'static str, String)>, CliError> {
+/// The run's plots; the tread model's (temperatures, heat flux, worn volume, wear rate) only
+/// when it is on (`tread`).
+fn plots(
+    out: &RunOutput,
+    corridor_m: f64,
+    tread: bool,
+) -> Result<Vec<(&'static str, String)>, CliError> {
     let h = &out.history;
     let t = |s: &Sample| s.time_s;
     let x_end = h.last().map_or(1.0, |s| s.x_m.max(1.0));
@@ -392,7 +410,7 @@ fn plots(out: &RunOutput, corridor_m: f64) -> Result<Vec<(&'static str, String)>
             |s| s.wear_rate_right_cm3_s,
         ],
     );
-    Ok(vec![
+    let mut plots = vec![
         ("trajectory.svg", trajectory.to_svg()?),
         ("yaw.svg", yaw.to_svg()?),
         ("yaw_moments.svg", moments.to_svg()?),
@@ -404,9 +422,14 @@ fn plots(out: &RunOutput, corridor_m: f64) -> Result<Vec<(&'static str, String)>
             "overview.svg",
             panels_svg(&[yaw, slips, pressures, loads], 2)?,
         ),
-        ("tread_temperatures.svg", temperatures.to_svg()?),
-        ("heat_flux.svg", heat_flux.to_svg()?),
-        ("worn_volume.svg", worn.to_svg()?),
-        ("wear_rate.svg", wear_rate.to_svg()?),
-    ])
+    ];
+    if tread {
+        plots.extend([
+            ("tread_temperatures.svg", temperatures.to_svg()?),
+            ("heat_flux.svg", heat_flux.to_svg()?),
+            ("worn_volume.svg", worn.to_svg()?),
+            ("wear_rate.svg", wear_rate.to_svg()?),
+        ]);
+    }
+    Ok(plots)
 }

@@ -138,3 +138,40 @@ fn bad_scenarios_exit_2_name_the_field_and_write_nothing() {
     let missing = rollout(&["run", dir.join("nope.ron").to_str().unwrap()]);
     assert_eq!(missing.status.code(), Some(2));
 }
+
+/// With the tread model off, the history has no tread columns and no tread plots are
+/// written; with it on, both are there.
+#[test]
+fn tread_columns_and_plots_only_with_the_tread_model() {
+    let dir = temp_dir("run-tread");
+    let tread_plots = [
+        "tread_temperatures.svg",
+        "heat_flux.svg",
+        "worn_volume.svg",
+        "wear_rate.svg",
+    ];
+    for enabled in [false, true] {
+        let ron = dir.join(format!("tread-{enabled}.ron"));
+        let text = format!("(stop: (time_cap_s: 0.5), tread: (enabled: {enabled}))");
+        std::fs::write(&ron, text).unwrap();
+        let out_dir = dir.join(format!("out-{enabled}"));
+        let out = rollout(&[
+            "run",
+            ron.to_str().unwrap(),
+            "--out",
+            out_dir.to_str().unwrap(),
+        ]);
+        assert!(out.status.success(), "{}", stderr(&out));
+        let csv = std::fs::read_to_string(out_dir.join("time_history.csv")).unwrap();
+        let header = csv.lines().next().unwrap();
+        let row = csv.lines().nth(1).unwrap();
+        assert_eq!(header.split(',').count(), row.split(',').count());
+        let tread_columns = ["tread_temp_", "heat_flux_", "worn_volume_", "wear_rate_"]
+            .iter()
+            .any(|c| header.contains(c));
+        assert_eq!(tread_columns, enabled, "{header}");
+        for f in tread_plots {
+            assert_eq!(out_dir.join(f).is_file(), enabled, "{f}");
+        }
+    }
+}

@@ -188,3 +188,20 @@ fn static_start_carries_the_hand_computed_leg_loads() {
         first.load_right_n
     );
 }
+
+/// The CG behind the main legs: the nose leg would have to pull the airframe down (the lever
+/// rule gives it W·(−0.5)/(4.19 − 0.5) < 0), so the run is refused, naming the nose gear.
+#[test]
+fn cg_behind_the_main_gear_is_refused_naming_the_leg() {
+    let mut s = short_default(0.01);
+    s.gear.main.attachment_body_m[0] = 0.5;
+    let r = simulate(&s);
+    assert!(
+        matches!(
+            &r,
+            Err(SimError::Scenario(rollout_sim::ScenarioError::Invalid { path, .. }))
+                if path == "gear.nose"
+        ),
+        "{r:?}"
+    );
+}
