@@ -1,5 +1,5 @@
 //! The jet life: the physical simulator composed with the on-board PHM model and the
-//! Remaining-Useful-Life prognostics (issue 9, CAMPAIGNS.md C6–C7, MODEL.md §11).
+//! Remaining-Useful-Life prognostics (CAMPAIGNS.md C6–C7, MODEL.md §11).
 //!
 //! # Architecture invariant
 //!

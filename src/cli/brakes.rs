@@ -12,8 +12,8 @@ use rollout_brakes::{AntiskidMode, BrakeError};
 use rollout_tire::{ContactInput, MagicFormula, Surface, TireModel};
 use std::path::PathBuf;
 
-/// The settled-slip window opens this long after brakes-on, s (the 0.5 s settling time of
-/// the acceptance criterion).
+/// The settled-slip window opens this long after brakes-on, s (the 0.5 s settling time the
+/// antiskid is designed for).
 const SETTLE_TIME_S: f64 = 0.5;
 /// Every n-th recorded sample goes into the full-run SVG panels (1 ms records → 10 ms).
 const PLOT_DECIMATION: usize = 10;

@@ -34,7 +34,7 @@ pub struct Args {
 pub enum Integrator {
     /// Fixed-step RK4 at the scenario's step (1e-4 s), the reference.
     Reference,
-    /// The fast mode: Heun–Euler 2(1) with error-controlled sub-steps per controller period (≈ 14× faster).
+    /// The fast mode: Heun–Euler 2(1) with error-controlled sub-steps per controller period (much faster: docs/integration.md).
     Fast,
 }
 

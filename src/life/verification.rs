@@ -7,7 +7,7 @@ use crate::phm::{GustClass, LandingCondition};
 use serde::Serialize;
 
 /// Documented bound of the PHM error per scenario and main tire where the PHM model's
-/// assumptions hold, % (issue 9 aims for ≤ 15 %; `docs/phm.md`, "Jet life").
+/// assumptions hold, % (the aim is ≤ 15 %; `docs/phm.md`, "Jet life").
 pub const PHM_ERROR_BOUND_PCT: f64 = 15.0;
 
 /// Largest over-prediction the PHM model may show in any scenario, % \[D\]: it omits only

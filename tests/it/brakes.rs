@@ -35,7 +35,7 @@ fn dry_and_wet_settle_at_the_slip_target_without_locking() {
     for surface in ["dry", "wet"] {
         let doc = rig_json(surface, &[]);
         let s = &doc["settled_slip"];
-        // Acceptance (issue 4): settled slip within 0.01 of λ* = 0.05, zero locked-wheel time.
+        // Acceptance: settled slip within 0.01 of λ* = 0.05, zero locked-wheel time.
         assert!((f(&s["mean"]) - 0.05).abs() <= 0.01, "{surface}: {s}");
         assert!(
             f(&s["min"]) >= 0.04 && f(&s["max"]) <= 0.06,

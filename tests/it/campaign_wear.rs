@@ -1,5 +1,5 @@
 //! End-to-end tests of `rollout campaign wear` (C5) and of the per-tire heat and wear values
-//! of `rollout run --json` (issue 8).
+//! of `rollout run --json`.
 
 use crate::common::{rollout, stderr, stdout, temp_dir};
 
@@ -33,7 +33,7 @@ fn wear_campaign_writes_the_table_and_the_figures() {
         rows[23][..4],
         ["wet", "constant", "constant-gust-failure", "right"]
     );
-    // Plausibility (MODEL.md §10, issue 8): a dry calm landing wears 1–10 cm³ per main tire
+    // Plausibility (MODEL.md §10): a dry calm landing wears 1–10 cm³ per main tire
     // with a touchdown peak of 80–300 °C.
     for row in &rows[1..3] {
         let worn: f64 = row[4].parse().unwrap();

@@ -80,8 +80,8 @@
 //!
 //! Energy books of the main 3 m/s drop close to 3e-4 J out of 6.9 kJ lost. Static strokes under
 //! the \[T\] wheel loads: main 176.7 mm (7.72 MPa, tire 23.6 mm), nose 176.5 mm (6.53 MPa, tire
-//! 19.1 mm). Cost: `leg_derivative` ≈ 60 ns per call, a 0.6 s drop ≈ 23 ms
-//! (`cargo bench -p rollout-gear`).
+//! 19.1 mm). `cargo bench -p rollout-gear` prints the cost of `leg_derivative` and of a drop
+//! test.
 
 mod drop;
 mod error;

@@ -47,11 +47,11 @@
 //!
 //! # Performance
 //!
-//! The ProgPy anchor problem (`shared/bench/progpy_rul.py`, bench `benches/progpy_rul.rs`), on
-//! one 2-core machine in one session: 1,000 samples in 1.6–2.2 ms against ProgPy 1.9's
-//! 5.1–6.4 s (≈ 2,300–4,100×); 10,000 samples in 16–21 ms against 40.9 s (≈ 2,000–2,500×).
-//! Both give RUL mean ≈ 229 and spread ≈ 5.2 landings (renewal theory: 229.1 and 5.18).
-//! Figures in `docs/benchmarks.md`.
+//! The ProgPy peer problem (`examples/peers/progpy_rul.py` in the workspace, bench
+//! `benches/progpy_rul.rs`): the same one-state tread-wear Monte Carlo RUL, solved by
+//! [`LifeModel::monte_carlo`]; both give RUL mean ≈ 229 and spread ≈ 5.2 landings (renewal
+//! theory: 229.1 and 5.18). `cargo bench -p rollout-phm --bench progpy_rul` prints the wall time;
+//! the side-by-side figures are in the workspace's `docs/benchmarks.md`.
 //!
 //! # Design notes (where the spec is silent)
 //!

@@ -1,4 +1,4 @@
-//! Benchmark of the integration modes (issue 10): wall time of the default scenario in the
+//! Benchmark of the integration modes (docs/integration.md): wall time of the default scenario in the
 //! reference mode (RK4, h = 1e-4 s) and in the fast mode, on one core, side by side in one
 //! run; derivative evaluations per run (counted through the nose tire, which the model calls
 //! once per evaluation) and the fast mode's deviation from the reference on the summary.

@@ -279,7 +279,7 @@ pub const TABLE_3_1_DRY_BUMP: [TargetRow; 5] = [
 
 /// Test tolerance on the path, relative (CAMPAIGNS.md: ±5 %).
 pub const PATH_TOLERANCE: f64 = 0.05;
-/// Test tolerance on max yaw and max lateral displacement, relative (issue 7: ±25 %).
+/// Test tolerance on max yaw and max lateral displacement, relative (±25 %, docs/campaigns.md "Calibration target").
 pub const LATERAL_TOLERANCE: f64 = 0.25;
 
 /// Relative residuals of one run against its target row: (yaw, lateral, path, time), each

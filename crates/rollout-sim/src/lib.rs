@@ -111,12 +111,12 @@
 //!
 //! # Performance
 //!
-//! `cargo bench -p rollout-sim` (docs/benchmarks.md, "Simulator"): the default scenario
-//! (20.5 s simulated) at h = 1e-4 s takes ≈ 0.65–0.71 s on one core of the development machine
-//! (≈ 30× real time, ≈ 800 ns per derivative evaluation), peak memory 4.7 MB. The tread heat
-//! and wear model adds ≈ 15–20 % (`tread.enabled: false` removes it; docs/benchmarks.md). No
-//! allocation, boxing or hashing happens in the derivative; the tire models are generic
-//! parameters (static dispatch when concrete, one virtual call per tire when `dyn`).
+//! `cargo bench -p rollout-sim` prints the wall time, the derivative evaluations and the peak
+//! memory of the default scenario in both integration modes (measured figures:
+//! docs/benchmarks.md). The tread heat and wear model is a measurable share of each derivative
+//! evaluation (`tread.enabled: false` removes it). No allocation, boxing or hashing happens in
+//! the derivative; the tire models are generic parameters (static dispatch when concrete, one
+//! virtual call per tire when `dyn`).
 
 mod aero;
 mod aircraft;

@@ -83,22 +83,12 @@
 //!
 //! # Performance
 //!
-//! `cargo bench -p rollout-tire` (bench binary `benches/forces.rs`: release build, one core of
-//! this machine's Intel Xeon shared with other jobs, calls through `&dyn TireModel`, best of 50
-//! batches of 200,000 calls over 1,024 varied contact states), ns per call:
-//!
-//! | model | pure λ | pure α | combined (dry/wet mixed) | combined dry | combined wet |
-//! |---|---|---|---|---|---|
-//! | Magic Formula | 38 | 39 | 84 | 97 | 72 |
-//! | nose cornering | 29 | 46 | 46 | 45 | 48 |
-//! | Dugoff | 12 | 17 | 26 | 26 | 26 |
-//!
-//! The combined-slip Magic Formula meets the issue's ≤ 100 ns target (for scale: a full
-//! MF 6.1 evaluation in MFeval.jl takes about 860 ns). It costs three curve evaluations on dry
-//! (the dry longitudinal secant can rise, so the own-slip value is needed) and two on wet. With
-//! the libm `atan`/`sin` and `hypot` it took 168 ns; the crate's branch-free polynomial
-//! `atan`/`sin` (accurate to ~1e-15, checked against the standard library by the tests) and the
-//! skipped own-slip evaluation brought it under the target.
+//! Every model is a handful of floating-point operations with no allocation; the Magic Formula
+//! uses a branch-free polynomial `atan`/`sin` (accurate to ~1e-15, checked against the standard
+//! library by the tests) and skips the own-slip evaluation of the combined-slip secant where the
+//! curve's secant cannot rise. `cargo bench -p rollout-tire` (`benches/forces.rs`) prints the
+//! cost per call of each model in pure and combined slip, through `&dyn TireModel`; measured
+//! figures are in the workspace's `docs/benchmarks.md`.
 
 pub mod conformance;
 mod contact;

@@ -34,7 +34,7 @@ fn steering_small_step_matches_analytic_second_order() {
     assert!(max_err < 1e-9, "max deviation from analytic {max_err} rad");
     let overshoot = peak / a - 1.0;
     let expected = (-std::f64::consts::PI * z / (1.0 - z * z).sqrt()).exp();
-    assert_abs_diff_eq!(expected, 0.046, epsilon = 1e-3); // the ≈ 4.6 % of the issue
+    assert_abs_diff_eq!(expected, 0.046, epsilon = 1e-3); // ≈ 4.6 % at ζ = 0.7
     assert_abs_diff_eq!(overshoot, expected, epsilon = 1e-6);
 }
 

@@ -4,7 +4,7 @@
 //!
 //! Sampling: the hold delays the command by T/2 = 0.5 ms on average, a phase loss of
 //! ωn·T/2 = 1e-3 rad at ωn = 2 rad/s — it changes the effective damping by ~1e-3, negligible
-//! against the 10 % tolerance of the issue.
+//! against the 10 % tolerance of these tests.
 
 use approx::assert_abs_diff_eq;
 use rollout_control::{

@@ -75,7 +75,7 @@ fn assert_drop_physics(p: &GearLegParams, r: &DropTestResult) {
 
 #[test]
 fn main_gear_design_drop_absorbs_within_the_stroke() {
-    // Issue 3 "done when": at 3 m/s the main gear stays inside its stroke with an efficiency
+    // Design drop: at 3 m/s the main gear stays inside its stroke with an efficiency
     // in 0.6–0.95 (typical oleo 0.7–0.9, Currey ch. 5).
     let p = GearLegParams::reference_main();
     let c = DropTestConfig::for_static_load(MAIN_STATIC_LOAD_N, 3.0);

@@ -227,7 +227,7 @@ fn rate_estimate_converges_and_bands_cover_the_truth() {
         rul_width_last < 0.5 * rul_width_first,
         "RUL band {rul_width_last} vs {rul_width_first}"
     );
-    // 90 % bands: coverage ≥ 85 % of the trials (issue 9). The binomial spread of the coverage
+    // 90 % bands: coverage ≥ 85 % of the trials. The binomial spread of the coverage
     // of an exactly calibrated band over 400 trials is √(0.9·0.1/400) = 1.5 %; the exact Kalman
     // posterior of the same trials is the reference the particle filter must match.
     assert!(

@@ -111,7 +111,7 @@ fn check_renewal(life: &LifeModel, mu: f64, m2: f64, seed: u64) {
         .unwrap();
     let expected = renewal_mean(v, mu, m2);
     let sigma_n = clt_std(v, mu, m2 - mu * mu);
-    // Issue 9 acceptance: within 1 %. Sharper: within 4 standard errors (σ_N/√n ≈ 0.05
+    // Within 1 %, and sharper: within 4 standard errors (σ_N/√n ≈ 0.05
     // landings), which the overshoot term (≈ 0.55 landings) must be included to pass.
     assert!(
         (mc.mean - expected).abs() < 0.01 * expected,

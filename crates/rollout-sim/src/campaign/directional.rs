@@ -1,4 +1,4 @@
-//! Directional-control campaigns C1–C4 and the calibration condition (issue 7).
+//! Directional-control campaigns C1–C4 and the calibration condition.
 //!
 //! Every campaign is a list of scenarios derived from one base scenario (normally the
 //! calibrated reference, [`Scenario::default_scenario`]) by changing only what CAMPAIGNS.md
@@ -524,7 +524,7 @@ fn bisect_latency(
     })
 }
 
-/// Relative change of each \[E\] parameter in the sensitivity study (issue 7: ±20 %).
+/// Relative change of each \[E\] parameter in the sensitivity study (±20 %).
 pub const SENSITIVITY_FACTORS: [f64; 2] = [0.8, 1.2];
 
 /// An engineering-estimate parameter of the sensitivity study: name (scenario path), source

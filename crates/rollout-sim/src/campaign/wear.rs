@@ -1,4 +1,4 @@
-//! Tire heat and wear campaign C5 (issue 8; CAMPAIGNS.md C5, thesis Figs 4.13–4.25,
+//! Tire heat and wear campaign C5 (CAMPAIGNS.md C5, thesis Figs 4.13–4.25,
 //! Table 4.4): worn volume, peak temperature and flat spot per tire per scenario.
 //!
 //! Four scenarios on the dry and the wet runway (8 runs), each derived from one base scenario

@@ -1,4 +1,4 @@
-//! Campaign C5 as library code (issue 8, item 3): its eight cases, their scenarios, and the
+//! Campaign C5 as library code: its eight cases, their scenarios, and the
 //! table built from the runs.
 
 use rollout_control::{Reconfiguration, SteeringFailureMode};

@@ -42,7 +42,7 @@ const WET_CONSTANT: Condition = Condition {
 
 #[test]
 fn calibration_condition_lateral_metrics_are_within_tolerance_of_table_3_1() {
-    // Issue 7: max yaw and max lateral displacement within ±25 % of thesis Table 3.1 (dry,
+    // Max yaw and max lateral displacement within ±25 % of thesis Table 3.1 (dry,
     // bump). The path target (±5 %) is NOT reached inside the allowed ranges without losing
     // the aircraft under the constant gust (docs/validation.md); its residual is checked
     // against the documented bound below instead of the tolerance.

@@ -1,4 +1,4 @@
-//! Issue 10, item 2: the fast integration mode against the reference (RK4, h = 1e-4 s) on the
+//! The fast integration mode against the reference (RK4, h = 1e-4 s) on the
 //! default scenario and every C2 and C3 condition (CAMPAIGNS.md): the summary metrics agree
 //! within 0.5 % (max yaw, max lateral displacement, path, time) and 2 % (locked-wheel time,
 //! worn volume and peak surface-temperature rise above ambient, per tire).
@@ -8,8 +8,8 @@
 //! an absolute floor where a metric can be near zero: 1 ms on times (the fast mode locates
 //! events and the stop on the 1 ms controller grid), 1e-3 deg on yaw, 1 mm on lengths; a
 //! locked-wheel time accumulates in controller periods and each lock episode can gain or lose
-//! one period at either end, so its floor is 2 ms per wheel. The scheduled events the issue
-//! names (brakes on, gust onset, failure, stand-by activation) must be located within 1 ms of
+//! one period at either end, so its floor is 2 ms per wheel. The scheduled events
+//! (brakes on, gust onset, failure, stand-by activation) must be located within 1 ms of
 //! the reference's.
 
 use rayon::prelude::*;
@@ -19,12 +19,12 @@ use rollout_sim::{
     Summary,
 };
 
-/// Events must be located to within one controller period, s (issue 10), plus rounding.
+/// Events must be located to within one controller period, s, plus rounding.
 const EVENT_TOLERANCE_S: f64 = 1e-3 + 1e-9;
 
-/// Relative tolerance on max yaw, max lateral displacement, path and time (issue 10).
+/// Relative tolerance on max yaw, max lateral displacement, path and time.
 const GEOMETRY_REL: f64 = 0.005;
-/// Relative tolerance on locked-wheel times (issue 10).
+/// Relative tolerance on locked-wheel times.
 const LOCKED_REL: f64 = 0.02;
 /// Absolute floor on times, s (one controller period).
 const TIME_FLOOR_S: f64 = 1e-3;
@@ -34,7 +34,7 @@ const LOCKED_FLOOR_S: f64 = 2e-3;
 const YAW_FLOOR_DEG: f64 = 1e-3;
 /// Absolute floor on lengths, m.
 const LENGTH_FLOOR_M: f64 = 1e-3;
-/// Relative tolerance on worn volume and peak tread temperature rise (issue 10).
+/// Relative tolerance on worn volume and peak tread temperature rise.
 const TREAD_REL: f64 = 0.02;
 /// Absolute floor on a worn volume, m³ (0.001 cm³, a thousandth of a landing's wear).
 const VOLUME_FLOOR_M3: f64 = 1e-9;
@@ -119,7 +119,7 @@ fn conditions() -> Vec<Scenario> {
     out
 }
 
-/// The time of the first event of each scheduled kind the issue names (brakes on, gust onset,
+/// The time of the first event of each scheduled kind (brakes on, gust onset,
 /// failure, stand-by activation), or `None` if it did not happen. The stop is a state event:
 /// both modes detect it at the end of the first step with V < 1 m/s, but on trajectories that
 /// differ by the integration error (≈ 10 ms at the end of a 20 s run), so it is checked

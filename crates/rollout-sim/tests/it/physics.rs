@@ -1,5 +1,5 @@
 //! Physics of the composed simulator against symmetry, statics, energy conservation, an
-//! analytic coasting solution, step-size convergence and determinism (issue 6, item 5).
+//! analytic coasting solution, step-size convergence and determinism.
 
 use approx::assert_relative_eq;
 use rollout_sim::{

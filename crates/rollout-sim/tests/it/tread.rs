@@ -1,4 +1,4 @@
-//! The tread heat and wear model coupled into the simulator (issue 8, items 2 and 4): the
+//! The tread heat and wear model coupled into the simulator: the
 //! plausibility bounds of MODEL.md §10, the touchdown spin-up energy, the friction work
 //! against the work ledger, no feedback on the dynamics, and the scenario settings.
 
@@ -26,7 +26,7 @@ fn dry_calm() -> &'static RunOutput {
 
 #[test]
 fn dry_calm_landing_wears_a_few_cm3_per_main_tire() {
-    // MODEL.md §10 / issue 8: a typical dry landing removes a few cm³ from a main tire
+    // MODEL.md §10: a typical dry landing removes a few cm³ from a main tire
     // (plausibility band 1–10 cm³), ≈ 250–400 landings per 1,256 cm³ tread.
     let tires = dry_calm().summary.tires.unwrap();
     for (name, w) in [("left", &tires.left), ("right", &tires.right)] {
@@ -49,7 +49,7 @@ fn dry_calm_landing_wears_a_few_cm3_per_main_tire() {
 
 #[test]
 fn touchdown_spin_up_gives_the_peak_surface_temperature_in_the_reported_range() {
-    // MODEL.md §10: reported touchdown peaks 127 °C (F-16) to 300 °C (B747); the issue's
+    // MODEL.md §10: reported touchdown peaks 127 °C (F-16) to 300 °C (B747); the
     // plausibility band is 80–300 °C. The peak must be the spin-up's, i.e. within the first
     // half second (spin-up well under 0.1 s of loaded contact, tires loading up over a few
     // tenths), not a braking one.
@@ -239,7 +239,7 @@ fn dry_constant_gust_healthy_m3() -> f64 {
 
 #[test]
 fn jam_in_place_steering_failure_with_1s_latency_wears_more_than_no_failure() {
-    // Issue 8's acceptance check on C5's own scenarios: the constant gust with the steering
+    // The acceptance check on C5's own scenarios: the constant gust with the steering
     // jammed in place at 5 s and the stand-by differential brakes after 1 s wears the three
     // tires more than the same run without the failure, on both runways.
     //

@@ -1,4 +1,4 @@
-//! Bad input gives typed errors with data (issue 8 item 5).
+//! Bad input gives typed errors with data.
 
 use rollout_wear::{ContactSample, TreadModel, TreadParams, WearError};
 

@@ -1,4 +1,4 @@
-//! Heat generation: friction power, the Blok partition and its integral (issue 8 item 4).
+//! Heat generation: friction power, the Blok partition and its integral.
 
 use approx::assert_relative_eq;
 use rollout_wear::{heat_partition, ContactSample, TreadModel, TreadParams};

@@ -1,4 +1,4 @@
-//! Plausibility on synthetic landings (issue 8 item 4; calibration in docs/wear.md).
+//! Plausibility on synthetic landings (calibration in docs/wear.md).
 
 use rollout_wear::TreadParams;
 
@@ -12,7 +12,7 @@ fn typical_dry_landing_wears_a_few_cubic_centimetres_within_the_archard_bracket(
     let landing = typical_dry_landing(&p, MAIN_LOAD_N);
     let s = landing.model.state();
     let worn_cm3 = s.worn_volume_m3 * 1e6;
-    // Issue 8 / MODEL.md §10: 1–10 cm³ per main tire and landing.
+    // MODEL.md §10: 1–10 cm³ per main tire and landing.
     assert!((1.0..=10.0).contains(&worn_cm3), "worn {worn_cm3} cm³");
     // Braking slides λ·∫V dt = 0.05·875 m = 43.75 m, plus the spin-up's ≈ 1–2 m.
     let slid = s.sliding_distance_m;
@@ -41,7 +41,7 @@ fn typical_dry_landing_wears_a_few_cubic_centimetres_within_the_archard_bracket(
 
 #[test]
 fn touchdown_peak_surface_temperature_is_in_the_reported_range() {
-    // Reported peaks 127 °C (F-16) to 300 °C (B747); issue 8: 80–300 °C.
+    // Reported peaks 127 °C (F-16) to 300 °C (B747); plausibility band 80–300 °C.
     let p = TreadParams::reference_main();
     let landing = typical_dry_landing(&p, MAIN_LOAD_N);
     let peak_c = landing.spin_up.peak_surface_k - ZERO_C_K;

@@ -1,4 +1,4 @@
-//! Property tests over random contact-sample sequences (issue 8 item 4).
+//! Property tests over random contact-sample sequences.
 
 use proptest::prelude::*;
 use rollout_wear::{stored_heat_j, ContactSample, TreadModel, TreadParams};

@@ -1,4 +1,4 @@
-//! Touchdown spin-up of a wheel from rest at constant ground speed (issue 8 item 4).
+//! Touchdown spin-up of a wheel from rest at constant ground speed.
 
 use approx::assert_relative_eq;
 use rollout_wear::TreadParams;

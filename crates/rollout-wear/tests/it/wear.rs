@@ -1,4 +1,4 @@
-//! Archard wear, hardness and their dependence on temperature and slip (issue 8 item 4).
+//! Archard wear, hardness and their dependence on temperature and slip.
 
 use approx::assert_relative_eq;
 use rollout_wear::{evaluate, ContactSample, TreadModel, TreadParams, TreadState};
