@@ -8,6 +8,7 @@ use super::output::{pretty_json, OutputDir};
 use super::plot::{panels_svg, LineChart, Series};
 use super::table::Table;
 use super::CliError;
+use crate::cli::stdout::{out, outln};
 use rollout_brakes::rig::{self, RigParams, RigRun};
 use rollout_brakes::{AntiskidMode, BrakeError};
 use rollout_tire::{ContactInput, MagicFormula, TireModel};
@@ -39,7 +40,7 @@ enum Command {
 #[derive(Debug, clap::Args)]
 struct RigArgs {
     /// Runway surface.
-    #[arg(long, value_enum)]
+    #[arg(long, value_enum, default_value_t = SurfaceArg::Dry)]
     surface: SurfaceArg,
     /// Output folder for the CSV, JSON and SVG files.
     #[arg(long, default_value = "out/brakes")]
@@ -236,15 +237,15 @@ fn run_rig(a: RigArgs) -> Result<(), CliError> {
             .iter()
             .map(|p| p.display().to_string())
             .collect::<Vec<_>>());
-        println!("{}", pretty_json(&summary)?);
+        outln!("{}", pretty_json(&summary)?)?;
     } else {
         let surface_name = format!("{:?}", a.surface).to_lowercase();
-        println!(
+        outln!(
             "braking rig, {surface_name} runway, {} m/s → {} m/s, demand {:.1} MPa",
             params.initial_speed_m_s,
             params.stop_speed_m_s,
             params.brake_demand_pa * 1e-6
-        );
+        )?;
         let mut t = Table::new(["quantity", "value", "unit"]);
         for (i, wd) in summary["wheels"]
             .as_array()
@@ -293,10 +294,10 @@ fn run_rig(a: RigArgs) -> Result<(), CliError> {
             ),
             "-".to_owned(),
         ]);
-        print!("{}", t.to_text());
-        println!("settled window: from t = {from} s while V ≥ {down_to} m/s");
+        out!("{}", t.to_text())?;
+        outln!("settled window: from t = {from} s while V ≥ {down_to} m/s")?;
         for p in &written {
-            println!("wrote {}", p.display());
+            outln!("wrote {}", p.display())?;
         }
     }
     Ok(())

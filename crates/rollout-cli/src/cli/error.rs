@@ -9,11 +9,15 @@ pub const EXIT_FAILED: i32 = 1;
 pub const EXIT_BAD_INPUT: i32 = 2;
 /// Exit code: an output file could not be written.
 pub const EXIT_IO: i32 = 3;
+/// Exit code when the reader of stdout went away (`rollout run | head -1`): the outputs were
+/// written and the reader asked for no more, so the program ends quietly with success.
+pub const EXIT_CLOSED_PIPE: i32 = 0;
 
 /// An error that ends the program with a one-line message on stderr and an exit code.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct CliError {
-    /// Process exit code ([`EXIT_FAILED`], [`EXIT_BAD_INPUT`] or [`EXIT_IO`]).
+    /// Process exit code ([`EXIT_FAILED`], [`EXIT_BAD_INPUT`], [`EXIT_IO`] or
+    /// [`EXIT_CLOSED_PIPE`]).
     pub code: i32,
     /// One-line message (without the `error: ` prefix).
     pub message: String,
@@ -34,6 +38,19 @@ impl CliError {
             code: EXIT_FAILED,
             message: message.to_string(),
         }
+    }
+
+    /// The reader of stdout closed the pipe: end quietly ([`EXIT_CLOSED_PIPE`], no message).
+    pub fn closed_pipe() -> Self {
+        Self {
+            code: EXIT_CLOSED_PIPE,
+            message: String::new(),
+        }
+    }
+
+    /// Whether this is the quiet end of a closed pipe.
+    pub fn is_closed_pipe(&self) -> bool {
+        self.code == EXIT_CLOSED_PIPE
     }
 
     /// An output could not be written (exit code 3).

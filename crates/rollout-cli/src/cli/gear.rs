@@ -6,11 +6,17 @@ use super::output::{pretty_json, OutputDir};
 use super::plot::{panels_svg, LineChart, Series};
 use super::table::Table;
 use super::CliError;
+use crate::cli::stdout::{out, outln};
 use rollout_gear::{
     drop_test, DropSample, DropTestConfig, DropTestResult, GearLegParams, MAIN_STATIC_LOAD_N,
     NOSE_STATIC_LOAD_N, STANDARD_GRAVITY_M_S2,
 };
 use std::path::PathBuf;
+
+/// Default sink rate of `rollout gear drop`, m/s: the limit design descent velocity of a
+/// landing at the design landing weight, 10 ft/s (CS 25.473(a)(2)(i)) \[S\]; any value ≥ 0 is
+/// accepted.
+const DESIGN_SINK_RATE_M_S: f64 = 3.05;
 
 /// Arguments of `rollout gear`.
 #[derive(Debug, clap::Args)]
@@ -108,7 +114,7 @@ impl StrutOverrides {
 #[derive(Debug, clap::Args)]
 struct StaticArgs {
     /// Which leg.
-    #[arg(long, value_enum)]
+    #[arg(long, value_enum, default_value_t = Gear::Main)]
     gear: Gear,
     /// Tire normal load, N (default: the leg's static load, 18,909 N main / 6,679 N nose).
     #[arg(long, allow_negative_numbers = true)]
@@ -124,10 +130,10 @@ struct StaticArgs {
 #[derive(Debug, clap::Args)]
 struct DropArgs {
     /// Which leg.
-    #[arg(long, value_enum)]
+    #[arg(long, value_enum, default_value_t = Gear::Main)]
     gear: Gear,
-    /// Sink rate at tire contact, m/s (≥ 0).
-    #[arg(long, allow_negative_numbers = true)]
+    /// Sink rate at tire contact, m/s (≥ 0; default: the certification design sink rate).
+    #[arg(long, default_value_t = DESIGN_SINK_RATE_M_S, allow_negative_numbers = true)]
     sink_rate: f64,
     /// Dropped (sprung) mass, kg (default: the leg's static load / g).
     #[arg(long, allow_negative_numbers = true)]
@@ -190,7 +196,7 @@ fn run_static(a: StaticArgs) -> Result<(), CliError> {
             "half_track_m": eq.half_track_m,
             "parameters": params,
         });
-        println!("{}", pretty_json(&doc)?);
+        outln!("{}", pretty_json(&doc)?)?;
     } else {
         let s = &params.strut;
         let mut t = Table::new(["quantity", "value", "unit"]);
@@ -230,7 +236,7 @@ fn run_static(a: StaticArgs) -> Result<(), CliError> {
         ] {
             t.push([name.to_owned(), value, unit.to_owned()]);
         }
-        print!("{}", t.to_text());
+        out!("{}", t.to_text())?;
     }
     Ok(())
 }
@@ -278,7 +284,7 @@ fn run_drop(a: DropArgs) -> Result<(), CliError> {
             .iter()
             .map(|p| p.display().to_string())
             .collect::<Vec<_>>());
-        println!("{}", pretty_json(&doc)?);
+        outln!("{}", pretty_json(&doc)?)?;
     } else {
         let mut t = Table::new(["quantity", "value", "unit"]);
         for (name, value, unit) in [
@@ -326,12 +332,12 @@ fn run_drop(a: DropArgs) -> Result<(), CliError> {
         ] {
             t.push([name.to_owned(), value, unit.to_owned()]);
         }
-        print!("{}", t.to_text());
+        out!("{}", t.to_text())?;
         if bottomed {
-            println!("warning: the strut reached its compression stop");
+            outln!("warning: the strut reached its compression stop")?;
         }
         for p in &written {
-            println!("wrote {}", p.display());
+            outln!("wrote {}", p.display())?;
         }
     }
     Ok(())

@@ -1,4 +1,4 @@
-//! `rollout life [--mix FILE] [--checks-every N] [--seed S] [--dispersions K]
+//! `rollout life [--mix FILE|RON] [--checks-every N] [--seed S] [--dispersions K]
 //! [--integrator fast|reference] [--out DIR] [--json]`: simulates a jet life (the library's
 //! [`rollout::life`]) and prints and writes the worn volume against landings with the RUL and
 //! its band, the RUL for the operator's mix and for a dry- and a wet-climate operator
@@ -11,6 +11,7 @@ use super::progress::Progress;
 use super::run::Integrator;
 use super::table::Table;
 use super::CliError;
+use crate::cli::stdout::{out, outln};
 use rollout::life::{
     jet_life, simulate_conditions, LifeConfig, LifeError, LifeReport, DEFAULT_CHECKS_EVERY,
     DEFAULT_DISPERSED_RUNS, DEFAULT_SEED,
@@ -21,11 +22,13 @@ use std::path::{Path, PathBuf};
 /// Arguments of `rollout life`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Landing-condition mix (RON), e.g. `(shares: [(condition: "dry-calm", share: 0.7),
-    /// (condition: "wet-calm", share: 0.3)])`; shares ≥ 0 summing to 1, condition names
-    /// `<dry|wet>-<calm|bump|constant>[-steering-failure]`. Default: the CAMPAIGNS.md C7 mix.
-    #[arg(long)]
-    pub mix: Option<PathBuf>,
+    /// Landing-condition mix: a RON file, or the RON itself, e.g.
+    /// `--mix '(shares: [(condition: "dry-calm", share: 0.7), (condition: "wet-calm", share: 0.3)])'`;
+    /// shares ≥ 0 summing to 1, condition names
+    /// `<dry|wet>-<calm|bump|constant>[-steering-failure]`. Default: the C7 mix of
+    /// docs/campaigns.md.
+    #[arg(long, value_name = "FILE|RON")]
+    pub mix: Option<String>,
     /// Landings between two tread-depth checks (particle-filter updates).
     #[arg(long, default_value_t = DEFAULT_CHECKS_EVERY)]
     pub checks_every: u64,
@@ -47,14 +50,21 @@ pub struct Args {
     pub json: bool,
 }
 
-/// Reads and validates a mix file (exit code 2 on any problem with it).
-pub fn load_mix(path: &Path) -> Result<LandingMix, CliError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| CliError::input(format!("cannot read {}: {e}", path.display())))?;
+/// Reads and validates the `--mix` argument: RON text when it starts with `(`, otherwise the
+/// path of a RON file (exit code 2 on any problem with it).
+pub fn load_mix(arg: &str) -> Result<LandingMix, CliError> {
+    let (text, origin) = if arg.trim_start().starts_with('(') {
+        (arg.to_owned(), "--mix".to_owned())
+    } else {
+        let path = Path::new(arg);
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| CliError::input(format!("cannot read {}: {e}", path.display())))?;
+        (text, path.display().to_string())
+    };
     let mix: LandingMix =
-        ron::from_str(&text).map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
+        ron::from_str(&text).map_err(|e| CliError::input(format!("{origin}: {e}")))?;
     mix.validate()
-        .map_err(|e| CliError::input(format!("{}: invalid mix: {e}", path.display())))?;
+        .map_err(|e| CliError::input(format!("{origin}: invalid mix: {e}")))?;
     Ok(mix)
 }
 
@@ -98,10 +108,10 @@ pub fn run(args: Args) -> Result<(), CliError> {
     if args.json {
         let line = serde_json::to_string(&json_summary(&report))
             .map_err(|e| CliError::failed(format!("summary: {e}")))?;
-        println!("{line}");
+        outln!("{line}")?;
     } else {
-        print!("{}", text_report(&report));
-        println!("\nWrote {} files to {}", written.len(), args.out.display());
+        out!("{}", text_report(&report))?;
+        outln!("\nWrote {} files to {}", written.len(), args.out.display())?;
     }
     Ok(())
 }

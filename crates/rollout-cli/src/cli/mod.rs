@@ -16,6 +16,7 @@ pub mod gear;
 pub mod life;
 pub mod run;
 pub mod scenario;
+pub mod stdout;
 pub mod tire;
 
 pub use error::CliError;

@@ -8,6 +8,7 @@ use super::output::{pretty_json, OutputDir};
 use super::plot::{panels_svg, LineChart, Series};
 use super::table::Table;
 use super::CliError;
+use crate::cli::stdout::{out, outln};
 use rollout::sim::{
     simulate, IntegrationMethod, RunOutput, Sample, Scenario, SimError, CM3_PER_M3,
 };
@@ -83,12 +84,12 @@ pub fn run(args: Args) -> Result<(), CliError> {
     if args.json {
         let line = serde_json::to_string(&out.summary)
             .map_err(|e| CliError::failed(format!("summary: {e}")))?;
-        println!("{line}");
+        outln!("{line}")?;
     } else {
-        println!("{}", summary_table(&out).to_text());
-        println!("Events");
-        print!("{}", event_log(&out));
-        println!("\nWrote {} files to {}", written.len(), args.out.display());
+        outln!("{}", summary_table(&out).to_text())?;
+        outln!("Events")?;
+        out!("{}", event_log(&out))?;
+        outln!("\nWrote {} files to {}", written.len(), args.out.display())?;
     }
     Ok(())
 }

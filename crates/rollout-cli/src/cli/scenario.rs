@@ -3,6 +3,7 @@
 
 use super::run::load_scenario;
 use super::CliError;
+use crate::cli::stdout::{out, outln};
 use rollout::sim::Scenario;
 use std::path::PathBuf;
 
@@ -30,13 +31,13 @@ pub enum Action {
 pub fn run(args: Args) -> Result<(), CliError> {
     match args.action {
         Action::Default => {
-            print!("{}", Scenario::default_scenario().to_ron());
-            println!();
+            out!("{}", Scenario::default_scenario().to_ron())?;
+            outln!()?;
             Ok(())
         }
         Action::Check { file } => {
             let s = load_scenario(&file)?;
-            println!("{}: valid scenario `{}`", file.display(), s.name);
+            outln!("{}: valid scenario `{}`", file.display(), s.name)?;
             Ok(())
         }
     }

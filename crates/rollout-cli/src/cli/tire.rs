@@ -5,6 +5,7 @@ use super::output::OutputDir;
 use super::plot::{panels_svg, LineChart, Series};
 use super::table::Table;
 use super::CliError;
+use crate::cli::stdout::outln;
 use rollout::tire::{
     ContactInput, CorneringStiffness, Dugoff, MagicFormula, NoseCornering, Surface,
     SurfaceCondition, TireError, TireForces, TireModel, TireModelKind,
@@ -199,10 +200,10 @@ fn point(args: &Args) -> Result<(), CliError> {
             "mu_x": mu_x,
             "mu_y": mu_y,
         });
-        println!("{value:#}");
+        outln!("{value:#}")?;
     } else {
         let fmt_mu = |m: Option<f64>| m.map_or_else(|| "n/a".to_owned(), |m| format!("{m:.4}"));
-        println!(
+        outln!(
             "{} on {} (μ {friction}), Fz {load_n} N, λ {}, α {slip_angle_deg}°: \
              Fx {:.1} N, Fy {:.1} N, μx {}, μy {}, rolling resistance {:.1} N",
             model.name(),
@@ -213,7 +214,7 @@ fn point(args: &Args) -> Result<(), CliError> {
             fmt_mu(mu_x),
             fmt_mu(mu_y),
             f.rolling_resistance_n
-        );
+        )?;
     }
     Ok(())
 }
@@ -504,7 +505,7 @@ fn curves(args: &Args) -> Result<(), CliError> {
     }
     let written = out.commit()?;
 
-    println!("rollout tire: thesis tire-curve comparisons (main wheel {MAIN_STATIC_LOAD_N} N, nose wheel {NOSE_STATIC_LOAD_N} N)");
+    outln!("rollout tire: thesis tire-curve comparisons (main wheel {MAIN_STATIC_LOAD_N} N, nose wheel {NOSE_STATIC_LOAD_N} N)")?;
     let mu_at = |surface: Surface, l: f64| {
         -mf.forces(&contact(MAIN_STATIC_LOAD_N, l, 0.0, surface))
             .fx_n
@@ -517,19 +518,19 @@ fn curves(args: &Args) -> Result<(), CliError> {
             (l, mu_at(Surface::dry(), l))
         })
         .fold((0.0, f64::MIN), |a, b| if b.1 > a.1 { b } else { a });
-    println!(
+    outln!(
         "  Magic Formula dry: peak μ {mu_peak:.3} at λ {lambda_peak:.3}, μ(0.05) {:.3}, μ(1) {:.3}; wet μ(0.05) {:.3}",
         mu_at(Surface::dry(), 0.05),
         mu_at(Surface::dry(), 1.0),
         mu_at(Surface::wet(), 0.05),
-    );
-    println!(
+    )?;
+    outln!(
         "  nose cornering stiffness Cα({NOSE_STATIC_LOAD_N} N) = {:.1} kN/rad",
         CorneringStiffness::thesis_nose_gear().at_load(NOSE_STATIC_LOAD_N) / 1e3
-    );
-    println!("  wrote {} files:", written.len());
+    )?;
+    outln!("  wrote {} files:", written.len())?;
     for path in &written {
-        println!("    {}", path.display());
+        outln!("    {}", path.display())?;
     }
     Ok(())
 }

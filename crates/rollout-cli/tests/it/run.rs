@@ -138,3 +138,27 @@ fn bad_scenarios_exit_2_name_the_field_and_write_nothing() {
     let missing = rollout(&["run", dir.join("nope.ron").to_str().unwrap()]);
     assert_eq!(missing.status.code(), Some(2));
 }
+
+#[test]
+fn a_closed_stdout_ends_the_run_quietly() {
+    // `rollout run | head -1` with `head` gone before the first line: the reader end of the
+    // pipe is closed before the run prints (it simulates first), so every print meets a broken
+    // pipe, which must end the program without a panic message.
+    let dir = crate::common::temp_dir("closed-pipe");
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_rollout"))
+        .args(["run", "--out", dir.join("run").to_str().unwrap()])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("the rollout binary starts");
+    drop(child.stdout.take());
+    let out = child.wait_with_output().expect("the run ends");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !err.contains("panicked") && !err.contains("Broken pipe"),
+        "{err}"
+    );
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    // The outputs were written before the printing.
+    assert!(dir.join("run/summary.json").is_file());
+}

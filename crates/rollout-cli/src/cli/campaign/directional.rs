@@ -11,6 +11,7 @@ use super::Context;
 use crate::cli::output::OutputDir;
 use crate::cli::plot::{bar_panels_svg, panels_svg, BarChart, LineChart, Series};
 use crate::cli::progress::Progress;
+use crate::cli::stdout::outln;
 use crate::cli::table::Table;
 use crate::cli::CliError;
 use rollout_sim::calibration::calibration_table_markdown;
@@ -200,10 +201,10 @@ pub fn authority(ctx: &Context) -> Result<(), CliError> {
     })?;
     let csv = runs_table(&runs, false);
     let md = report_table(&runs, false);
-    println!(
+    outln!(
         "C1 — command-axis authority (all three axes active)\n{}",
         md.to_text()
-    );
+    )?;
 
     let mut charts = Vec::new();
     for r in &runs {
@@ -276,17 +277,17 @@ pub fn commands(ctx: &Context) -> Result<(), CliError> {
     let runs = with_progress(dir::COMMANDS_RUNS, "commands", |p| dir::commands(&base, p))?;
     let csv = runs_table(&runs, false);
     let md = report_table(&runs, false);
-    println!(
+    outln!(
         "C2 — single and combined command axes (R capped at 20 s)\n{}",
         md.to_text()
-    );
+    )?;
     let calibration: Vec<Summary> = runs
         .iter()
         .filter(|r| r.condition == Condition::CALIBRATION)
         .map(|r| r.summary.clone())
         .collect();
     let cal = calibration_table_markdown(&calibration);
-    println!("Calibration condition (dry runway, bump gust) against thesis Table 3.1\n{cal}");
+    outln!("Calibration condition (dry runway, bump gust) against thesis Table 3.1\n{cal}")?;
 
     let mut trajectories = Vec::new();
     let mut moments = Vec::new();
@@ -324,10 +325,10 @@ pub fn commands(ctx: &Context) -> Result<(), CliError> {
         dir::sensitivity(&base, p)
     })?;
     let (sens_csv, sens_md) = sensitivity_tables(&sens);
-    println!(
+    outln!(
         "Sensitivity to ±20 % on the [E] parameters\n{}",
         sens_md.to_text()
-    );
+    )?;
 
     let mut out = OutputDir::create(&ctx.campaign_dir("commands"))?;
     write_tables(&mut out, "commands", &csv, &md)?;
@@ -391,10 +392,10 @@ pub fn latency(ctx: &Context) -> Result<(), CliError> {
     let runs = with_progress(dir::LATENCY_RUNS, "latency", |p| dir::latency(&base, p))?;
     let csv = runs_table(&runs, true);
     let md = report_table(&runs, true);
-    println!(
+    outln!(
         "C3 — steering jam at t_f, stand-by differential brakes after t_l (constant gust)\n{}",
         md.to_text()
-    );
+    )?;
     let mut steering = Vec::new();
     let mut moment = Vec::new();
     let mut traj = Vec::new();
@@ -584,10 +585,10 @@ pub fn latency_requirement(ctx: &Context) -> Result<(), CliError> {
         );
     }
     let text = format!("Criterion: {criterion}.\n\n{}", md.to_markdown());
-    println!(
+    outln!(
         "C4 — latency requirement\nCriterion: {criterion}.\n{}",
         md.to_text()
-    );
+    )?;
     let mut out = OutputDir::create(&ctx.campaign_dir("latency-requirement"))?;
     out.write("latency_requirement.csv", summary.to_csv())?;
     out.write("latency_requirement.md", text)?;

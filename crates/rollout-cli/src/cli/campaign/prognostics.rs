@@ -7,6 +7,7 @@ use crate::cli::life::{compute, life_error, text_report, write_life};
 use crate::cli::output::OutputDir;
 use crate::cli::plot::{bar_panels_svg, BarChart};
 use crate::cli::progress::Progress;
+use crate::cli::stdout::{out, outln};
 use crate::cli::table::Table;
 use crate::cli::CliError;
 use rollout::life::{
@@ -30,16 +31,16 @@ pub fn phm(ctx: &Context) -> Result<(), CliError> {
     dir.write("phm.md", table.to_markdown())?;
     dir.write("phm.svg", phm_chart(&rows)?)?;
     let written = dir.commit()?;
-    println!(
+    outln!(
         "C6: on-board PHM worn volume against the physical simulation (bound ±{PHM_ERROR_BOUND_PCT} % \
          in calm air and bump gusts)"
-    );
-    println!("{}", table.to_text());
-    println!(
+    )?;
+    outln!("{}", table.to_text())?;
+    outln!(
         "Wrote {} files to {}",
         written.len(),
         ctx.campaign_dir("phm").display()
-    );
+    )?;
     Ok(())
 }
 
@@ -112,12 +113,12 @@ pub fn life(ctx: &Context) -> Result<(), CliError> {
     let mut dir = OutputDir::create(&ctx.campaign_dir("life"))?;
     write_life(&mut dir, &report)?;
     let written = dir.commit()?;
-    println!("C7: remaining useful life over a jet life (CAMPAIGNS.md default mix)");
-    print!("{}", text_report(&report));
-    println!(
+    outln!("C7: remaining useful life over a jet life (CAMPAIGNS.md default mix)")?;
+    out!("{}", text_report(&report))?;
+    outln!(
         "Wrote {} files to {}",
         written.len(),
         ctx.campaign_dir("life").display()
-    );
+    )?;
     Ok(())
 }

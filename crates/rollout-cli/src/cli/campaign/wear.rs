@@ -11,6 +11,7 @@ use super::Context;
 use crate::cli::output::OutputDir;
 use crate::cli::plot::{bar_panels_svg, panels_svg, BarChart, LineChart, Series};
 use crate::cli::progress::Progress;
+use crate::cli::stdout::outln;
 use crate::cli::table::Table;
 use crate::cli::CliError;
 use rollout_sim::campaign::directional::RunwayCase;
@@ -213,20 +214,20 @@ pub fn wear(ctx: &Context) -> Result<(), CliError> {
     let runs = runs.map_err(|e| CliError::failed(format!("campaign `wear`: {e}")))?;
     let rows = c5::rows(&runs);
     let report = report_table(&rows);
-    println!(
+    outln!(
         "C5 — tire heat and wear per scenario (steering failure: jam at {:.0} s, stand-by after {FAILURE_LATENCY_S} s)\n{}",
         failure_time_s(&base),
         report.to_text()
-    );
+    )?;
     for r in &runs {
-        println!(
+        outln!(
             "{:>3} {:<22} total worn {:.3} cm³, path {:.0} m, max lateral {:.2} m",
             r.case.runway.name(),
             r.case.scenario.name(),
             c5::total_worn_volume_cm3(r),
             r.summary.path_m,
             r.summary.max_lateral_m
-        );
+        )?;
     }
 
     let mut out = OutputDir::create(&ctx.campaign_dir("wear"))?;
