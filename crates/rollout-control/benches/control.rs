@@ -1,17 +1,18 @@
-//! Benchmark of `rollout-control`: cost of one controller sample and of the actuator models
-//! (prints ns per call; no assertions).
+//! Wall-time benchmark (divan) of `rollout-control`: one controller sample and the steering
+//! actuator model. `cargo bench -p rollout-control`.
 
-use std::hint::black_box;
-use std::time::Instant;
-
+use divan::{black_box, Bencher};
 use rollout_control::{
     steering_derivative, step_steering, ActuatorMode, ControllerParams, DirectionalController,
     EnabledAxes, FailureSchedule, Measurements, Reconfiguration, SteeringActuatorParams,
     SteeringActuatorState,
 };
 
-const N: usize = 2_000_000;
+fn main() {
+    divan::main();
+}
 
+/// Slowly varying measurements at sample `k` (1 ms samples).
 fn measurements(k: usize) -> Measurements {
     let t = k as f64 * 1e-3;
     Measurements {
@@ -26,64 +27,70 @@ fn measurements(k: usize) -> Measurements {
     }
 }
 
-fn bench_controller(label: &str, axes: EnabledAxes, standby: Option<Reconfiguration>) {
+fn run_controller(bencher: Bencher, axes: EnabledAxes, standby: Reconfiguration) {
     let mut c = DirectionalController::new(
         ControllerParams::reference(),
         axes,
         Some(FailureSchedule::reference_jam()),
-        standby,
+        Some(standby),
     )
     .expect("reference parameters are valid");
     let inputs: Vec<Measurements> = (0..1024).map(measurements).collect();
-    let start = Instant::now();
-    let mut acc = 0.0;
-    for k in 0..N {
-        let cmd = c.update(black_box(&inputs[k % inputs.len()]));
-        acc += cmd.steering_rad + cmd.differential_slip + cmd.rudder_rad;
-    }
-    let ns = start.elapsed().as_nanos() as f64 / N as f64;
-    black_box(acc);
-    println!("controller update, {label}: {ns:.1} ns/sample");
+    let mut k = 0;
+    bencher.bench_local(|| {
+        k = (k + 1) % inputs.len();
+        c.update(black_box(&inputs[k]))
+    });
 }
 
-fn main() {
-    bench_controller(
-        "steering only, fixed latency",
+#[divan::bench]
+fn controller_steering_only_fixed_latency(bencher: Bencher) {
+    run_controller(
+        bencher,
         EnabledAxes::steering_only(),
-        Some(Reconfiguration::fixed_latency(0.25)),
+        Reconfiguration::fixed_latency(0.25),
     );
-    bench_controller(
-        "all axes, monitor",
-        EnabledAxes::all(),
-        Some(Reconfiguration::reference_monitor()),
-    );
+}
 
+#[divan::bench]
+fn controller_all_axes_monitor(bencher: Bencher) {
+    run_controller(
+        bencher,
+        EnabledAxes::all(),
+        Reconfiguration::reference_monitor(),
+    );
+}
+
+#[divan::bench]
+fn steering_derivative_call(bencher: Bencher) {
     let p = SteeringActuatorParams::reference();
-    let mut s = SteeringActuatorState::default();
-    let start = Instant::now();
-    let mut acc = 0.0;
-    for k in 0..N {
-        let d = steering_derivative(
+    let mut k = 0_u32;
+    bencher.bench_local(|| {
+        k = (k + 1) % 35;
+        let s = SteeringActuatorState {
+            angle_rad: 1e-3 * f64::from(k % 5),
+            ..SteeringActuatorState::default()
+        };
+        steering_derivative(
             black_box(&p),
             black_box(&s),
-            0.01 * (k % 7) as f64,
+            0.01 * f64::from(k % 7),
             ActuatorMode::Normal,
             0.0,
-        );
-        acc += d.rate_rad_s;
-        s.angle_rad = 1e-3 * (k % 5) as f64;
-    }
-    let ns = start.elapsed().as_nanos() as f64 / N as f64;
-    black_box(acc);
-    println!("steering_derivative: {ns:.1} ns/call");
+        )
+    });
+}
 
+/// One 1 ms step of the steering actuator, the command switching sign every 0.5 s.
+#[divan::bench]
+fn step_steering_1_ms(bencher: Bencher) {
+    let p = SteeringActuatorParams::reference();
     let mut s = SteeringActuatorState::default();
-    let start = Instant::now();
-    for k in 0..N {
-        let u = if (k / 500) % 2 == 0 { 0.1 } else { -0.1 };
+    let mut k = 0_u32;
+    bencher.bench_local(|| {
+        k += 1;
+        let u = if (k / 500).is_multiple_of(2) { 0.1 } else { -0.1 };
         s = step_steering(&p, black_box(s), u, ActuatorMode::Normal, 0.0, 1e-3);
-    }
-    let ns = start.elapsed().as_nanos() as f64 / N as f64;
-    black_box(s);
-    println!("step_steering over 1 ms: {ns:.1} ns/call");
+        s
+    });
 }

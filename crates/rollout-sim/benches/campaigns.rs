@@ -1,39 +1,50 @@
-//! Wall time of the directional campaigns C1–C4 (and the sensitivity study) on the calibrated
-//! reference scenario, with rayon's default pool (all cores): `cargo bench -p rollout-sim
-//! --bench campaigns`. Prints one line per campaign: runs, wall time, time per run.
+//! Wall-time benchmark (divan) of the directional campaigns C1–C4 and the sensitivity study
+//! on the calibrated reference scenario, with rayon's default pool (all cores), one run each:
+//! `cargo bench -p rollout-sim --bench campaigns`. After divan's table, the number of
+//! simulations of each campaign.
 
+use divan::{black_box, Bencher};
 use rollout_sim::campaign::directional as dir;
 use rollout_sim::Scenario;
-use std::hint::black_box;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::time::Instant;
 
-fn time<R>(name: &str, f: impl FnOnce(&(dyn Fn() + Sync)) -> R) -> f64 {
-    let runs = AtomicUsize::new(0);
-    let tick = || {
-        runs.fetch_add(1, Ordering::Relaxed);
-    };
-    let t0 = Instant::now();
-    black_box(f(&tick));
-    let wall = t0.elapsed().as_secs_f64();
-    let n = runs.load(Ordering::Relaxed).max(1);
-    println!(
-        "{name:>22}: {n:>3} runs  {wall:>7.2} s wall  {:>6.3} s/run (wall, {} threads)",
-        wall / n as f64,
-        rayon::current_num_threads()
-    );
-    wall
-}
+/// Simulations per campaign, in the order of [`CAMPAIGNS`].
+static RUNS: [AtomicUsize; 5] = [const { AtomicUsize::new(0) }; 5];
+/// The campaigns, as divan arguments.
+const CAMPAIGNS: [&str; 5] = [
+    "c1_authority",
+    "c2_commands",
+    "sensitivity",
+    "c3_latency",
+    "c4_latency_requirement",
+];
 
 fn main() {
+    divan::main();
+    for (name, runs) in CAMPAIGNS.iter().zip(&RUNS) {
+        println!("{name:>22}: {} runs", runs.load(Ordering::Relaxed));
+    }
+    println!("threads: {}", rayon::current_num_threads());
+}
+
+#[divan::bench(args = CAMPAIGNS, sample_count = 1, sample_size = 1)]
+fn campaign(bencher: Bencher, name: &str) {
     let base = Scenario::default_scenario();
-    let mut total = 0.0;
-    total += time("C1 authority", |p| dir::authority(&base, p));
-    total += time("C2 commands", |p| dir::commands(&base, p));
-    total += time("sensitivity", |p| dir::sensitivity(&base, p));
-    total += time("C3 latency", |p| dir::latency(&base, p));
-    total += time("C4 latency-requirement", |p| {
-        dir::latency_requirement(&base, dir::LOCKED_WHEEL_THRESHOLD_S, p)
+    let i = CAMPAIGNS.iter().position(|c| *c == name).unwrap_or(0);
+    bencher.bench_local(|| {
+        RUNS[i].store(0, Ordering::Relaxed);
+        let tick = || {
+            RUNS[i].fetch_add(1, Ordering::Relaxed);
+        };
+        let p: &(dyn Fn() + Sync) = &tick;
+        match i {
+            0 => drop(black_box(dir::authority(&base, p).expect("C1 runs"))),
+            1 => drop(black_box(dir::commands(&base, p).expect("C2 runs"))),
+            2 => drop(black_box(dir::sensitivity(&base, p).expect("study runs"))),
+            3 => drop(black_box(dir::latency(&base, p).expect("C3 runs"))),
+            _ => drop(black_box(
+                dir::latency_requirement(&base, dir::LOCKED_WHEEL_THRESHOLD_S, p).expect("C4 runs"),
+            )),
+        }
     });
-    println!("{:>22}: {total:.2} s wall", "directional total");
 }

@@ -1,24 +1,39 @@
-//! Benchmark: nanoseconds per `forces` call of each built-in model, pure and combined slip.
+//! Wall-time benchmark (divan): one `forces` call of each built-in model, pure and combined
+//! slip.
 //!
 //! Run with `cargo bench -p rollout-tire`. Each case cycles through a table of 1,024 contact
-//! states (so neither the branch predictor nor the optimiser sees one constant input), calls
-//! the model through `&dyn TireModel` as a simulator holding `Box<dyn TireModel>` would, and
-//! reports the best of several timed batches.
+//! states (so neither the branch predictor nor the optimiser sees one constant input) and
+//! calls the model through `&dyn TireModel`, as a simulator holding `Box<dyn TireModel>` would.
 
+use divan::{black_box, Bencher};
 use rollout_tire::{ContactInput, Dugoff, MagicFormula, NoseCornering, Surface, TireModel};
-use std::hint::black_box;
-use std::time::Instant;
 
 /// Contact states per table.
 const TABLE_LEN: usize = 1_024;
-/// Calls per timed batch.
-const CALLS_PER_BATCH: usize = 200_000;
-/// Timed batches per case; the fastest is reported (the least disturbed by the OS).
-const BATCHES: usize = 50;
 
-/// A table of contact states: loads 5–25 kN, λ in (0, 0.3] (or 0), α in (0°, 8°] (or 0), on
-/// `surface`, or alternating dry and wet if `None`.
-fn table(longitudinal: bool, lateral: bool, surface: Option<Surface>) -> Vec<ContactInput> {
+/// The slip cases: pure λ, pure α, combined (dry and wet alternating), combined dry and wet.
+const CASES: [&str; 5] = [
+    "pure_lambda",
+    "pure_alpha",
+    "combined",
+    "combined_dry",
+    "combined_wet",
+];
+
+fn main() {
+    divan::main();
+}
+
+/// A table of contact states for `case`: loads 5–25 kN, λ in (0, 0.3] (or 0), α in (0°, 8°]
+/// (or 0), on one surface or alternating dry and wet.
+fn table(case: &str) -> Vec<ContactInput> {
+    let (longitudinal, lateral, surface) = match case {
+        "pure_lambda" => (true, false, None),
+        "pure_alpha" => (false, true, None),
+        "combined" => (true, true, None),
+        "combined_dry" => (true, true, Some(Surface::dry())),
+        _ => (true, true, Some(Surface::wet())),
+    };
     (0..TABLE_LEN)
         .map(|i| {
             let f = (i as f64 + 0.5) / TABLE_LEN as f64;
@@ -41,47 +56,26 @@ fn table(longitudinal: bool, lateral: bool, surface: Option<Surface>) -> Vec<Con
         .collect()
 }
 
-/// Best-of-batches time per call, ns.
-fn time(model: &dyn TireModel, inputs: &[ContactInput]) -> f64 {
-    let mut best = f64::INFINITY;
-    for _ in 0..BATCHES {
-        let start = Instant::now();
-        let mut sum = 0.0;
-        for k in 0..CALLS_PER_BATCH {
-            let f = black_box(model).forces(black_box(&inputs[k % TABLE_LEN]));
-            sum += f.fx_n + f.fy_n;
-        }
-        black_box(sum);
-        best = best.min(start.elapsed().as_secs_f64() * 1e9 / CALLS_PER_BATCH as f64);
-    }
-    best
+fn run(bencher: Bencher, model: &dyn TireModel, case: &str) {
+    let inputs = table(case);
+    let mut k = 0;
+    bencher.bench_local(|| {
+        k = (k + 1) % TABLE_LEN;
+        black_box(model).forces(black_box(&inputs[k]))
+    });
 }
 
-fn main() {
-    let mf = MagicFormula::thesis_main_gear();
-    let nose = NoseCornering::thesis_nose_gear();
-    let dugoff = Dugoff::thesis_main_gear();
-    let pure_x = table(true, false, None);
-    let pure_y = table(false, true, None);
-    let combined = table(true, true, None);
-    let combined_dry = table(true, true, Some(Surface::dry()));
-    let combined_wet = table(true, true, Some(Surface::wet()));
-    println!("rollout-tire forces(): ns per call (best of {BATCHES} x {CALLS_PER_BATCH} calls)");
-    println!("(pure λ, pure α and combined: dry and wet contact states alternating)");
-    println!(
-        "{:<16} {:>10} {:>10} {:>10} {:>13} {:>13}",
-        "model", "pure λ", "pure α", "combined", "combined dry", "combined wet"
-    );
-    let models: [&dyn TireModel; 3] = [&mf, &nose, &dugoff];
-    for m in models {
-        println!(
-            "{:<16} {:>10.1} {:>10.1} {:>10.1} {:>13.1} {:>13.1}",
-            m.name(),
-            time(m, &pure_x),
-            time(m, &pure_y),
-            time(m, &combined),
-            time(m, &combined_dry),
-            time(m, &combined_wet)
-        );
-    }
+#[divan::bench(args = CASES)]
+fn magic_formula(bencher: Bencher, case: &str) {
+    run(bencher, &MagicFormula::thesis_main_gear(), case);
+}
+
+#[divan::bench(args = CASES)]
+fn nose_cornering(bencher: Bencher, case: &str) {
+    run(bencher, &NoseCornering::thesis_nose_gear(), case);
+}
+
+#[divan::bench(args = CASES)]
+fn dugoff(bencher: Bencher, case: &str) {
+    run(bencher, &Dugoff::thesis_main_gear(), case);
 }
