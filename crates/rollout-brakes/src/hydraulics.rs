@@ -155,6 +155,7 @@ pub struct BrakeState {
 
 impl core::ops::Add for BrakeState {
     type Output = Self;
+    #[inline]
     fn add(self, rhs: Self) -> Self {
         Self {
             pressure_pa: self.pressure_pa + rhs.pressure_pa,
@@ -165,6 +166,7 @@ impl core::ops::Add for BrakeState {
 
 impl core::ops::Mul<f64> for BrakeState {
     type Output = Self;
+    #[inline]
     fn mul(self, h: f64) -> Self {
         Self {
             pressure_pa: self.pressure_pa * h,

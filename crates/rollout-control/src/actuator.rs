@@ -160,6 +160,7 @@ pub struct SteeringActuatorState {
 
 impl Add for SteeringActuatorState {
     type Output = Self;
+    #[inline]
     fn add(self, rhs: Self) -> Self {
         Self {
             angle_rad: self.angle_rad + rhs.angle_rad,
@@ -170,6 +171,7 @@ impl Add for SteeringActuatorState {
 
 impl Mul<f64> for SteeringActuatorState {
     type Output = Self;
+    #[inline]
     fn mul(self, k: f64) -> Self {
         Self {
             angle_rad: self.angle_rad * k,
@@ -441,6 +443,7 @@ pub struct RudderActuatorState {
 
 impl Add for RudderActuatorState {
     type Output = Self;
+    #[inline]
     fn add(self, rhs: Self) -> Self {
         Self {
             angle_rad: self.angle_rad + rhs.angle_rad,
@@ -450,6 +453,7 @@ impl Add for RudderActuatorState {
 
 impl Mul<f64> for RudderActuatorState {
     type Output = Self;
+    #[inline]
     fn mul(self, k: f64) -> Self {
         Self {
             angle_rad: self.angle_rad * k,

@@ -84,6 +84,7 @@ pub struct GearLegState {
 
 impl Add for GearLegState {
     type Output = Self;
+    #[inline]
     fn add(self, rhs: Self) -> Self {
         Self {
             axle_height_m: self.axle_height_m + rhs.axle_height_m,
@@ -96,6 +97,7 @@ impl Add for GearLegState {
 
 impl Mul<f64> for GearLegState {
     type Output = Self;
+    #[inline]
     fn mul(self, k: f64) -> Self {
         Self {
             axle_height_m: self.axle_height_m * k,
@@ -152,7 +154,7 @@ pub struct GearLegOutput {
     /// damper force with gear walk, else the ground force itself.
     pub longitudinal_force_on_airframe_n: f64,
     /// Elastic energy stored in the leg (gas spring from full extension, end stops, tire,
-    /// gear-walk spring), J — for energy audits.
+    /// gear-walk spring), J — for energy audits ([`leg_derivative`]; NaN from [`leg_dynamics`]).
     pub spring_energy_j: f64,
     /// The strut force split into air, orifice, friction and end-stop parts.
     pub strut_forces: StrutForces,
@@ -353,6 +355,27 @@ impl GearLegParams {
 
 /// Extended strut length from the CG height (struts extended), the attachment depth below the
 /// CG and the tire radius \[D\].
+impl GearLegParams {
+    /// Energy stored in the leg's springs at `state` with stroke `stroke_m` \[J\]: the gas
+    /// spring (polytropic, [`StrutParams::air_energy_j`]), the end stops, the tire's vertical
+    /// spring (deflection R − h_axle) and the gear-walk spring ½·k_w·x_w². What
+    /// [`leg_derivative`] reports as `spring_energy_j`.
+    pub fn spring_energy_j(&self, state: &GearLegState, stroke_m: f64) -> f64 {
+        let deflection = self.tire.unloaded_radius_m - state.axle_height_m;
+        let walk_energy = match &self.gear_walk {
+            Some(w) => {
+                let (k, _) = w.stiffness_and_damping(self.unsprung_mass_kg);
+                0.5 * k * state.walk_m * state.walk_m
+            }
+            None => 0.0,
+        };
+        self.strut.air_energy_j(stroke_m)
+            + self.strut.stop_energy_j(stroke_m)
+            + self.tire.spring_energy_j(deflection)
+            + walk_energy
+    }
+}
+
 fn extended_length_for(tire: &TireSpringParams) -> f64 {
     CG_HEIGHT_STRUTS_EXTENDED_M - ATTACHMENT_DEPTH_BELOW_CG_M - tire.unloaded_radius_m
 }
@@ -382,6 +405,34 @@ pub fn leg_derivative(
     kin: &LegKinematics,
     gravity_m_s2: f64,
 ) -> GearLegOutput {
+    let mut out = leg_dynamics(params, state, kin, gravity_m_s2);
+    out.spring_energy_j = params.spring_energy_j(state, out.stroke_m);
+    out
+}
+
+/// [`leg_derivative`] without the stored spring energy, which only an energy audit needs: the
+/// derivative and every other output are the same, bit for bit; `spring_energy_j` is NaN
+/// (compute it with [`GearLegParams::spring_energy_j`] where the audit samples it). This is
+/// the integrator's hot path: the energy costs a logarithm and an exponential per call.
+///
+/// ```
+/// use rollout_gear::{leg_derivative, leg_dynamics, GearLegParams, LegKinematics, MAIN_STATIC_LOAD_N};
+/// let main = GearLegParams::reference_main();
+/// let eq = main.static_equilibrium(MAIN_STATIC_LOAD_N);
+/// let state = main.static_state(MAIN_STATIC_LOAD_N, eq.attachment_height_m);
+/// let kin = LegKinematics { attachment_height_m: eq.attachment_height_m - 0.01, ..Default::default() };
+/// let full = leg_derivative(&main, &state, &kin, 9.80665);
+/// let fast = leg_dynamics(&main, &state, &kin, 9.80665);
+/// assert_eq!(full.derivative, fast.derivative);
+/// assert!(fast.spring_energy_j.is_nan());
+/// assert_eq!(main.spring_energy_j(&state, fast.stroke_m), full.spring_energy_j);
+/// ```
+pub fn leg_dynamics(
+    params: &GearLegParams,
+    state: &GearLegState,
+    kin: &LegKinematics,
+    gravity_m_s2: f64,
+) -> GearLegOutput {
     let stroke = params.stroke_m(kin.attachment_height_m, state.axle_height_m);
     let stroke_rate = state.axle_velocity_m_s - kin.attachment_velocity_m_s;
     let strut = params.strut.forces(stroke, stroke_rate);
@@ -390,7 +441,7 @@ pub fn leg_derivative(
     let m = params.unsprung_mass_kg;
     let axle_accel = (tire.load_n - strut.total_n - m * gravity_m_s2) / m;
 
-    let (walk_accel, walk_force, walk_power, walk_energy) = match &params.gear_walk {
+    let (walk_accel, walk_force, walk_power) = match &params.gear_walk {
         Some(w) => {
             let (k, c) = w.stiffness_and_damping(m);
             let damping = c * state.walk_rate_m_s;
@@ -399,16 +450,10 @@ pub fn leg_derivative(
                 (kin.longitudinal_force_n - force) / m,
                 force,
                 damping * state.walk_rate_m_s,
-                0.5 * k * state.walk_m * state.walk_m,
             )
         }
-        None => (0.0, kin.longitudinal_force_n, 0.0, 0.0),
+        None => (0.0, kin.longitudinal_force_n, 0.0),
     };
-
-    let spring_energy = params.strut.air_energy_j(stroke)
-        + params.strut.stop_energy_j(stroke)
-        + params.tire.spring_energy_j(deflection)
-        + walk_energy;
 
     GearLegOutput {
         derivative: GearLegState {
@@ -430,7 +475,7 @@ pub fn leg_derivative(
         walk_damping_power_w: walk_power,
         walk_velocity_m_s: state.walk_rate_m_s,
         longitudinal_force_on_airframe_n: walk_force,
-        spring_energy_j: spring_energy,
+        spring_energy_j: f64::NAN,
         strut_forces: strut,
     }
 }

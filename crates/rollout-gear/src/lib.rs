@@ -86,6 +86,7 @@
 mod drop;
 mod error;
 mod leg;
+mod math;
 mod strut;
 mod tire;
 mod track;
@@ -94,10 +95,10 @@ mod walk;
 pub use drop::{drop_test, DropSample, DropSummary, DropTestConfig, DropTestResult};
 pub use error::GearError;
 pub use leg::{
-    leg_derivative, GearLegOutput, GearLegParams, GearLegState, LegKinematics, StaticEquilibrium,
-    ATTACHMENT_DEPTH_BELOW_CG_M, CG_HEIGHT_STRUTS_EXTENDED_M, MAIN_GEAR_BEHIND_CG_M,
-    MAIN_STATIC_LOAD_N, MAIN_UNSPRUNG_MASS_KG, NOSE_GEAR_AHEAD_OF_CG_M, NOSE_STATIC_LOAD_N,
-    NOSE_UNSPRUNG_MASS_KG, STANDARD_GRAVITY_M_S2,
+    leg_derivative, leg_dynamics, GearLegOutput, GearLegParams, GearLegState, LegKinematics,
+    StaticEquilibrium, ATTACHMENT_DEPTH_BELOW_CG_M, CG_HEIGHT_STRUTS_EXTENDED_M,
+    MAIN_GEAR_BEHIND_CG_M, MAIN_STATIC_LOAD_N, MAIN_UNSPRUNG_MASS_KG, NOSE_GEAR_AHEAD_OF_CG_M,
+    NOSE_STATIC_LOAD_N, NOSE_UNSPRUNG_MASS_KG, STANDARD_GRAVITY_M_S2,
 };
 pub use strut::{StrutForces, StrutParams};
 pub use tire::{

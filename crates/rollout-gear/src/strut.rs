@@ -288,7 +288,7 @@ impl StrutParams {
             self.orifice_coefficient(stroke_rate_m_s) * stroke_rate_m_s * stroke_rate_m_s.abs();
         let friction = self.seal_friction_coefficient
             * air.abs()
-            * (stroke_rate_m_s / self.friction_velocity_m_s).tanh();
+            * crate::math::tanh(stroke_rate_m_s / self.friction_velocity_m_s);
         let pen = self.stop_penetration_m(stroke_m);
         let spring = self.stop_stiffness_n_m * pen;
         let raw = spring + self.stop_damping_n_s_m * stroke_rate_m_s;

@@ -67,7 +67,7 @@ impl CorneringStiffness {
         let fz = load_n.clamp(0.0, self.load_limit_n.max(0.0));
         -self.p1
             * self.reference_load_n
-            * (self.p3 * (fz / (self.p2 * self.reference_load_n)).atan()).sin()
+            * (self.p3 * crate::math::atan_nonneg(fz / (self.p2 * self.reference_load_n))).sin()
     }
 
     /// The load where the unclamped fit reaches zero stiffness, N: p2·Fz0·tan(π/p3) if p3 > 2,
@@ -151,7 +151,7 @@ impl TireModel for NoseCornering {
         };
         let limit = c.friction * c.load_n;
         let fy_n = if limit > 0.0 {
-            -limit * (self.stiffness.at_load(c.load_n) * c.slip_angle_rad / limit).tanh()
+            -limit * crate::math::tanh(self.stiffness.at_load(c.load_n) * c.slip_angle_rad / limit)
         } else {
             0.0
         };

@@ -51,7 +51,8 @@
 //!
 //! # Cost
 //!
-//! [`rates`] is a handful of square roots and one `powf` per call, no allocation, no branches
+//! [`rates`] is a handful of square roots per call (one `powf` for a heated-area exponent other
+//! than 1/4, 1/2 or 1), no allocation, no branches
 //! beyond clamps; the fastest decay mode allows explicit steps of a few ms
 //! ([`TreadParams::stable_step_s`]), far above the simulator's h = 1e-4 s.
 

@@ -77,8 +77,28 @@ pub fn heat_partition(p: &TreadParams, slip_ratio: f64) -> f64 {
 }
 
 /// Target heated fraction φ*(λ) = (1 − λ)^n for λ ∈ [0, 1], 1 for driving slip \[-\].
+///
+/// The exponents with an exact form in square roots (n = 1/4, 1/2, 1; the default is 1/4) are
+/// evaluated that way, within an ulp or two of `powf` and several times cheaper.
+#[inline]
 pub fn heated_fraction_target(p: &TreadParams, slip_ratio: f64) -> f64 {
-    (1.0 - slip_ratio.clamp(0.0, 1.0)).powf(p.heated_area_exponent)
+    pow_nonneg(1.0 - slip_ratio.clamp(0.0, 1.0), p.heated_area_exponent)
+}
+
+/// x^n for x ≥ 0: square roots for n = 1/4 and 1/2, x itself for n = 1, `powf` otherwise.
+// Exact comparisons on purpose: only these exponents have the exact cheaper forms.
+#[allow(clippy::float_cmp)]
+#[inline]
+fn pow_nonneg(x: f64, n: f64) -> f64 {
+    if n == 0.25 {
+        x.sqrt().sqrt()
+    } else if n == 0.5 {
+        x.sqrt()
+    } else if n == 1.0 {
+        x
+    } else {
+        x.powf(n)
+    }
 }
 
 /// Heated area A_h = A_p + (A_band − A_p)·φ for the state's heated fraction \[m²\].
@@ -135,6 +155,10 @@ pub fn lock_weight(p: &TreadParams, slip_ratio: f64) -> f64 {
 }
 
 /// Full evaluation of the model for one (state, sample); see the crate docs for the equations.
+///
+/// Inlined, so a caller that reads only some of the outputs (the derivative inside an
+/// integrator) does not pay for the others (the footprint length, the heat flux, …).
+#[inline]
 pub fn evaluate(p: &TreadParams, s: &TreadState, c: &ContactSample) -> TreadEvaluation {
     let load = c.load_n.max(0.0);
     let in_contact = if load > 0.0 { 1.0 } else { 0.0 };

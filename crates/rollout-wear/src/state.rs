@@ -101,6 +101,7 @@ impl TreadState {
 
 impl Add for TreadState {
     type Output = Self;
+    #[inline]
     fn add(self, o: Self) -> Self {
         Self {
             surface_temp_k: self.surface_temp_k + o.surface_temp_k,
@@ -120,6 +121,7 @@ impl Add for TreadState {
 
 impl Mul<f64> for TreadState {
     type Output = Self;
+    #[inline]
     fn mul(self, k: f64) -> Self {
         Self {
             surface_temp_k: self.surface_temp_k * k,

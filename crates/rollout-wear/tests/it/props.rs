@@ -62,3 +62,22 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+    /// The heated-area law (1 − λ)^n evaluated through square roots for n = 1/4 and 1/2 (and
+    /// as is for n = 1) agrees with the general power `powf` to a few ulps.
+    #[test]
+    fn heated_fraction_target_square_root_forms_match_powf(
+        lambda in 0.0..1.0_f64,
+        n_index in 0usize..3,
+    ) {
+        let n = [0.25, 0.5, 1.0][n_index];
+        let mut p = TreadParams::reference_main();
+        p.heated_area_exponent = n;
+        let oracle = (1.0 - lambda).powf(n);
+        let got = rollout_wear::heated_fraction_target(&p, lambda);
+        prop_assert!((got - oracle).abs() <= 4.0 * f64::EPSILON * oracle, "λ {lambda} n {n}: {got} vs {oracle}");
+    }
+}
