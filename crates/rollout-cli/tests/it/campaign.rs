@@ -24,7 +24,7 @@ fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<String>>) {
 /// so equality is the tolerance; a mismatch prints both sides.
 fn check_docs_blocks(out: &std::path::Path, files: &[&str]) {
     const END: &str = "<!-- END generated -->";
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/validation.md");
+    let path = crate::common::repo_root().join("docs/validation.md");
     let mut doc = std::fs::read_to_string(&path).expect("docs/validation.md exists");
     let bless = std::env::var("ROLLOUT_BLESS").is_ok_and(|v| v == "1");
     let mut failures = Vec::new();
@@ -69,6 +69,8 @@ fn commands_campaign_writes_table_3_1_for_every_condition() {
     let dir = temp_dir("campaign-commands");
     let out = rollout(&["campaign", "commands", "--out", dir.to_str().unwrap()]);
     assert!(out.status.success(), "{}", stderr(&out));
+    // Progress goes to a non-terminal stderr as plain lines.
+    crate::common::assert_progress_done(&stderr(&out), "commands");
     let c = dir.join("commands");
     for f in [
         "commands.csv",
