@@ -89,7 +89,11 @@ fn step_steering_1_ms(bencher: Bencher) {
     let mut k = 0_u32;
     bencher.bench_local(|| {
         k += 1;
-        let u = if (k / 500).is_multiple_of(2) { 0.1 } else { -0.1 };
+        let u = if (k / 500).is_multiple_of(2) {
+            0.1
+        } else {
+            -0.1
+        };
         s = step_steering(&p, black_box(s), u, ActuatorMode::Normal, 0.0, 1e-3);
         s
     });

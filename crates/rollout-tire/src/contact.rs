@@ -106,6 +106,29 @@ pub(crate) struct Clamped {
     pub friction: f64,
 }
 
+/// Direction of a contact velocity from the wheel heading, atan2(Vy, |Vx|) ∈ [−π/2, π/2] rad:
+/// the slip angle α = atan2(Vy, |Vx|) − δ of a wheel steered by δ, whose centre moves at Vx
+/// along and Vy across the heading it is steered from.
+///
+/// Evaluated with the crate's inlinable `atan` (within 2e-15 of libm's `atan2`, several times
+/// cheaper): a simulator calls it once per tire and derivative evaluation.
+///
+/// ```
+/// use rollout_tire::velocity_angle_rad;
+/// assert!((velocity_angle_rad(1.0, -1.0) - std::f64::consts::FRAC_PI_4).abs() < 1e-15);
+/// assert!((velocity_angle_rad(-0.5, 50.0) - (-0.5f64).atan2(50.0)).abs() < 1e-17);
+/// assert_eq!(velocity_angle_rad(0.0, 0.0), 0.0);
+/// ```
+#[inline]
+pub fn velocity_angle_rad(lateral_m_s: f64, longitudinal_m_s: f64) -> f64 {
+    let q = lateral_m_s.abs() / longitudinal_m_s.abs();
+    if q.is_nan() {
+        // 0/0 (at rest: 0, as atan2) or ∞/∞ (non-physical input): the library function.
+        return lateral_m_s.atan2(longitudinal_m_s.abs());
+    }
+    crate::math::atan_nonneg(q).copysign(lateral_m_s)
+}
+
 /// Forces of one tire in the wheel frame (x along the wheel heading, y to the right).
 ///
 /// Forces oppose the slip: braking slip (λ > 0) gives `fx_n < 0`; a positive slip angle gives

@@ -111,7 +111,8 @@ pub mod nose;
 mod surface;
 
 pub use contact::{
-    ContactInput, TireForces, DEFAULT_ROLLING_RESISTANCE, MAX_SLIP_ANGLE_RAD, SLIP_RATIO_RANGE,
+    velocity_angle_rad, ContactInput, TireForces, DEFAULT_ROLLING_RESISTANCE, MAX_SLIP_ANGLE_RAD,
+    SLIP_RATIO_RANGE,
 };
 pub use dugoff::{Dugoff, DugoffStiffness};
 pub use error::TireError;

@@ -65,6 +65,7 @@ pub fn rates(p: &TreadParams, s: &TreadState, c: &ContactSample) -> TreadState {
 /// Heat partition into the tire (Jaeger/Blok, MODEL.md §10):
 /// η = 1/(1 + (e_runway/e_tire)·sqrt(r)), r = t_tire/t_runway = (1 + ε)/(1 − λ + ε),
 /// ε = 1/R_lock, λ clamped to [−1, 1]. At λ = 0 (equal contact times) η = e_t/(e_t + e_r).
+#[inline]
 pub fn heat_partition(p: &TreadParams, slip_ratio: f64) -> f64 {
     let lambda = slip_ratio.clamp(-1.0, 1.0);
     let eps = 1.0 / p.locked_contact_time_ratio;
@@ -114,6 +115,7 @@ pub fn heated_depth_m(p: &TreadParams, s: &TreadState) -> f64 {
 }
 
 /// Depth and its time derivative for a contact-time rate `tau_rate`.
+#[inline]
 fn depth_and_rate(p: &TreadParams, contact_time_s: f64, tau_rate: f64) -> (f64, f64) {
     let d0 = p.initial_heated_depth_m;
     let dmax = p.max_heated_depth_m();
@@ -148,6 +150,7 @@ pub fn archard_wear_rate_m3_s(
 }
 
 /// Locked-wheel weight: smoothstep from 0 at λ_lock − w/2 to 1 at λ_lock + w/2 \[-\].
+#[inline]
 pub fn lock_weight(p: &TreadParams, slip_ratio: f64) -> f64 {
     let x = ((slip_ratio - (p.lock_slip_ratio - p.lock_blend_width / 2.0)) / p.lock_blend_width)
         .clamp(0.0, 1.0);

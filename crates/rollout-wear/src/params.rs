@@ -372,6 +372,7 @@ impl TreadParams {
 
     /// Shore A hardness at temperature `temperature_k`:
     /// S(T) = S23 − slope·(T − 23 °C), floored at `shore_a_min` (MODEL.md §10) \[S, weak\].
+    #[inline]
     pub fn shore_a(&self, temperature_k: f64) -> f64 {
         (self.shore_a_at_23c - self.shore_a_slope_per_k * (temperature_k - SHORE_REFERENCE_K))
             .clamp(self.shore_a_min, SHORE_A_MAX)
@@ -380,6 +381,7 @@ impl TreadParams {
     /// Tread hardness H(T) used in Archard's law \[Pa\]: Young's modulus from Gent's relation
     /// E(S) = 0.0981·(56 + 7.62336·S)/(0.137505·(254 − 2.54·S)) MPa at S = S(min(T, T_dec))
     /// \[S\]: rubber is not softer than at its decomposition temperature.
+    #[inline]
     pub fn hardness_pa(&self, temperature_k: f64) -> f64 {
         gent_modulus_pa(self.shore_a(temperature_k.min(self.decomposition_temp_k)))
     }
@@ -400,6 +402,7 @@ impl TreadParams {
 
     /// Weight ∈ [0, 1] of the decomposition limit at surface temperature `temperature_k`:
     /// smoothstep from 0 at T_dec − [`DECOMPOSITION_BLEND_K`] to 1 at T_dec and above \[-\].
+    #[inline]
     pub fn decomposition_weight(&self, temperature_k: f64) -> f64 {
         let x = ((temperature_k - (self.decomposition_temp_k - DECOMPOSITION_BLEND_K))
             / DECOMPOSITION_BLEND_K)
@@ -426,6 +429,7 @@ impl TreadParams {
 
 /// Young's modulus from Shore A hardness by Gent's relation \[Pa\] \[S\]; S is clamped to
 /// [0, 95] to stay away from the relation's pole at S = 100.
+#[inline]
 pub fn gent_modulus_pa(shore_a: f64) -> f64 {
     let s = shore_a.clamp(0.0, SHORE_A_MAX);
     gent::A_MPA * (gent::B + gent::C * s) / (gent::D * (gent::F - gent::G * s)) * PA_PER_MPA

@@ -48,6 +48,7 @@ impl ContactPatch {
     /// assert!((patch.area_m2 - 0.01551).abs() < 1e-4);
     /// assert!((patch.load_over_pressure_m2 - 0.02033).abs() < 1e-4);
     /// ```
+    #[inline]
     pub fn from_sample(p: &TreadParams, c: &ContactSample) -> Self {
         let d = p.outside_diameter_m;
         let root_wd = (p.section_width_m * d).sqrt();

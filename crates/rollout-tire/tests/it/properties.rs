@@ -235,3 +235,24 @@ fn secant_never_rises_when_e_is_above_the_threshold() {
         assert!(g(0.05) > g(0.01), "C {c}");
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 2_000, ..ProptestConfig::default() })]
+
+    /// The velocity angle atan2(Vy, |Vx|) with the crate's `atan` is within 1e-14 relative of
+    /// libm's `atan2` (the bound for hot-path approximations is 1e-12), from creep speeds to
+    /// landing speeds, either sign, and for the tiny lateral speeds of a straight roll.
+    #[test]
+    fn velocity_angle_matches_libm_atan2(
+        vx in -90.0..90.0_f64,
+        vy in -90.0..90.0_f64,
+        tiny in -1e-9..1e-9_f64,
+    ) {
+        for (y, x) in [(vy, vx), (tiny, vx), (vy, tiny), (vy, 0.0), (0.0, vx)] {
+            let oracle = y.atan2(x.abs());
+            let got = rollout_tire::velocity_angle_rad(y, x);
+            let err = if oracle == 0.0 { got.abs() } else { ((got - oracle) / oracle).abs() };
+            prop_assert!(err <= 1e-14, "atan2({y}, |{x}|): {got} vs {oracle}");
+        }
+    }
+}
