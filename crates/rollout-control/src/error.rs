@@ -10,7 +10,7 @@ use crate::Axis;
 #[non_exhaustive]
 pub enum ControlError {
     /// A parameter is NaN or infinite.
-    #[error("{name} = {value} is not finite")]
+    #[error("{name} = {value} is not finite", value = num(.value))]
     NotFinite {
         /// Field path of the parameter.
         name: &'static str,
@@ -18,7 +18,7 @@ pub enum ControlError {
         value: f64,
     },
     /// A parameter that must be strictly positive is zero or negative.
-    #[error("{name} = {value} must be strictly positive (> 0)")]
+    #[error("{name} = {value} must be strictly positive (> 0)", value = num(.value))]
     NotPositive {
         /// Field path of the parameter.
         name: &'static str,
@@ -26,7 +26,7 @@ pub enum ControlError {
         value: f64,
     },
     /// A parameter lies outside its closed allowed range `[min, max]`.
-    #[error("{name} = {value} is outside the allowed range [{min}, {max}]")]
+    #[error("{name} = {value} is outside the allowed range [{min}, {max}]", value = num(.value), min = num(.min), max = num(.max))]
     OutOfRange {
         /// Field path of the parameter.
         name: &'static str,
@@ -38,7 +38,7 @@ pub enum ControlError {
         max: f64,
     },
     /// A pair of limits is not ordered (`lower` must be strictly below `upper`).
-    #[error("limits {name} are not ordered: lower {lower} must be below upper {upper}")]
+    #[error("limits {name} are not ordered: lower {lower} must be below upper {upper}", lower = num(.lower), upper = num(.upper))]
     Unordered {
         /// Field paths of the pair, `"lower/upper"`.
         name: &'static str,
@@ -115,4 +115,36 @@ pub(crate) fn ordered_about_zero(
     }
     in_range(lower_name, lower, f64::NEG_INFINITY, 0.0)?;
     in_range(upper_name, upper, 0.0, f64::INFINITY)
+}
+
+/// A number as error messages print it: plain decimal between 1e-4 and 1e6 in magnitude,
+/// scientific notation outside (`1e300`, `1e-300`, never a 301-digit decimal), `NaN`, `inf`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Readable(pub f64);
+
+/// Magnitude from which [`Readable`] switches to scientific notation: 1e6.
+pub const READABLE_SCIENTIFIC_ABOVE: f64 = 1e6;
+/// Magnitude below which [`Readable`] switches to scientific notation: 1e-4.
+pub const READABLE_SCIENTIFIC_BELOW: f64 = 1e-4;
+
+impl std::fmt::Display for Readable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let v = self.0;
+        if v.is_nan() {
+            f.write_str("NaN")
+        } else if v.is_infinite() {
+            f.write_str(if v > 0.0 { "inf" } else { "-inf" })
+        } else if v != 0.0
+            && (v.abs() >= READABLE_SCIENTIFIC_ABOVE || v.abs() < READABLE_SCIENTIFIC_BELOW)
+        {
+            write!(f, "{v:e}")
+        } else {
+            write!(f, "{v}")
+        }
+    }
+}
+
+/// `value` wrapped for display (used by the error messages' format strings).
+pub(crate) fn num(value: &f64) -> Readable {
+    Readable(*value)
 }

@@ -2,14 +2,11 @@
 //! sink rate, integrated by a private fixed-step RK4; histories, peak load, maximum stroke,
 //! shock-absorber efficiency, load factor and the energy bookkeeping.
 
-use crate::error::{in_range, non_negative, positive, GearError};
+use crate::error::{in_range, GearError};
 use crate::leg::STANDARD_GRAVITY_M_S2;
 use crate::leg::{leg_derivative, GearLegOutput, GearLegParams, GearLegState, LegKinematics};
 use core::ops::{Add, Mul};
 use serde::{Deserialize, Serialize};
-
-/// Largest lift ratio accepted (lift / dropped weight) \[E\]: above 1.5 the "drop" is a lift-off.
-const MAX_LIFT_RATIO: f64 = 1.5;
 
 /// Configuration of one drop test.
 ///
@@ -77,14 +74,40 @@ impl DropTestConfig {
     /// Checks mass, gravity, duration, step and record interval > 0, sink rate ≥ 0, lift
     /// ratio in [0, 1.5] and step ≤ duration.
     pub fn validate(&self) -> Result<(), GearError> {
-        positive("drop.sprung_mass_kg", self.sprung_mass_kg)?;
-        non_negative("drop.sink_rate_m_s", self.sink_rate_m_s)?;
-        in_range("drop.lift_ratio", self.lift_ratio, 0.0, MAX_LIFT_RATIO)?;
-        positive("drop.gravity_m_s2", self.gravity_m_s2)?;
-        positive("drop.duration_s", self.duration_s)?;
-        positive("drop.step_s", self.step_s)?;
-        in_range("drop.step_s", self.step_s, 0.0, self.duration_s)?;
-        positive("drop.record_interval_s", self.record_interval_s)?;
+        use crate::limits as l;
+        l::DROP_SPRUNG_MASS_KG.check(self.sprung_mass_kg)?;
+        l::DROP_SINK_RATE_M_S.check(self.sink_rate_m_s)?;
+        l::DROP_LIFT_RATIO.check(self.lift_ratio)?;
+        l::DROP_GRAVITY_M_S2.check(self.gravity_m_s2)?;
+        l::DROP_DURATION_S.check(self.duration_s)?;
+        l::DROP_STEP_S.check(self.step_s)?;
+        in_range(
+            l::DROP_STEP_S.field,
+            self.step_s,
+            l::DROP_STEP_S.min,
+            self.duration_s,
+        )?;
+        l::DROP_RECORD_INTERVAL_S.check(self.record_interval_s)?;
+        // Bounded work and memory: the step and the record interval must not be so fine
+        // against the duration that the run would take hours or the record gigabytes.
+        let steps_floor_s = self.duration_s / l::DROP_MAX_STEPS;
+        if self.step_s < steps_floor_s {
+            return Err(GearError::OutOfRange {
+                name: l::DROP_STEP_S.field,
+                value: self.step_s,
+                min: steps_floor_s,
+                max: self.duration_s,
+            });
+        }
+        let record_floor_s = self.duration_s / l::DROP_MAX_SAMPLES;
+        if self.record_interval_s < record_floor_s {
+            return Err(GearError::OutOfRange {
+                name: l::DROP_RECORD_INTERVAL_S.field,
+                value: self.record_interval_s,
+                min: record_floor_s,
+                max: l::DROP_RECORD_INTERVAL_S.max,
+            });
+        }
         Ok(())
     }
 }

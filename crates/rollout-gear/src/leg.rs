@@ -1,7 +1,7 @@
 //! One gear leg: airframe attachment → strut → unsprung mass → tire spring → ground, along the
 //! vertical strut axis; its presets, static equilibrium and pure derivative function.
 
-use crate::error::{positive, GearError};
+use crate::error::GearError;
 use crate::strut::{StrutForces, StrutParams};
 use crate::tire::TireSpringParams;
 use crate::track::{TrackGeometry, MAIN_HALF_TRACK_EXTENDED_M};
@@ -251,22 +251,15 @@ impl GearLegParams {
         if let Some(w) = &self.gear_walk {
             w.validate()?;
         }
-        positive("unsprung_mass_kg", self.unsprung_mass_kg)?;
+        crate::limits::UNSPRUNG_MASS_KG.check(self.unsprung_mass_kg)?;
         for (name, v) in [
             ("attachment_body_m[0]", self.attachment_body_m[0]),
             ("attachment_body_m[1]", self.attachment_body_m[1]),
             ("attachment_body_m[2]", self.attachment_body_m[2]),
         ] {
-            if !v.is_finite() {
-                return Err(GearError::OutOfRange {
-                    name,
-                    value: v,
-                    min: f64::MIN,
-                    max: f64::MAX,
-                });
-            }
+            crate::limits::ATTACHMENT_BODY_M.check_as(name, v)?;
         }
-        positive("extended_length_m", self.extended_length_m)?;
+        crate::limits::EXTENDED_LENGTH_M.check(self.extended_length_m)?;
         if self.extended_length_m <= self.strut.max_stroke_m {
             return Err(GearError::LegShorterThanStroke {
                 extended_length_m: self.extended_length_m,
@@ -299,6 +292,19 @@ impl GearLegParams {
     /// ```
     pub fn static_equilibrium(&self, load_n: f64) -> StaticEquilibrium {
         self.static_equilibrium_with_gravity(load_n, STANDARD_GRAVITY_M_S2)
+    }
+
+    /// The largest static tire load the leg can carry on its air spring, N: the air force at
+    /// full stroke plus the unsprung weight (g = 9.80665 m/s²). Beyond it the strut sits on its
+    /// end stop and a static "equilibrium" is a bottomed strut, not a gear state.
+    pub fn max_static_load_n(&self) -> f64 {
+        self.strut.air_force_n(self.strut.max_stroke_m)
+            + self.unsprung_mass_kg * STANDARD_GRAVITY_M_S2
+    }
+
+    /// Checks a static tire load against `[0, max_static_load_n()]`, reported as `load_n`.
+    pub fn check_static_load(&self, load_n: f64) -> Result<(), GearError> {
+        crate::error::in_range("load_n", load_n, 0.0, self.max_static_load_n())
     }
 
     /// [`static_equilibrium`](Self::static_equilibrium) with an explicit gravity, m/s².

@@ -86,13 +86,14 @@
 mod drop;
 mod error;
 mod leg;
+pub mod limits;
 mod strut;
 mod tire;
 mod track;
 mod walk;
 
 pub use drop::{drop_test, DropSample, DropSummary, DropTestConfig, DropTestResult};
-pub use error::GearError;
+pub use error::{GearError, Readable};
 pub use leg::{
     leg_derivative, GearLegOutput, GearLegParams, GearLegState, LegKinematics, StaticEquilibrium,
     ATTACHMENT_DEPTH_BELOW_CG_M, CG_HEIGHT_STRUTS_EXTENDED_M, MAIN_GEAR_BEHIND_CG_M,

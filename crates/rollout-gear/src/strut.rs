@@ -1,7 +1,7 @@
 //! The oleo-pneumatic shock absorber (MODEL.md §7.1): polytropic air spring, orifice damping,
 //! smooth seal friction and penalty end stops, with the dissipated powers for energy audits.
 
-use crate::error::{in_range, non_negative, positive, GearError};
+use crate::error::GearError;
 use serde::{Deserialize, Serialize};
 
 /// Exponent differences below this are treated as the isothermal limit n = 1 in the air-spring
@@ -146,33 +146,44 @@ impl StrutParams {
     /// friction outside [0, 0.99] ([`GearError::OutOfRange`]); V0 ≤ A_a·s_max
     /// ([`GearError::GasVolumeCollapses`]).
     pub fn validate(&self) -> Result<(), GearError> {
-        positive("strut.air_area_m2", self.air_area_m2)?;
-        positive("strut.hydraulic_area_m2", self.hydraulic_area_m2)?;
-        positive("strut.precharge_pressure_pa", self.precharge_pressure_pa)?;
-        positive("strut.gas_volume_m3", self.gas_volume_m3)?;
-        positive("strut.max_stroke_m", self.max_stroke_m)?;
-        in_range("strut.polytropic_index", self.polytropic_index, 1.0, 1.4)?;
-        positive("strut.oil_density_kg_m3", self.oil_density_kg_m3)?;
-        positive("strut.discharge_coefficient", self.discharge_coefficient)?;
-        in_range(
-            "strut.discharge_coefficient",
-            self.discharge_coefficient,
-            0.0,
-            1.0,
-        )?;
-        positive("strut.orifice_area_m2", self.orifice_area_m2)?;
+        use crate::limits as l;
+        l::STRUT_AIR_AREA_M2.check(self.air_area_m2)?;
+        l::STRUT_HYDRAULIC_AREA_M2.check(self.hydraulic_area_m2)?;
+        l::STRUT_PRECHARGE_PRESSURE_PA.check(self.precharge_pressure_pa)?;
+        l::STRUT_GAS_VOLUME_M3.check(self.gas_volume_m3)?;
+        l::STRUT_MAX_STROKE_M.check(self.max_stroke_m)?;
+        l::STRUT_POLYTROPIC_INDEX.check(self.polytropic_index)?;
+        l::STRUT_OIL_DENSITY_KG_M3.check(self.oil_density_kg_m3)?;
+        l::STRUT_DISCHARGE_COEFFICIENT.check(self.discharge_coefficient)?;
+        l::STRUT_ORIFICE_AREA_M2.check(self.orifice_area_m2)?;
         if let Some(a) = self.rebound_orifice_area_m2 {
-            positive("strut.rebound_orifice_area_m2", a)?;
+            l::STRUT_REBOUND_ORIFICE_AREA_M2.check(a)?;
         }
-        in_range(
-            "strut.seal_friction_coefficient",
-            self.seal_friction_coefficient,
-            0.0,
-            0.99,
-        )?;
-        positive("strut.friction_velocity_m_s", self.friction_velocity_m_s)?;
-        positive("strut.stop_stiffness_n_m", self.stop_stiffness_n_m)?;
-        non_negative("strut.stop_damping_n_s_m", self.stop_damping_n_s_m)?;
+        l::STRUT_SEAL_FRICTION_COEFFICIENT.check(self.seal_friction_coefficient)?;
+        l::STRUT_FRICTION_VELOCITY_M_S.check(self.friction_velocity_m_s)?;
+        l::STRUT_STOP_STIFFNESS_N_M.check(self.stop_stiffness_n_m)?;
+        l::STRUT_STOP_DAMPING_N_S_M.check(self.stop_damping_n_s_m)?;
+        // The orifice coefficient grows as (A_h/A_o)²: a pin-hole orifice makes the strut a
+        // rigid link (and the equations stiff beyond any step).
+        let min_orifice_m2 = l::MIN_ORIFICE_TO_HYDRAULIC_AREA * self.hydraulic_area_m2;
+        for (field, area) in [
+            (l::STRUT_ORIFICE_AREA_M2, Some(self.orifice_area_m2)),
+            (
+                l::STRUT_REBOUND_ORIFICE_AREA_M2,
+                self.rebound_orifice_area_m2,
+            ),
+        ] {
+            if let Some(area) = area {
+                if area < min_orifice_m2 {
+                    return Err(GearError::OutOfRange {
+                        name: field.field,
+                        value: area,
+                        min: min_orifice_m2,
+                        max: field.max,
+                    });
+                }
+            }
+        }
         let swept = self.air_area_m2 * self.max_stroke_m;
         if self.gas_volume_m3 <= swept {
             return Err(GearError::GasVolumeCollapses {

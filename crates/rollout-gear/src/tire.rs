@@ -1,6 +1,6 @@
 //! The tire's vertical spring-damper (MODEL.md §7.1–7.2): pushes only, never pulls.
 
-use crate::error::{non_negative, positive, GearError};
+use crate::error::GearError;
 use serde::{Deserialize, Serialize};
 
 /// Vertical tire parameters: a linear spring-damper acting between the axle and the ground
@@ -67,9 +67,9 @@ impl TireSpringParams {
 
     /// Checks stiffness and radius > 0, damping ≥ 0.
     pub fn validate(&self) -> Result<(), GearError> {
-        positive("tire.stiffness_n_m", self.stiffness_n_m)?;
-        non_negative("tire.damping_n_s_m", self.damping_n_s_m)?;
-        positive("tire.unloaded_radius_m", self.unloaded_radius_m)?;
+        crate::limits::TIRE_STIFFNESS_N_M.check(self.stiffness_n_m)?;
+        crate::limits::TIRE_DAMPING_N_S_M.check(self.damping_n_s_m)?;
+        crate::limits::TIRE_UNLOADED_RADIUS_M.check(self.unloaded_radius_m)?;
         Ok(())
     }
 

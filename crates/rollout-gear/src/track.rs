@@ -1,7 +1,7 @@
 //! Main-gear wheel-track geometry: a fixed half-track or the tripod gear whose half-track grows
 //! with stroke (MODEL.md §2, §7.1).
 
-use crate::error::{non_negative, GearError};
+use crate::error::GearError;
 use serde::{Deserialize, Serialize};
 
 /// Main half-track at full extension, m \[T\] (MODEL.md §2: nominal 1.255 m).
@@ -48,13 +48,13 @@ impl TrackGeometry {
     /// Checks every half-track is finite and ≥ 0.
     pub fn validate(&self) -> Result<(), GearError> {
         match *self {
-            Self::Fixed { half_track_m } => non_negative("track.half_track_m", half_track_m),
+            Self::Fixed { half_track_m } => crate::limits::TRACK_HALF_TRACK_M.check(half_track_m),
             Self::Tripod {
                 extended_half_track_m,
                 compressed_half_track_m,
             } => {
-                non_negative("track.extended_half_track_m", extended_half_track_m)?;
-                non_negative("track.compressed_half_track_m", compressed_half_track_m)
+                crate::limits::TRACK_EXTENDED_HALF_TRACK_M.check(extended_half_track_m)?;
+                crate::limits::TRACK_COMPRESSED_HALF_TRACK_M.check(compressed_half_track_m)
             }
         }
     }

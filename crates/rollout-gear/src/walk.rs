@@ -1,7 +1,7 @@
 //! Gear walk: the optional fore-aft compliance of the axle that brake torque excites
 //! (MODEL.md §7.1).
 
-use crate::error::{in_range, positive, GearError};
+use crate::error::GearError;
 use serde::{Deserialize, Serialize};
 
 /// Fore-aft axle compliance, a linear spring-damper on the unsprung mass tuned by its natural
@@ -36,8 +36,8 @@ impl GearWalkParams {
 
     /// Checks f > 0 and ζ ∈ [0, 1].
     pub fn validate(&self) -> Result<(), GearError> {
-        positive("gear_walk.natural_frequency_hz", self.natural_frequency_hz)?;
-        in_range("gear_walk.damping_ratio", self.damping_ratio, 0.0, 1.0)
+        crate::limits::GEAR_WALK_NATURAL_FREQUENCY_HZ.check(self.natural_frequency_hz)?;
+        crate::limits::GEAR_WALK_DAMPING_RATIO.check(self.damping_ratio)
     }
 
     /// Spring stiffness (N/m) and damping (N·s/m) of the mode on a mass `mass_kg`.

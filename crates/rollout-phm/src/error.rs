@@ -10,7 +10,7 @@ use thiserror::Error;
 #[non_exhaustive]
 pub enum PhmError {
     /// A scalar parameter or argument is outside its allowed range (or not finite).
-    #[error("{name} = {value} is outside the allowed range [{min}, {max}]")]
+    #[error("{name} = {value} is outside the allowed range [{min}, {max}]", value = num(.value), min = num(.min), max = num(.max))]
     OutOfRange {
         /// Parameter or argument name.
         name: &'static str,
@@ -22,7 +22,7 @@ pub enum PhmError {
         max: f64,
     },
     /// A parameter or argument that must be finite and strictly positive is not.
-    #[error("{name} = {value} must be finite and > 0")]
+    #[error("{name} = {value} must be finite and > 0", value = num(.value))]
     NotPositive {
         /// Parameter or argument name.
         name: &'static str,
@@ -42,9 +42,7 @@ pub enum PhmError {
         expected: usize,
     },
     /// A record sample is not finite or is negative.
-    #[error(
-        "channel `{channel}` of `{tire}` sample {index} = {value}: samples must be finite and ≥ 0"
-    )]
+    #[error("channel `{channel}` of `{tire}` sample {index} = {value}: samples must be finite and ≥ 0", value = num(.value))]
     InvalidSample {
         /// Tire name (`aircraft` for the ground speed).
         tire: String,
@@ -67,7 +65,7 @@ pub enum PhmError {
     #[error("the landing record has no tire channel")]
     NoTires,
     /// The shares of a landing-condition mix do not sum to 1.
-    #[error("the mix shares sum to {sum}, expected 1 within {tolerance}")]
+    #[error("the mix shares sum to {sum}, expected 1 within {tolerance}", sum = num(.sum), tolerance = num(.tolerance))]
     SharesDoNotSumToOne {
         /// Sum of the shares.
         sum: f64,
@@ -75,7 +73,7 @@ pub enum PhmError {
         tolerance: f64,
     },
     /// A share of a mix is negative or not finite.
-    #[error("the share of `{condition}` is {share}; shares must be finite and ≥ 0")]
+    #[error("the share of `{condition}` is {share}; shares must be finite and ≥ 0", share = num(.share))]
     NegativeShare {
         /// Condition name.
         condition: String,
@@ -106,7 +104,7 @@ pub enum PhmError {
     #[error("the landing-condition mix is empty")]
     EmptyMix,
     /// A per-landing wear distribution is invalid.
-    #[error("per-landing wear of `{condition}`: {field} = {value} must be finite and ≥ 0 (and samples non-empty)")]
+    #[error("per-landing wear of `{condition}`: {field} = {value} must be finite and ≥ 0 (and samples non-empty)", value = num(.value))]
     InvalidWear {
         /// Condition name.
         condition: String,
@@ -116,15 +114,13 @@ pub enum PhmError {
         value: f64,
     },
     /// The critical (removal) volume is not a finite positive number.
-    #[error("critical volume = {value} m³ must be finite and > 0")]
+    #[error("critical volume = {value} m³ must be finite and > 0", value = num(.value))]
     NonPositiveCriticalVolume {
         /// Offending value.
         value: f64,
     },
     /// The expected wear per landing of the mix is zero: the RUL would be infinite.
-    #[error(
-        "the expected wear per landing of the mix is {value} m³; it must be > 0 for a finite RUL"
-    )]
+    #[error("the expected wear per landing of the mix is {value} m³; it must be > 0 for a finite RUL", value = num(.value))]
     NoWear {
         /// Expected wear per landing.
         value: f64,
@@ -183,4 +179,36 @@ pub(crate) fn check_positive_at_most(
 ) -> Result<(), PhmError> {
     check_positive(name, value)?;
     check_range(name, value, 0.0, max)
+}
+
+/// A number as error messages print it: plain decimal between 1e-4 and 1e6 in magnitude,
+/// scientific notation outside (`1e300`, `1e-300`, never a 301-digit decimal), `NaN`, `inf`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Readable(pub f64);
+
+/// Magnitude from which [`Readable`] switches to scientific notation: 1e6.
+pub const READABLE_SCIENTIFIC_ABOVE: f64 = 1e6;
+/// Magnitude below which [`Readable`] switches to scientific notation: 1e-4.
+pub const READABLE_SCIENTIFIC_BELOW: f64 = 1e-4;
+
+impl std::fmt::Display for Readable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let v = self.0;
+        if v.is_nan() {
+            f.write_str("NaN")
+        } else if v.is_infinite() {
+            f.write_str(if v > 0.0 { "inf" } else { "-inf" })
+        } else if v != 0.0
+            && (v.abs() >= READABLE_SCIENTIFIC_ABOVE || v.abs() < READABLE_SCIENTIFIC_BELOW)
+        {
+            write!(f, "{v:e}")
+        } else {
+            write!(f, "{v}")
+        }
+    }
+}
+
+/// `value` wrapped for display (used by the error messages' format strings).
+pub(crate) fn num(value: &f64) -> Readable {
+    Readable(*value)
 }

@@ -3,6 +3,7 @@
 
 mod drop;
 mod leg;
+mod limits;
 mod strut;
 mod track;
 mod validate;
