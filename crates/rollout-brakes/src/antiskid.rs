@@ -75,7 +75,7 @@
 //!   (still capped by the demand, so the pilot can only lower it); [`HandOver::PassDemand`]
 //!   passes the demand straight through, which may lock the wheel at taxi speed.
 
-use crate::error::{in_open_range, in_range, non_negative, positive, BrakeError};
+use crate::error::{in_open_range, BrakeError};
 use crate::hydraulics::{
     REFERENCE_RATE_LIMIT_PA_S, REFERENCE_TIME_CONSTANT_S, REFERENCE_TORQUE_GAIN_NM_PER_PA,
 };
@@ -211,34 +211,29 @@ impl AntiskidParams {
 
     /// Checks every field; the first offending one is returned.
     pub fn validate(&self) -> Result<(), BrakeError> {
-        positive("sample_time_s", self.sample_time_s)?;
+        crate::limits::SAMPLE_TIME_S.check(self.sample_time_s)?;
         in_open_range("slip_target", self.slip_target, 0.0, 1.0)?;
-        positive("rolling_radius_m", self.rolling_radius_m)?;
-        non_negative("proportional_gain_pa", self.proportional_gain_pa)?;
-        non_negative("integral_gain_pa_s", self.integral_gain_pa_s)?;
-        non_negative("derivative_gain_pa_s2_m", self.derivative_gain_pa_s2_m)?;
-        positive("derivative_filter_rad_s", self.derivative_filter_rad_s)?;
-        positive("command_rate_limit_pa_s", self.command_rate_limit_pa_s)?;
+        crate::limits::SLIP_TARGET.check(self.slip_target)?;
+        crate::limits::ROLLING_RADIUS_M.check(self.rolling_radius_m)?;
+        crate::limits::PROPORTIONAL_GAIN_PA.check(self.proportional_gain_pa)?;
+        crate::limits::INTEGRAL_GAIN_PA_S.check(self.integral_gain_pa_s)?;
+        crate::limits::DERIVATIVE_GAIN_PA_S2_M.check(self.derivative_gain_pa_s2_m)?;
+        crate::limits::DERIVATIVE_FILTER_RAD_S.check(self.derivative_filter_rad_s)?;
+        crate::limits::COMMAND_RATE_LIMIT_PA_S.check(self.command_rate_limit_pa_s)?;
         in_open_range("spin_up_slip", self.spin_up_slip, 0.0, 1.0)?;
-        in_range(
-            "locked_wheel_speed_ratio",
-            self.locked_wheel_speed_ratio,
-            0.0,
-            1.0,
-        )?;
-        non_negative(
-            "locked_wheel_min_speed_m_s",
-            self.locked_wheel_min_speed_m_s,
-        )?;
-        non_negative("hand_over_speed_m_s", self.hand_over_speed_m_s)?;
+        crate::limits::SPIN_UP_SLIP.check(self.spin_up_slip)?;
+        crate::limits::LOCKED_WHEEL_SPEED_RATIO.check(self.locked_wheel_speed_ratio)?;
+        crate::limits::LOCKED_WHEEL_MIN_SPEED_M_S.check(self.locked_wheel_min_speed_m_s)?;
+        crate::limits::HAND_OVER_SPEED_M_S.check(self.hand_over_speed_m_s)?;
         if !(self.max_differential_slip_target > 0.0 && self.max_differential_slip_target <= 1.0) {
             return Err(BrakeError::OutOfRange {
-                name: "max_differential_slip_target",
+                name: crate::limits::MAX_DIFFERENTIAL_SLIP_TARGET.field,
                 value: self.max_differential_slip_target,
                 min: 0.0,
                 max: 1.0,
             });
         }
+        crate::limits::MAX_DIFFERENTIAL_SLIP_TARGET.check(self.max_differential_slip_target)?;
         if let Some(n) = &self.notch {
             n.validate()?;
         }

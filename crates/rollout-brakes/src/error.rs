@@ -74,20 +74,6 @@ pub(crate) fn in_range(
     }
 }
 
-/// `Ok` if `value` is finite and `≥ 0`.
-pub(crate) fn non_negative(name: &'static str, value: f64) -> Result<(), BrakeError> {
-    if value.is_finite() {
-        in_range(name, value, 0.0, f64::INFINITY)
-    } else {
-        Err(BrakeError::OutOfRange {
-            name,
-            value,
-            min: 0.0,
-            max: f64::INFINITY,
-        })
-    }
-}
-
 /// `Ok` if `min < value < max`.
 pub(crate) fn in_open_range(
     name: &'static str,

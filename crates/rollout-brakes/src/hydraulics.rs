@@ -22,7 +22,7 @@
 //! bounds, and [`project_brake_state`] clamps the state exactly after each step, as
 //! [`crate::project_wheel_speed`] does for the wheel.
 
-use crate::error::{positive, BrakeError};
+use crate::error::BrakeError;
 use serde::{Deserialize, Serialize};
 
 /// Pressure lag time constant τ_p, s (0.03 s, MODEL.md §7.3 \[S\]\[E\]).
@@ -109,25 +109,26 @@ impl BrakeParams {
 
     /// Checks every field; the first offending one is returned.
     pub fn validate(&self) -> Result<(), BrakeError> {
-        positive("time_constant_s", self.time_constant_s)?;
-        positive("rate_limit_pa_s", self.rate_limit_pa_s)?;
-        positive("max_pressure_pa", self.max_pressure_pa)?;
-        positive("torque_gain_nm_per_pa", self.torque_gain_nm_per_pa)?;
+        crate::limits::TIME_CONSTANT_S.check(self.time_constant_s)?;
+        crate::limits::RATE_LIMIT_PA_S.check(self.rate_limit_pa_s)?;
+        crate::limits::MAX_PRESSURE_PA.check(self.max_pressure_pa)?;
+        crate::limits::TORQUE_GAIN_NM_PER_PA.check(self.torque_gain_nm_per_pa)?;
         if !(self.return_pressure_pa >= 0.0 && self.return_pressure_pa < self.max_pressure_pa) {
             return Err(BrakeError::OutOfRange {
-                name: "return_pressure_pa",
+                name: crate::limits::RETURN_PRESSURE_PA.field,
                 value: self.return_pressure_pa,
                 min: 0.0,
                 max: self.max_pressure_pa,
             });
         }
+        crate::limits::RETURN_PRESSURE_PA.check(self.return_pressure_pa)?;
         if let ValveModel::SecondOrder {
             natural_frequency_rad_s,
             damping_ratio,
         } = self.valve
         {
-            positive("valve.natural_frequency_rad_s", natural_frequency_rad_s)?;
-            positive("valve.damping_ratio", damping_ratio)?;
+            crate::limits::VALVE_NATURAL_FREQUENCY_RAD_S.check(natural_frequency_rad_s)?;
+            crate::limits::VALVE_DAMPING_RATIO.check(damping_ratio)?;
         }
         Ok(())
     }

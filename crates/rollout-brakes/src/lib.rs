@@ -61,6 +61,7 @@
 pub mod antiskid;
 mod error;
 pub mod hydraulics;
+pub mod limits;
 pub mod notch;
 pub mod rig;
 pub mod wheel;
@@ -68,7 +69,7 @@ pub mod wheel;
 pub use antiskid::{
     Antiskid, AntiskidInput, AntiskidMode, AntiskidOutput, AntiskidParams, HandOver,
 };
-pub use error::BrakeError;
+pub use error::{BrakeError, Readable};
 pub use hydraulics::{
     brake_torque_nm, pressure_derivative, project_brake_state, BrakeParams, BrakeState, ValveModel,
 };

@@ -13,7 +13,7 @@
 //! The filter starts at rest on its first input (all delays set to it: no start transient),
 //! and passes the signal through unchanged when ω0 is not below the Nyquist frequency π/dt.
 
-use crate::error::{positive, BrakeError};
+use crate::error::BrakeError;
 use serde::{Deserialize, Serialize};
 
 /// Gear-walk frequency, Hz (≈ 15 Hz, MODEL.md §7.1 \[E\]).
@@ -44,8 +44,8 @@ impl NotchParams {
 
     /// Checks every field.
     pub fn validate(&self) -> Result<(), BrakeError> {
-        positive("notch.frequency_hz", self.frequency_hz)?;
-        positive("notch.damping_ratio", self.damping_ratio)
+        crate::limits::NOTCH_FREQUENCY_HZ.check(self.frequency_hz)?;
+        crate::limits::NOTCH_DAMPING_RATIO.check(self.damping_ratio)
     }
 }
 

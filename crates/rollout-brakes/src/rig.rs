@@ -36,7 +36,7 @@
 //! with the differential slip `Δλ` (right `+Δλ`, left `−Δλ`, docs/architecture.md).
 
 use crate::antiskid::{Antiskid, AntiskidInput, AntiskidMode, AntiskidOutput, AntiskidParams};
-use crate::error::{in_open_range, in_range, non_negative, positive, BrakeError};
+use crate::error::{in_open_range, BrakeError};
 use crate::hydraulics::{
     brake_torque_nm, pressure_derivative, project_brake_state, BrakeParams, BrakeState,
 };
@@ -135,38 +135,56 @@ impl RigParams {
     /// Checks every field (and the nested parameter sets); the first offending one is
     /// returned.
     pub fn validate(&self) -> Result<(), BrakeError> {
-        positive("mass_kg", self.mass_kg)?;
-        positive("normal_load_n", self.normal_load_n)?;
-        non_negative(
-            "rolling_resistance_coefficient",
-            self.rolling_resistance_coefficient,
-        )?;
-        positive("stop_speed_m_s", self.stop_speed_m_s)?;
-        positive("initial_speed_m_s", self.initial_speed_m_s)?;
+        crate::limits::RIG_MASS_KG.check(self.mass_kg)?;
+        crate::limits::RIG_NORMAL_LOAD_N.check(self.normal_load_n)?;
+        crate::limits::RIG_ROLLING_RESISTANCE_COEFFICIENT
+            .check(self.rolling_resistance_coefficient)?;
+        crate::limits::RIG_STOP_SPEED_M_S.check(self.stop_speed_m_s)?;
+        crate::limits::RIG_INITIAL_SPEED_M_S.check(self.initial_speed_m_s)?;
         if self.initial_speed_m_s <= self.stop_speed_m_s {
             return Err(BrakeError::OutOfRange {
-                name: "initial_speed_m_s",
+                name: crate::limits::RIG_INITIAL_SPEED_M_S.field,
                 value: self.initial_speed_m_s,
                 min: self.stop_speed_m_s,
                 max: f64::INFINITY,
             });
         }
-        in_range("initial_slip", self.initial_slip, 0.0, 1.0)?;
-        non_negative("brakes_on_time_s", self.brakes_on_time_s)?;
-        non_negative("brake_demand_pa", self.brake_demand_pa)?;
-        positive("max_time_s", self.max_time_s)?;
-        positive("step_s", self.step_s)?;
-        positive("record_interval_s", self.record_interval_s)?;
+        crate::limits::RIG_INITIAL_SLIP.check(self.initial_slip)?;
+        crate::limits::RIG_BRAKES_ON_TIME_S.check(self.brakes_on_time_s)?;
+        crate::limits::RIG_BRAKE_DEMAND_PA.check(self.brake_demand_pa)?;
+        crate::limits::RIG_MAX_TIME_S.check(self.max_time_s)?;
+        crate::limits::RIG_STEP_S.check(self.step_s)?;
+        crate::limits::RIG_RECORD_INTERVAL_S.check(self.record_interval_s)?;
         in_open_range("lock_slip", self.lock_slip, 0.0, 1.0 + f64::EPSILON)?;
         self.wheel.validate()?;
         self.brake.validate()?;
         self.antiskid.validate()?;
         if self.step_s > self.antiskid.sample_time_s {
             return Err(BrakeError::OutOfRange {
-                name: "step_s",
+                name: crate::limits::RIG_STEP_S.field,
                 value: self.step_s,
-                min: 0.0,
+                min: crate::limits::RIG_STEP_S.min,
                 max: self.antiskid.sample_time_s,
+            });
+        }
+        // Bounded work and memory: no step or record interval so fine against the time cap
+        // that a run would take hours or its history gigabytes.
+        let step_floor_s = self.max_time_s / crate::limits::RIG_MAX_STEPS;
+        if self.step_s < step_floor_s {
+            return Err(BrakeError::OutOfRange {
+                name: crate::limits::RIG_STEP_S.field,
+                value: self.step_s,
+                min: step_floor_s,
+                max: self.antiskid.sample_time_s,
+            });
+        }
+        let record_floor_s = self.max_time_s / crate::limits::RIG_MAX_SAMPLES;
+        if self.record_interval_s < record_floor_s {
+            return Err(BrakeError::OutOfRange {
+                name: crate::limits::RIG_RECORD_INTERVAL_S.field,
+                value: self.record_interval_s,
+                min: record_floor_s,
+                max: crate::limits::RIG_RECORD_INTERVAL_S.max,
             });
         }
         Ok(())

@@ -25,7 +25,7 @@
 //! sticking (Filippov sliding) mode, not an oscillation. It is a pure function of its inputs,
 //! so it is safe inside the RK4 derivative; no hold band or hidden state is needed.
 
-use crate::error::{positive, BrakeError};
+use crate::error::BrakeError;
 use serde::{Deserialize, Serialize};
 
 /// Main wheel + tire + rotor spin inertia, kg·m² (1.2, MODEL.md §7.2 \[S\]\[E\]).
@@ -74,8 +74,8 @@ impl WheelParams {
 
     /// Checks every field; the first offending one is returned.
     pub fn validate(&self) -> Result<(), BrakeError> {
-        positive("inertia_kg_m2", self.inertia_kg_m2)?;
-        positive("rolling_radius_m", self.rolling_radius_m)
+        crate::limits::INERTIA_KG_M2.check(self.inertia_kg_m2)?;
+        crate::limits::ROLLING_RADIUS_M.check(self.rolling_radius_m)
     }
 }
 

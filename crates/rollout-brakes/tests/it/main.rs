@@ -3,6 +3,7 @@
 mod antiskid;
 mod curves;
 mod hydraulics;
+mod limits;
 mod notch;
 mod rig;
 mod validation;

@@ -92,7 +92,7 @@ fn return_pressure_must_lie_below_max_pressure() {
     // The message names the parameter, the value and the range.
     let text = err.to_string();
     assert!(
-        text.contains("return_pressure_pa") && text.contains("25000000"),
+        text.contains("return_pressure_pa") && text.contains("2.5e7"),
         "{text}"
     );
 }
