@@ -103,12 +103,9 @@ impl SteeringActuatorParams {
 
     /// Checks every field: positive finite dynamics, ordered limits that contain 0.
     pub fn validate(&self) -> Result<(), ControlError> {
-        error::positive(
-            "steering_actuator.natural_frequency_rad_s",
-            self.natural_frequency_rad_s,
-        )?;
-        error::positive("steering_actuator.damping_ratio", self.damping_ratio)?;
-        error::positive("steering_actuator.rate_limit_rad_s", self.rate_limit_rad_s)?;
+        crate::limits::STEERING_NATURAL_FREQUENCY_RAD_S.check(self.natural_frequency_rad_s)?;
+        crate::limits::STEERING_DAMPING_RATIO.check(self.damping_ratio)?;
+        crate::limits::STEERING_RATE_LIMIT_RAD_S.check(self.rate_limit_rad_s)?;
         error::ordered_about_zero(
             "steering_actuator.min_angle_rad/max_angle_rad",
             "steering_actuator.min_angle_rad",
@@ -116,17 +113,18 @@ impl SteeringActuatorParams {
             "steering_actuator.max_angle_rad",
             self.max_angle_rad,
         )?;
-        error::positive(
-            "steering_actuator.caster_time_constant_s",
-            self.caster_time_constant_s,
-        )?;
+        crate::limits::STEERING_MIN_ANGLE_RAD.check(self.min_angle_rad)?;
+        crate::limits::STEERING_MAX_ANGLE_RAD.check(self.max_angle_rad)?;
+        crate::limits::STEERING_CASTER_TIME_CONSTANT_S.check(self.caster_time_constant_s)?;
         error::ordered_about_zero(
             "steering_actuator.caster_min_angle_rad/caster_max_angle_rad",
             "steering_actuator.caster_min_angle_rad",
             self.caster_min_angle_rad,
             "steering_actuator.caster_max_angle_rad",
             self.caster_max_angle_rad,
-        )
+        )?;
+        crate::limits::STEERING_CASTER_MIN_ANGLE_RAD.check(self.caster_min_angle_rad)?;
+        crate::limits::STEERING_CASTER_MAX_ANGLE_RAD.check(self.caster_max_angle_rad)
     }
 
     /// The travel `(min, max)` in rad that applies in `mode` (caster travel when castering).
@@ -410,14 +408,16 @@ impl RudderActuatorParams {
 
     /// Checks every field: positive finite time constant, ordered limits that contain 0.
     pub fn validate(&self) -> Result<(), ControlError> {
-        error::positive("rudder_actuator.time_constant_s", self.time_constant_s)?;
+        crate::limits::RUDDER_TIME_CONSTANT_S.check(self.time_constant_s)?;
         error::ordered_about_zero(
             "rudder_actuator.min_angle_rad/max_angle_rad",
             "rudder_actuator.min_angle_rad",
             self.min_angle_rad,
             "rudder_actuator.max_angle_rad",
             self.max_angle_rad,
-        )
+        )?;
+        crate::limits::RUDDER_MIN_ANGLE_RAD.check(self.min_angle_rad)?;
+        crate::limits::RUDDER_MAX_ANGLE_RAD.check(self.max_angle_rad)
     }
 
     /// The command clamped to the rudder travel; a non-finite command maps to 0 (neutral).

@@ -117,22 +117,7 @@ impl DirectionalController {
         failure: Option<FailureSchedule>,
         standby: Option<Reconfiguration>,
     ) -> Result<Self, ControlError> {
-        params.validate()?;
-        if let Some(f) = &failure {
-            f.validate()?;
-            if let crate::SteeringFailureMode::JamAt { angle_rad } = f.mode {
-                let a = &params.steering_actuator;
-                crate::error::in_range(
-                    "failure.mode.angle_rad",
-                    angle_rad,
-                    a.min_angle_rad,
-                    a.max_angle_rad,
-                )?;
-            }
-        }
-        if let Some(r) = &standby {
-            r.validate()?;
-        }
+        Self::validate_configuration(&params, failure.as_ref(), standby.as_ref())?;
         Ok(Self {
             params,
             axes,
@@ -148,6 +133,34 @@ impl DirectionalController {
             activation_due_s: None,
             activation_s: None,
         })
+    }
+
+    /// The checks [`new`](Self::new) makes, without building a controller: the parameters, the
+    /// failure schedule (a jam angle within the steering travel) and the stand-by
+    /// reconfiguration. A scenario validator calls this so that it refuses exactly what the
+    /// controller would.
+    pub fn validate_configuration(
+        params: &ControllerParams,
+        failure: Option<&FailureSchedule>,
+        standby: Option<&Reconfiguration>,
+    ) -> Result<(), ControlError> {
+        params.validate()?;
+        if let Some(f) = failure {
+            f.validate()?;
+            if let crate::SteeringFailureMode::JamAt { angle_rad } = f.mode {
+                let a = &params.steering_actuator;
+                crate::error::in_range(
+                    crate::limits::FAILURE_JAM_ANGLE_RAD.field,
+                    angle_rad,
+                    a.min_angle_rad,
+                    a.max_angle_rad,
+                )?;
+            }
+        }
+        if let Some(r) = standby {
+            r.validate()?;
+        }
+        Ok(())
     }
 
     /// The parameters in use.

@@ -94,11 +94,6 @@ pub(crate) fn in_range(
     }
 }
 
-/// `Ok` if `value` is finite and not negative.
-pub(crate) fn non_negative(name: &'static str, value: f64) -> Result<(), ControlError> {
-    in_range(name, value, 0.0, f64::INFINITY)
-}
-
 /// `Ok` if both limits are finite, `lower < upper`, and the neutral position 0 lies within
 /// `[lower, upper]` (an actuator or command channel must be able to centre).
 pub(crate) fn ordered_about_zero(

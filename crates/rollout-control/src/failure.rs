@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::actuator::ActuatorMode;
-use crate::error::{self, ControlError};
+use crate::error::ControlError;
 
 /// Tolerance on scheduled event times, s: an event scheduled at `t` counts as reached at any
 /// time `≥ t − EVENT_TIME_TOLERANCE_S`, so a sampled clock built by repeated addition
@@ -38,8 +38,10 @@ impl SteeringFailureMode {
     /// Checks the mode's own data is finite.
     pub fn validate(&self) -> Result<(), ControlError> {
         match *self {
-            Self::JamAt { angle_rad } => error::finite("failure.mode.angle_rad", angle_rad),
-            Self::Runaway { rate_rad_s } => error::finite("failure.mode.rate_rad_s", rate_rad_s),
+            Self::JamAt { angle_rad } => crate::limits::FAILURE_JAM_ANGLE_RAD.check(angle_rad),
+            Self::Runaway { rate_rad_s } => {
+                crate::limits::FAILURE_RUNAWAY_RATE_RAD_S.check(rate_rad_s)
+            }
             Self::JamInPlace | Self::FreeCaster => Ok(()),
         }
     }
@@ -74,7 +76,7 @@ impl FailureSchedule {
 
     /// Checks the failure time is finite and non-negative and the mode's data finite.
     pub fn validate(&self) -> Result<(), ControlError> {
-        error::non_negative("failure.time_s", self.time_s)?;
+        crate::limits::FAILURE_TIME_S.check(self.time_s)?;
         self.mode.validate()
     }
 
@@ -156,15 +158,15 @@ impl Reconfiguration {
     /// Checks: latency, confirmation and delay finite and ≥ 0; threshold finite and > 0.
     pub fn validate(&self) -> Result<(), ControlError> {
         match *self {
-            Self::FixedLatency { latency_s } => error::non_negative("standby.latency_s", latency_s),
+            Self::FixedLatency { latency_s } => crate::limits::STANDBY_LATENCY_S.check(latency_s),
             Self::Monitor {
                 threshold_rad,
                 confirm_s,
                 switch_delay_s,
             } => {
-                error::positive("standby.threshold_rad", threshold_rad)?;
-                error::non_negative("standby.confirm_s", confirm_s)?;
-                error::non_negative("standby.switch_delay_s", switch_delay_s)
+                crate::limits::STANDBY_THRESHOLD_RAD.check(threshold_rad)?;
+                crate::limits::STANDBY_CONFIRM_S.check(confirm_s)?;
+                crate::limits::STANDBY_SWITCH_DELAY_S.check(switch_delay_s)
             }
         }
     }

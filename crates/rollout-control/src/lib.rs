@@ -139,6 +139,7 @@ mod allocation;
 mod controller;
 mod error;
 mod failure;
+pub mod limits;
 mod params;
 
 pub use actuator::{
@@ -148,7 +149,7 @@ pub use actuator::{
 };
 pub use allocation::{allocate, AxisCommands};
 pub use controller::{wrap_angle, Commands, DirectionalController, Measurements};
-pub use error::ControlError;
+pub use error::{ControlError, Readable};
 pub use failure::{
     ControlMode, FailureSchedule, Reconfiguration, SteeringFailureMode, EVENT_TIME_TOLERANCE_S,
 };

@@ -136,9 +136,9 @@ pub struct HeadingLoopGains {
 impl HeadingLoopGains {
     /// Checks: gains finite and ≥ 0; the limit finite and > 0.
     pub fn validate(&self) -> Result<(), ControlError> {
-        error::non_negative("heading.kp_nm_per_rad", self.kp_nm_per_rad)?;
-        error::non_negative("heading.kd_nm_s_per_rad", self.kd_nm_s_per_rad)?;
-        error::positive("heading.yaw_moment_limit_nm", self.yaw_moment_limit_nm)
+        crate::limits::HEADING_KP_NM_PER_RAD.check(self.kp_nm_per_rad)?;
+        crate::limits::HEADING_KD_NM_S_PER_RAD.check(self.kd_nm_s_per_rad)?;
+        crate::limits::HEADING_YAW_MOMENT_LIMIT_NM.check(self.yaw_moment_limit_nm)
     }
 }
 
@@ -160,18 +160,9 @@ pub struct PathLoopGains {
 impl PathLoopGains {
     /// Checks: gains finite and ≥ 0; the heading limit in (0, π].
     pub fn validate(&self) -> Result<(), ControlError> {
-        error::non_negative("path.ky_rad_per_m", self.ky_rad_per_m)?;
-        error::non_negative("path.kv_rad_s_per_m", self.kv_rad_s_per_m)?;
-        error::positive(
-            "path.heading_command_limit_rad",
-            self.heading_command_limit_rad,
-        )?;
-        error::in_range(
-            "path.heading_command_limit_rad",
-            self.heading_command_limit_rad,
-            0.0,
-            core::f64::consts::PI,
-        )
+        crate::limits::PATH_KY_RAD_PER_M.check(self.ky_rad_per_m)?;
+        crate::limits::PATH_KV_RAD_S_PER_M.check(self.kv_rad_s_per_m)?;
+        crate::limits::PATH_HEADING_COMMAND_LIMIT_RAD.check(self.heading_command_limit_rad)
     }
 }
 
@@ -241,11 +232,9 @@ impl LoopDesign {
 
     /// Derives the heading-loop and path-loop gains (see the type docs), validating the design.
     pub fn gains(&self) -> Result<(HeadingLoopGains, PathLoopGains), ControlError> {
-        error::positive("design.yaw_inertia_kg_m2", self.yaw_inertia_kg_m2)?;
-        error::positive(
-            "design.heading_natural_frequency_rad_s",
-            self.heading_natural_frequency_rad_s,
-        )?;
+        crate::limits::DESIGN_YAW_INERTIA_KG_M2.check(self.yaw_inertia_kg_m2)?;
+        crate::limits::DESIGN_HEADING_NATURAL_FREQUENCY_RAD_S
+            .check(self.heading_natural_frequency_rad_s)?;
         let z = self.heading_damping_ratio;
         let z_min = core::f64::consts::FRAC_1_SQRT_2;
         error::finite("design.heading_damping_ratio", z)?;
@@ -257,10 +246,10 @@ impl LoopDesign {
                 max: MAX_DESIGN_DAMPING,
             });
         }
-        error::positive("design.design_speed_m_s", self.design_speed_m_s)?;
-        error::positive("design.path_pole_rad_s", self.path_pole_rad_s)?;
+        crate::limits::DESIGN_SPEED_M_S.check(self.design_speed_m_s)?;
+        crate::limits::DESIGN_PATH_POLE_RAD_S.check(self.path_pole_rad_s)?;
         error::in_range(
-            "design.path_pole_rad_s",
+            crate::limits::DESIGN_PATH_POLE_RAD_S.field,
             self.path_pole_rad_s,
             0.0,
             self.max_path_pole_rad_s(),
@@ -367,41 +356,18 @@ impl AllocationParams {
     /// Checks every field (positive finite effectiveness data, Cnδr < 0, λ_max,DB in (0, 1],
     /// a priority order that lists each axis once).
     pub fn validate(&self) -> Result<(), ControlError> {
-        error::positive("allocation.air_density_kg_m3", self.air_density_kg_m3)?;
-        error::positive("allocation.wing_area_m2", self.wing_area_m2)?;
-        error::positive("allocation.span_m", self.span_m)?;
-        error::finite("allocation.cn_delta_r_per_rad", self.cn_delta_r_per_rad)?;
-        if self.cn_delta_r_per_rad >= 0.0 {
-            return Err(ControlError::OutOfRange {
-                name: "allocation.cn_delta_r_per_rad",
-                value: self.cn_delta_r_per_rad,
-                min: f64::NEG_INFINITY,
-                max: 0.0,
-            });
-        }
-        error::positive(
-            "allocation.min_dynamic_pressure_pa",
-            self.min_dynamic_pressure_pa,
-        )?;
-        error::positive(
-            "allocation.nose_cornering_per_rad",
-            self.nose_cornering_per_rad,
-        )?;
-        error::positive("allocation.nose_load_n", self.nose_load_n)?;
-        error::positive("allocation.nose_arm_m", self.nose_arm_m)?;
-        error::positive("allocation.slip_force_slope", self.slip_force_slope)?;
-        error::positive("allocation.main_load_n", self.main_load_n)?;
-        error::positive("allocation.half_track_m", self.half_track_m)?;
-        error::positive(
-            "allocation.max_differential_slip",
-            self.max_differential_slip,
-        )?;
-        error::in_range(
-            "allocation.max_differential_slip",
-            self.max_differential_slip,
-            0.0,
-            1.0,
-        )?;
+        crate::limits::ALLOCATION_AIR_DENSITY_KG_M3.check(self.air_density_kg_m3)?;
+        crate::limits::ALLOCATION_WING_AREA_M2.check(self.wing_area_m2)?;
+        crate::limits::ALLOCATION_SPAN_M.check(self.span_m)?;
+        crate::limits::ALLOCATION_CN_DELTA_R_PER_RAD.check(self.cn_delta_r_per_rad)?;
+        crate::limits::ALLOCATION_MIN_DYNAMIC_PRESSURE_PA.check(self.min_dynamic_pressure_pa)?;
+        crate::limits::ALLOCATION_NOSE_CORNERING_PER_RAD.check(self.nose_cornering_per_rad)?;
+        crate::limits::ALLOCATION_NOSE_LOAD_N.check(self.nose_load_n)?;
+        crate::limits::ALLOCATION_NOSE_ARM_M.check(self.nose_arm_m)?;
+        crate::limits::ALLOCATION_SLIP_FORCE_SLOPE.check(self.slip_force_slope)?;
+        crate::limits::ALLOCATION_MAIN_LOAD_N.check(self.main_load_n)?;
+        crate::limits::ALLOCATION_HALF_TRACK_M.check(self.half_track_m)?;
+        crate::limits::ALLOCATION_MAX_DIFFERENTIAL_SLIP.check(self.max_differential_slip)?;
         if let AllocationStrategy::Priority { order } = self.strategy {
             for (i, a) in order.iter().enumerate() {
                 if order[..i].contains(a) {
@@ -495,7 +461,7 @@ impl ControllerParams {
 
     /// Checks every field (see the parts' `validate`).
     pub fn validate(&self) -> Result<(), ControlError> {
-        error::positive("sample_time_s", self.sample_time_s)?;
+        crate::limits::SAMPLE_TIME_S.check(self.sample_time_s)?;
         self.heading.validate()?;
         self.path.validate()?;
         self.allocation.validate()?;

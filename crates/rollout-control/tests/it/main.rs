@@ -4,6 +4,7 @@ mod actuators;
 mod closed_loop;
 mod common;
 mod failures;
+mod limits;
 mod properties;
 mod symmetry;
 mod validation;
