@@ -16,8 +16,6 @@
 //! the thesis comparison) \[D\]: 7.52 and 6.23 /rad dry, 5.97 and 3.73 /rad wet.
 
 use crate::contact::DEFAULT_ROLLING_RESISTANCE;
-use crate::error::check_range;
-use crate::magic_formula::MAX_ROLLING_RESISTANCE;
 use crate::{ContactInput, Surface, SurfaceCondition, TireError, TireForces, TireModel};
 use serde::{Deserialize, Serialize};
 
@@ -32,6 +30,9 @@ pub const DUGOFF_WET_CX_PER_LOAD: f64 = 10.5 * 1.323 * 0.43;
 /// Wet lateral stiffness per unit load, [1/rad]: 12.4·1.312·0.229 = 3.726 (MODEL.md: 3.73) \[D\].
 pub const DUGOFF_WET_CY_PER_LOAD: f64 = 12.4 * 1.312 * 0.229;
 
+/// Smallest allowed stiffness per unit load, [1/unit slip]: 0.5 \[E\] (aircraft tires have
+/// 5–10; at 0.5 the friction peak would need more than full slip).
+pub const MIN_DUGOFF_STIFFNESS_PER_LOAD: f64 = 0.5;
 /// Largest allowed stiffness per unit load, [1/unit slip]: 100 \[E\].
 pub const MAX_DUGOFF_STIFFNESS_PER_LOAD: f64 = 100.0;
 /// Largest allowed friction-reduction factor ε_r, s/m: 0.1 \[E\] (μ would halve at 5 m/s of
@@ -120,44 +121,16 @@ impl Dugoff {
 
     /// Checks every parameter against its allowed range.
     pub fn validate(&self) -> Result<(), TireError> {
-        let min = f64::MIN_POSITIVE;
-        let max = MAX_DUGOFF_STIFFNESS_PER_LOAD;
-        check_range(
-            "dry.longitudinal_per_load",
-            self.dry.longitudinal_per_load,
-            min,
-            max,
-        )?;
-        check_range(
-            "dry.lateral_per_load_rad",
-            self.dry.lateral_per_load_rad,
-            min,
-            max,
-        )?;
-        check_range(
-            "wet.longitudinal_per_load",
-            self.wet.longitudinal_per_load,
-            min,
-            max,
-        )?;
-        check_range(
-            "wet.lateral_per_load_rad",
-            self.wet.lateral_per_load_rad,
-            min,
-            max,
-        )?;
-        check_range(
-            "friction_reduction_s_m",
-            self.friction_reduction_s_m,
-            0.0,
-            MAX_FRICTION_REDUCTION_S_M,
-        )?;
-        check_range(
-            "rolling_resistance",
-            self.rolling_resistance,
-            0.0,
-            MAX_ROLLING_RESISTANCE,
-        )
+        use crate::limits::{
+            DUGOFF_FRICTION_REDUCTION_S_M, DUGOFF_STIFFNESS_PER_LOAD, ROLLING_RESISTANCE,
+        };
+        let k = DUGOFF_STIFFNESS_PER_LOAD;
+        k.check_as("dry.longitudinal_per_load", self.dry.longitudinal_per_load)?;
+        k.check_as("dry.lateral_per_load_rad", self.dry.lateral_per_load_rad)?;
+        k.check_as("wet.longitudinal_per_load", self.wet.longitudinal_per_load)?;
+        k.check_as("wet.lateral_per_load_rad", self.wet.lateral_per_load_rad)?;
+        DUGOFF_FRICTION_REDUCTION_S_M.check(self.friction_reduction_s_m)?;
+        ROLLING_RESISTANCE.check(self.rolling_resistance)
     }
 }
 

@@ -104,6 +104,7 @@ pub mod conformance;
 mod contact;
 pub mod dugoff;
 mod error;
+pub mod limits;
 pub mod magic_formula;
 mod math;
 mod model;
@@ -114,7 +115,7 @@ pub use contact::{
     ContactInput, TireForces, DEFAULT_ROLLING_RESISTANCE, MAX_SLIP_ANGLE_RAD, SLIP_RATIO_RANGE,
 };
 pub use dugoff::{Dugoff, DugoffStiffness};
-pub use error::TireError;
+pub use error::{Readable, TireError};
 pub use magic_formula::{MagicFormula, MfCoefficients, MfCurves};
 pub use model::{TireModel, TireModelKind};
 pub use nose::{CorneringStiffness, NoseCornering};

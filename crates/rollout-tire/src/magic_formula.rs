@@ -47,17 +47,18 @@
 //! they do in the brush model.
 
 use crate::contact::DEFAULT_ROLLING_RESISTANCE;
-use crate::error::check_range;
 use crate::math::{atan_nonneg, sin_0_pi};
 use crate::{ContactInput, Surface, SurfaceCondition, TireError, TireForces, TireModel};
 use serde::{Deserialize, Serialize};
 
-/// Allowed range of the stiffness factor B, [1/unit slip]: [1e-3, 100] \[E\].
-pub const MF_B_RANGE: (f64, f64) = (1e-3, 100.0);
+/// Allowed range of the stiffness factor B, [1/unit slip]: [0.5, 100] \[E\] (aircraft-tire
+/// fits have B of 5–20; below 0.5 the curve would not reach its peak within full slip).
+pub const MF_B_RANGE: (f64, f64) = (0.5, 100.0);
 /// Allowed range of the shape factor C, [-]: [0.1, 1.99] \[E\]. C < 2 keeps y(x) > 0 for x > 0.
 pub const MF_C_RANGE: (f64, f64) = (0.1, 1.99);
-/// Allowed range of the peak factor D, [-]: [0, 2] \[E\].
-pub const MF_D_RANGE: (f64, f64) = (0.0, 2.0);
+/// Allowed range of the peak factor D, [-]: [0.01, 2] \[E\] (the iciest runways give μ ≈ 0.05
+/// \[S\]; below 0.01 the tire has no grip at all).
+pub const MF_D_RANGE: (f64, f64) = (0.01, 2.0);
 /// Allowed range of the curvature factor E, [-]: [−10, 1] \[E\]. E ≤ 1 keeps the argument of
 /// the outer atan increasing in x, so the curve has a single peak.
 pub const MF_E_RANGE: (f64, f64) = (-10.0, 1.0);
@@ -206,10 +207,11 @@ impl MfCoefficients {
     }
 
     fn validate_as(&self, names: [&'static str; 4]) -> Result<(), TireError> {
-        check_range(names[0], self.b, MF_B_RANGE.0, MF_B_RANGE.1)?;
-        check_range(names[1], self.c, MF_C_RANGE.0, MF_C_RANGE.1)?;
-        check_range(names[2], self.d, MF_D_RANGE.0, MF_D_RANGE.1)?;
-        check_range(names[3], self.e, MF_E_RANGE.0, MF_E_RANGE.1)
+        use crate::limits::{MF_B, MF_C, MF_D, MF_E};
+        MF_B.check_as(names[0], self.b)?;
+        MF_C.check_as(names[1], self.c)?;
+        MF_D.check_as(names[2], self.d)?;
+        MF_E.check_as(names[3], self.e)
     }
 
     /// The curve at friction level `k` times the reference: D·k, B/k (slip stiffness kept).
@@ -304,12 +306,7 @@ impl MagicFormula {
             "wet.lateral.d",
             "wet.lateral.e",
         ])?;
-        check_range(
-            "rolling_resistance",
-            self.rolling_resistance,
-            0.0,
-            MAX_ROLLING_RESISTANCE,
-        )
+        crate::limits::ROLLING_RESISTANCE.check(self.rolling_resistance)
     }
 
     /// The curve set of a runway condition.

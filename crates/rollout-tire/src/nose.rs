@@ -13,7 +13,6 @@
 
 use crate::contact::DEFAULT_ROLLING_RESISTANCE;
 use crate::error::check_range;
-use crate::magic_formula::MAX_ROLLING_RESISTANCE;
 use crate::{ContactInput, Surface, TireError, TireForces, TireModel};
 use serde::{Deserialize, Serialize};
 
@@ -82,18 +81,20 @@ impl CorneringStiffness {
 
     /// Checks every coefficient against its allowed range.
     pub fn validate(&self) -> Result<(), TireError> {
-        check_range("stiffness.p1", self.p1, -50.0, 0.0)?;
-        check_range("stiffness.p2", self.p2, 0.01, 10.0)?;
-        check_range("stiffness.p3", self.p3, 0.1, 10.0)?;
-        check_range(
-            "stiffness.reference_load_n",
-            self.reference_load_n,
-            1.0,
-            1e7,
-        )?;
+        use crate::limits::{NOSE_LOAD_LIMIT_N, NOSE_P1, NOSE_P2, NOSE_P3, NOSE_REFERENCE_LOAD_N};
+        NOSE_P1.check(self.p1)?;
+        NOSE_P2.check(self.p2)?;
+        NOSE_P3.check(self.p3)?;
+        NOSE_REFERENCE_LOAD_N.check(self.reference_load_n)?;
+        NOSE_LOAD_LIMIT_N.check(self.load_limit_n)?;
         let max = self.zero_stiffness_load_n();
-        if self.load_limit_n.is_finite() || max.is_finite() {
-            check_range("stiffness.load_limit_n", self.load_limit_n, 0.0, max)?;
+        if max.is_finite() {
+            check_range(
+                NOSE_LOAD_LIMIT_N.field,
+                self.load_limit_n,
+                NOSE_LOAD_LIMIT_N.min,
+                max,
+            )?;
         }
         Ok(())
     }
@@ -135,12 +136,7 @@ impl NoseCornering {
     /// Checks the stiffness coefficients and the rolling-resistance coefficient.
     pub fn validate(&self) -> Result<(), TireError> {
         self.stiffness.validate()?;
-        check_range(
-            "rolling_resistance",
-            self.rolling_resistance,
-            0.0,
-            MAX_ROLLING_RESISTANCE,
-        )
+        crate::limits::ROLLING_RESISTANCE.check(self.rolling_resistance)
     }
 }
 

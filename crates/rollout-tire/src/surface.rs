@@ -103,6 +103,6 @@ impl Surface {
 
     /// Checks the friction level: finite, in `[0, MAX_RUNWAY_FRICTION]`.
     pub fn validate(&self) -> Result<(), crate::TireError> {
-        crate::error::check_range("friction", self.friction, 0.0, MAX_RUNWAY_FRICTION)
+        crate::limits::RUNWAY_FRICTION.check(self.friction)
     }
 }

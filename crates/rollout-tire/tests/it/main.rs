@@ -2,6 +2,7 @@
 
 mod conformance;
 mod dugoff;
+mod limits;
 mod magic_formula;
 mod nose;
 mod properties;
