@@ -57,6 +57,7 @@
 
 mod error;
 mod health;
+pub mod limits;
 mod model;
 mod params;
 mod patch;
@@ -64,7 +65,7 @@ mod sample;
 mod state;
 mod stepper;
 
-pub use error::WearError;
+pub use error::{Readable, WearError};
 pub use health::{PeakTracker, RemovalReason, TireHealth};
 pub use model::{
     archard_wear_rate_m3_s, evaluate, heat_partition, heated_area_m2, heated_depth_m,

@@ -195,111 +195,67 @@ impl TreadParams {
 
     /// Checks every field against its physical range; the first violation is returned.
     pub fn validate(&self) -> Result<(), WearError> {
-        check_range("outside_diameter_m", self.outside_diameter_m, 0.1, 3.0)?;
+        use crate::limits as l;
+        l::OUTSIDE_DIAMETER_M.check(self.outside_diameter_m)?;
+        l::SECTION_WIDTH_M.check(self.section_width_m)?;
         check_range(
-            "section_width_m",
+            l::SECTION_WIDTH_M.field,
             self.section_width_m,
-            0.02,
+            l::SECTION_WIDTH_M.min,
             self.outside_diameter_m,
         )?;
+        l::INFLATION_PRESSURE_PA.check(self.inflation_pressure_pa)?;
+        l::TREAD_WIDTH_M.check(self.tread_width_m)?;
         check_range(
-            "inflation_pressure_pa",
-            self.inflation_pressure_pa,
-            1.0e4,
-            5.0e6,
-        )?;
-        check_range(
-            "tread_width_m",
+            l::TREAD_WIDTH_M.field,
             self.tread_width_m,
-            0.01,
+            l::TREAD_WIDTH_M.min,
             self.section_width_m,
         )?;
-        check_range("tread_thickness_m", self.tread_thickness_m, 1.0e-3, 0.05)?;
+        l::TREAD_THICKNESS_M.check(self.tread_thickness_m)?;
+        l::GROOVE_DEPTH_M.check(self.groove_depth_m)?;
         check_range(
-            "groove_depth_m",
+            l::GROOVE_DEPTH_M.field,
             self.groove_depth_m,
-            0.5e-3,
+            l::GROOVE_DEPTH_M.min,
             self.tread_thickness_m,
         )?;
+        l::RUBBER_CONDUCTIVITY_W_MK.check(self.rubber_conductivity_w_mk)?;
+        l::RUBBER_DENSITY_KG_M3.check(self.rubber_density_kg_m3)?;
+        l::RUBBER_SPECIFIC_HEAT_J_KGK.check(self.rubber_specific_heat_j_kgk)?;
+        l::RUNWAY_CONDUCTIVITY_W_MK.check(self.runway_conductivity_w_mk)?;
+        l::RUNWAY_DENSITY_KG_M3.check(self.runway_density_kg_m3)?;
+        l::RUNWAY_SPECIFIC_HEAT_J_KGK.check(self.runway_specific_heat_j_kgk)?;
+        l::LOCKED_CONTACT_TIME_RATIO.check(self.locked_contact_time_ratio)?;
+        l::HEATED_AREA_EXPONENT.check(self.heated_area_exponent)?;
+        l::HEATED_DEPTH_FACTOR.check(self.heated_depth_factor)?;
+        l::CONVECTION_COEFFICIENT_W_M2K.check(self.convection_coefficient_w_m2k)?;
+        l::SHORE_A_AT_23C.check(self.shore_a_at_23c)?;
+        l::SHORE_A_SLOPE_PER_K.check(self.shore_a_slope_per_k)?;
+        l::SHORE_A_MIN.check(self.shore_a_min)?;
         check_range(
-            "rubber_conductivity_w_mk",
-            self.rubber_conductivity_w_mk,
-            0.01,
-            10.0,
+            l::SHORE_A_MIN.field,
+            self.shore_a_min,
+            l::SHORE_A_MIN.min,
+            self.shore_a_at_23c,
         )?;
+        l::DECOMPOSITION_TEMP_K.check(self.decomposition_temp_k)?;
+        l::WEAR_COEFFICIENT.check(self.wear_coefficient)?;
+        l::LOCK_BLEND_WIDTH.check(self.lock_blend_width)?;
+        l::LOCK_SLIP_RATIO.check(self.lock_slip_ratio)?;
         check_range(
-            "rubber_density_kg_m3",
-            self.rubber_density_kg_m3,
-            100.0,
-            5_000.0,
-        )?;
-        check_range(
-            "rubber_specific_heat_j_kgk",
-            self.rubber_specific_heat_j_kgk,
-            100.0,
-            10_000.0,
-        )?;
-        check_range(
-            "runway_conductivity_w_mk",
-            self.runway_conductivity_w_mk,
-            0.01,
-            100.0,
-        )?;
-        check_range(
-            "runway_density_kg_m3",
-            self.runway_density_kg_m3,
-            100.0,
-            10_000.0,
-        )?;
-        check_range(
-            "runway_specific_heat_j_kgk",
-            self.runway_specific_heat_j_kgk,
-            100.0,
-            10_000.0,
-        )?;
-        check_range(
-            "locked_contact_time_ratio",
-            self.locked_contact_time_ratio,
-            1.0,
-            1.0e6,
-        )?;
-        check_range("heated_area_exponent", self.heated_area_exponent, 0.1, 10.0)?;
-        check_range("heated_depth_factor", self.heated_depth_factor, 0.1, 10.0)?;
-        check_range(
-            "initial_heated_depth_m",
-            self.initial_heated_depth_m,
-            1.0e-6,
-            self.max_heated_depth_m(),
-        )?;
-        check_range(
-            "convection_coefficient_w_m2k",
-            self.convection_coefficient_w_m2k,
-            0.0,
-            1.0e4,
-        )?;
-        check_range("shore_a_at_23c", self.shore_a_at_23c, 20.0, SHORE_A_MAX)?;
-        check_range("shore_a_slope_per_k", self.shore_a_slope_per_k, 0.0, 1.0)?;
-        check_range("shore_a_min", self.shore_a_min, 1.0, self.shore_a_at_23c)?;
-        check_range(
-            "decomposition_temp_k",
-            self.decomposition_temp_k,
-            SHORE_REFERENCE_K + 2.0 * DECOMPOSITION_BLEND_K,
-            2_000.0,
-        )?;
-        check_range("wear_coefficient", self.wear_coefficient, 0.0, 1.0)?;
-        check_range("lock_blend_width", self.lock_blend_width, 1.0e-3, 0.2)?;
-        check_range(
-            "lock_slip_ratio",
+            l::LOCK_SLIP_RATIO.field,
             self.lock_slip_ratio,
-            0.5,
+            l::LOCK_SLIP_RATIO.min,
             1.0 - self.lock_blend_width / 2.0,
         )?;
+        l::RATED_LOAD_N.check(self.rated_load_n)?;
         // The locked-wheel footprint must fit on the tread band.
         let band = self.band_area_m2();
         check_range(
-            "rated_load_n",
+            l::RATED_LOAD_N.field,
             self.rated_load_n,
-            1.0,
+            l::RATED_LOAD_N.min,
             band * self.inflation_pressure_pa,
         )?;
         Ok(())

@@ -125,7 +125,7 @@ fn error_message_names_the_parameter_value_and_range() {
     p.inflation_pressure_pa = 1.0;
     let msg = p.validate().unwrap_err().to_string();
     assert!(
-        msg.contains("inflation_pressure_pa") && msg.contains('1') && msg.contains("5000000"),
+        msg.contains("inflation_pressure_pa") && msg.contains('1') && msg.contains("5e6"),
         "{msg}"
     );
 }

@@ -8,6 +8,7 @@ mod health;
 mod heat;
 mod integration;
 mod landing;
+mod limits;
 mod patch;
 mod props;
 mod spinup;
