@@ -171,16 +171,6 @@ pub(crate) fn check_positive(name: &'static str, value: f64) -> Result<(), PhmEr
     }
 }
 
-/// Checks that `value` is in `(0, max]`.
-pub(crate) fn check_positive_at_most(
-    name: &'static str,
-    value: f64,
-    max: f64,
-) -> Result<(), PhmError> {
-    check_positive(name, value)?;
-    check_range(name, value, 0.0, max)
-}
-
 /// A number as error messages print it: plain decimal between 1e-4 and 1e6 in magnitude,
 /// scientific notation outside (`1e300`, `1e-300`, never a 301-digit decimal), `NaN`, `inf`.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -14,7 +14,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{check_positive, check_positive_at_most, check_range, PhmError};
+use crate::error::PhmError;
 use crate::friction::MagicFormulaCurve;
 use crate::record::{LandingRecord, RunwayCondition};
 
@@ -106,17 +106,14 @@ impl PhmParams {
     pub fn validate(&self) -> Result<(), PhmError> {
         self.dry_curve.validate()?;
         self.wet_curve.validate()?;
-        check_positive_at_most("wear_coefficient", self.wear_coefficient, 1.0)?;
-        check_positive("reference_hardness_pa", self.reference_hardness_pa)?;
-        check_positive("min_ground_speed_m_s", self.min_ground_speed_m_s)?;
-        check_positive_at_most("spin_up_end_slip", self.spin_up_end_slip, 1.0)?;
-        check_range(
-            "brake_on_pressure_pa",
-            self.brake_on_pressure_pa,
-            0.0,
-            f64::MAX,
-        )?;
-        check_positive_at_most("locked_slip", self.locked_slip, 1.0)
+        use crate::limits as l;
+        l::WEAR_COEFFICIENT.check(self.wear_coefficient)?;
+        l::REFERENCE_HARDNESS_PA.check(self.reference_hardness_pa)?;
+        l::MIN_GROUND_SPEED_M_S.check(self.min_ground_speed_m_s)?;
+        l::SPIN_UP_END_SLIP.check(self.spin_up_end_slip)?;
+        l::BRAKE_ON_PRESSURE_PA.check(self.brake_on_pressure_pa)?;
+        crate::error::check_positive(l::LOCKED_SLIP.field, self.locked_slip)?;
+        l::LOCKED_SLIP.check(self.locked_slip)
     }
 
     /// The reduced friction curve for a runway condition.

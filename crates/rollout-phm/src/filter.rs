@@ -23,7 +23,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
 use serde::{Deserialize, Serialize};
 
-use crate::error::{check_positive, check_positive_at_most, check_range, PhmError};
+use crate::error::{check_positive, check_range, PhmError};
 use crate::life::LifeModel;
 use crate::stats::{stream_rng, weighted_quantile};
 
@@ -80,8 +80,8 @@ impl TreadGauge {
     }
 
     fn validate(&self) -> Result<(), PhmError> {
-        check_positive("gauge.new_depth_m", self.new_depth_m)?;
-        check_positive("gauge.band_area_m2", self.band_area_m2)
+        crate::limits::GAUGE_NEW_DEPTH_M.check(self.new_depth_m)?;
+        crate::limits::GAUGE_BAND_AREA_M2.check(self.band_area_m2)
     }
 }
 
@@ -187,42 +187,23 @@ impl FilterParams {
 
     /// Checks every field.
     pub fn validate(&self) -> Result<(), PhmError> {
-        const BIG: f64 = f64::MAX;
-        check_range("particles", self.particles as f64, 2.0, BIG)?;
+        use crate::limits as l;
+        l::PARTICLES.check(self.particles as f64)?;
         if !(self.critical_volume_m3.is_finite() && self.critical_volume_m3 > 0.0) {
             return Err(PhmError::NonPositiveCriticalVolume {
                 value: self.critical_volume_m3,
             });
         }
-        check_range("initial_worn_mean_m3", self.initial_worn_mean_m3, 0.0, BIG)?;
-        check_range(
-            "initial_worn_std_dev_m3",
-            self.initial_worn_std_dev_m3,
-            0.0,
-            BIG,
-        )?;
-        check_positive("rate_mean_m3", self.rate_mean_m3)?;
-        check_range("rate_std_dev_m3", self.rate_std_dev_m3, 0.0, BIG)?;
-        check_range("landing_std_dev_m3", self.landing_std_dev_m3, 0.0, BIG)?;
-        check_range(
-            "rate_drift_std_dev_m3",
-            self.rate_drift_std_dev_m3,
-            0.0,
-            BIG,
-        )?;
-        check_positive_at_most("resample_threshold", self.resample_threshold, 1.0)?;
-        check_range(
-            "rul_horizon_landings",
-            self.rul_horizon_landings as f64,
-            1.0,
-            BIG,
-        )?;
-        check_range(
-            "kernel_bandwidth",
-            self.kernel_bandwidth,
-            0.0,
-            MAX_KERNEL_BANDWIDTH,
-        )?;
+        l::CRITICAL_VOLUME_M3.check(self.critical_volume_m3)?;
+        l::INITIAL_WORN_MEAN_M3.check(self.initial_worn_mean_m3)?;
+        l::INITIAL_WORN_STD_DEV_M3.check(self.initial_worn_std_dev_m3)?;
+        l::RATE_MEAN_M3.check(self.rate_mean_m3)?;
+        l::RATE_STD_DEV_M3.check(self.rate_std_dev_m3)?;
+        l::LANDING_STD_DEV_M3.check(self.landing_std_dev_m3)?;
+        l::RATE_DRIFT_STD_DEV_M3.check(self.rate_drift_std_dev_m3)?;
+        l::RESAMPLE_THRESHOLD.check(self.resample_threshold)?;
+        l::RUL_HORIZON_LANDINGS.check(self.rul_horizon_landings as f64)?;
+        l::KERNEL_BANDWIDTH.check(self.kernel_bandwidth)?;
         self.gauge.validate()
     }
 }

@@ -7,7 +7,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{check_positive_at_most, check_range, PhmError};
+use crate::error::PhmError;
 use crate::record::RunwayCondition;
 
 /// Largest |coefficient| accepted by [`MagicFormulaCurve::validate`] (a sanity bound, \[E\]).
@@ -83,9 +83,10 @@ impl MagicFormulaCurve {
 
     /// Checks 0 < B ≤ 100, 0 < C ≤ 2, 0 < D ≤ 2 and −100 ≤ E ≤ 1.
     pub fn validate(&self) -> Result<(), PhmError> {
-        check_positive_at_most("magic_formula.b", self.b, MAX_COEFFICIENT)?;
-        check_positive_at_most("magic_formula.c", self.c, MAX_SHAPE_FACTOR)?;
-        check_positive_at_most("magic_formula.d", self.d, MAX_PEAK_FACTOR)?;
-        check_range("magic_formula.e", self.e, -MAX_COEFFICIENT, 1.0)
+        use crate::limits as l;
+        l::MF_B.check(self.b)?;
+        l::MF_C.check(self.c)?;
+        l::MF_D.check(self.d)?;
+        l::MF_E.check(self.e)
     }
 }

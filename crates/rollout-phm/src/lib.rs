@@ -66,13 +66,14 @@ mod estimator;
 mod filter;
 mod friction;
 mod life;
+pub mod limits;
 mod metrics;
 mod mix;
 mod record;
 mod stats;
 
 pub use condition::{GustClass, LandingCondition};
-pub use error::PhmError;
+pub use error::{PhmError, Readable};
 pub use estimator::{
     gent_modulus_pa, LandingEstimate, PhmModel, PhmParams, TireEstimate,
     DEFAULT_BRAKE_ON_PRESSURE_PA, DEFAULT_LOCKED_SLIP, DEFAULT_MIN_GROUND_SPEED_M_S,

@@ -4,5 +4,6 @@ mod bad_input;
 mod estimator;
 mod filter;
 mod life;
+mod limits;
 mod metrics;
 mod properties;
