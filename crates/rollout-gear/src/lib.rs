@@ -86,6 +86,7 @@
 mod drop;
 mod error;
 mod leg;
+pub mod limits;
 mod math;
 mod strut;
 mod tire;
@@ -93,7 +94,7 @@ mod track;
 mod walk;
 
 pub use drop::{drop_test, DropSample, DropSummary, DropTestConfig, DropTestResult};
-pub use error::GearError;
+pub use error::{GearError, Readable};
 pub use leg::{
     leg_derivative, leg_dynamics, GearLegOutput, GearLegParams, GearLegState, LegKinematics,
     StaticEquilibrium, ATTACHMENT_DEPTH_BELOW_CG_M, CG_HEIGHT_STRUTS_EXTENDED_M,
