@@ -146,10 +146,58 @@ impl FastStepper {
         E: Fn(&S, &S, &S) -> f64,
         P: Fn(S) -> S,
     {
-        self.stats.macro_steps += 1;
         let (f0, out) = f(t, &y);
+        let state = self.advance(t, y, h, f0, |tt: f64, ss: &S| f(tt, ss).0, err, project);
+        (state, out)
+    }
+
+    /// [`Self::step`] with the first evaluation and the others made by different closures:
+    /// `first(t, y)` → (derivative, outputs) at the macro step's start, `rest(t, y)` → the
+    /// derivative alone at every other evaluation, so a model whose outputs cost more than its
+    /// derivative pays for them once per macro step. The same result, bit for bit, when `rest`
+    /// returns `first`'s derivative.
+    #[allow(clippy::too_many_arguments)]
+    pub fn step_split<S, O, F1, F, E, P>(
+        &mut self,
+        t: f64,
+        y: S,
+        h: f64,
+        first: F1,
+        rest: F,
+        err: &E,
+        project: &P,
+    ) -> (S, O)
+    where
+        S: OdeState,
+        F1: FnOnce(f64, &S) -> (S, O),
+        F: FnMut(f64, &S) -> S,
+        E: Fn(&S, &S, &S) -> f64,
+        P: Fn(S) -> S,
+    {
+        let (f0, out) = first(t, &y);
+        (self.advance(t, y, h, f0, rest, err, project), out)
+    }
+
+    /// The macro step from `y` at `t` given its first derivative `f0`.
+    #[allow(clippy::too_many_arguments)]
+    fn advance<S, F, E, P>(
+        &mut self,
+        t: f64,
+        y: S,
+        h: f64,
+        f0: S,
+        mut rhs: F,
+        err: &E,
+        project: &P,
+    ) -> S
+    where
+        S: OdeState,
+        F: FnMut(f64, &S) -> S,
+        E: Fn(&S, &S, &S) -> f64,
+        P: Fn(S) -> S,
+    {
+        self.stats.macro_steps += 1;
         self.stats.evaluations += 1;
-        let mut rhs = |tt: f64, ss: &S| f(tt, ss).0;
         let n = 1u64 << self.level;
         let hs = h / n as f64;
         let mut state = y;
@@ -168,11 +216,9 @@ impl FastStepper {
         } else if worst < FAST_COARSEN_BELOW && self.level > 0 {
             self.level -= 1;
         }
-        (state, out)
+        state
     }
 
-    /// One sub-step at `level`, split recursively on rejection. Returns the state, the worst
-    /// accepted error norm and the deepest level used.
     #[allow(clippy::too_many_arguments)]
     fn sub_step<S, F, E, P>(
         &mut self,

@@ -135,3 +135,35 @@ pub fn rk4_step<S: OdeState, O>(
     let next = y + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
     (next, out)
 }
+
+/// [`rk4_step`] with the first stage and the three others evaluated by different closures:
+/// `first` gives the derivative and the model's output at (t, y), `rest` the derivative alone
+/// at the other stages, so a model whose outputs cost more than its derivative (recorded
+/// quantities, energy terms) pays for them once per step. The same operations in the same
+/// order as [`rk4_step`]: the same state, bit for bit, when `rest` returns `first`'s
+/// derivative.
+///
+/// ```
+/// use rollout_sim::{rk4_step, rk4_step_split};
+/// let f = |_: f64, y: &f64| -*y;
+/// let (a, _) = rk4_step(0.0, 1.0_f64, 0.1, |t, y: &f64| (f(t, y), ()));
+/// let (b, out) = rk4_step_split(0.0, 1.0_f64, 0.1, |t, y: &f64| (f(t, y), "first stage"), f);
+/// assert_eq!(a.to_bits(), b.to_bits());
+/// assert_eq!(out, "first stage");
+/// ```
+#[inline]
+pub fn rk4_step_split<S: OdeState, O>(
+    t: f64,
+    y: S,
+    h: f64,
+    first: impl FnOnce(f64, &S) -> (S, O),
+    mut rest: impl FnMut(f64, &S) -> S,
+) -> (S, O) {
+    let half = 0.5 * h;
+    let (k1, out) = first(t, &y);
+    let k2 = rest(t + half, &(y + k1 * half));
+    let k3 = rest(t + half, &(y + k2 * half));
+    let k4 = rest(t + h, &(y + k3 * h));
+    let next = y + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+    (next, out)
+}

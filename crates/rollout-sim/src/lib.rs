@@ -136,6 +136,7 @@ mod sim;
 mod state;
 mod thrust;
 mod tread;
+mod trig;
 mod vec3;
 
 pub use aero::{aero_forces, rudder_authority_nm, AeroOutput};
@@ -150,7 +151,7 @@ pub use gust::{
     Gust, GustParams, GustSide, DERIVED_GUST_VELOCITY_M_S, GUST_LENGTH_M, GUST_ONSET_S,
 };
 pub use integrator::{
-    rk4_step, steps_per_period, IntegrationMethod, IntegratorSettings, OdeState,
+    rk4_step, rk4_step_split, steps_per_period, IntegrationMethod, IntegratorSettings, OdeState,
     CONTROLLER_RATE_HZ, REFERENCE_STEP_S,
 };
 pub use metrics::{Authorities, AxisMoments, AxisRatios, PerWheel, Summary, Work};

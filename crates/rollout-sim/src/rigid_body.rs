@@ -107,9 +107,10 @@ impl Attitude {
     /// ```
     #[inline]
     pub fn new(euler_rad: Vec3) -> Self {
-        let (sin_roll, cos_roll) = euler_rad.x.sin_cos();
-        let (sin_pitch, cos_pitch) = euler_rad.y.sin_cos();
-        let (sin_yaw, cos_yaw) = euler_rad.z.sin_cos();
+        // The small angles of a roll-out: the inlinable series (within a few ulps of libm).
+        let (sin_roll, cos_roll) = crate::trig::sin_cos(euler_rad.x);
+        let (sin_pitch, cos_pitch) = crate::trig::sin_cos(euler_rad.y);
+        let (sin_yaw, cos_yaw) = crate::trig::sin_cos(euler_rad.z);
         let (sf, cf, st, ct, sp, cp) = (sin_roll, cos_roll, sin_pitch, cos_pitch, sin_yaw, cos_yaw);
         let matrix = [
             [ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp],

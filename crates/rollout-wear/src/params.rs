@@ -306,41 +306,49 @@ impl TreadParams {
     }
 
     /// Outside radius d/2 \[m\] \[D\].
+    #[inline]
     pub fn outside_radius_m(&self) -> f64 {
         self.outside_diameter_m / 2.0
     }
 
     /// Tread circumference π·d \[m\] \[D\].
+    #[inline]
     pub fn circumference_m(&self) -> f64 {
         core::f64::consts::PI * self.outside_diameter_m
     }
 
     /// Tread band area A_band = π·d·w_tread \[m²\] \[D\]: the whole tread a rolling wheel heats.
+    #[inline]
     pub fn band_area_m2(&self) -> f64 {
         self.circumference_m() * self.tread_width_m
     }
 
     /// Reference footprint A_p = rated load / p \[m²\] \[D\]: the area a locked skid heats.
+    #[inline]
     pub fn reference_patch_area_m2(&self) -> f64 {
         self.rated_load_n / self.inflation_pressure_pa
     }
 
     /// Volumetric heat capacity of the rubber ρ·c \[J/(m³·K)\] \[D\].
+    #[inline]
     pub fn rubber_volumetric_heat_j_m3k(&self) -> f64 {
         self.rubber_density_kg_m3 * self.rubber_specific_heat_j_kgk
     }
 
     /// Thermal diffusivity of the rubber κ = k/(ρc) \[m²/s\] \[D\] (≈ 1.1e-7 for the defaults).
+    #[inline]
     pub fn rubber_diffusivity_m2_s(&self) -> f64 {
         self.rubber_conductivity_w_mk / self.rubber_volumetric_heat_j_m3k()
     }
 
     /// Thermal effusivity of the rubber sqrt(kρc) \[W·s^½/(m²·K)\] \[D\] (≈ 724).
+    #[inline]
     pub fn rubber_effusivity(&self) -> f64 {
         (self.rubber_conductivity_w_mk * self.rubber_volumetric_heat_j_m3k()).sqrt()
     }
 
     /// Thermal effusivity of the runway sqrt(kρc) \[W·s^½/(m²·K)\] \[D\] (≈ 1,683).
+    #[inline]
     pub fn runway_effusivity(&self) -> f64 {
         (self.runway_conductivity_w_mk
             * self.runway_density_kg_m3
@@ -349,23 +357,27 @@ impl TreadParams {
     }
 
     /// Blok partition at equal contact times, e_tire/(e_tire + e_runway) \[-\] \[D\] (≈ 0.30).
+    #[inline]
     pub fn equal_time_partition(&self) -> f64 {
         let e_t = self.rubber_effusivity();
         e_t / (e_t + self.runway_effusivity())
     }
 
     /// Saturation depth of the heated layer, half the bulk tread thickness \[m\] \[E\].
+    #[inline]
     pub fn max_heated_depth_m(&self) -> f64 {
         self.tread_thickness_m / 2.0
     }
 
     /// Heat capacity of the bulk tread node ρ·c·A_band·t_tread \[J/K\] \[D\].
+    #[inline]
     pub fn bulk_heat_capacity_j_k(&self) -> f64 {
         self.rubber_volumetric_heat_j_m3k() * self.band_area_m2() * self.tread_thickness_m
     }
 
     /// Critical worn volume 2π·R·w_tread·d_groove \[m³\] (MODEL.md §10): the tread down to the
     /// bottom of the grooves; the tire is removed when it is worn (≈ 1,256 cm³ for the main tire).
+    #[inline]
     pub fn critical_volume_m3(&self) -> f64 {
         self.band_area_m2() * self.groove_depth_m
     }
@@ -396,6 +408,7 @@ impl TreadParams {
     /// assert!((p.min_hardness_pa() - p.hardness_pa(2_000.0)).abs() < 1e-6);
     /// assert!(p.min_hardness_pa() < p.hardness_pa(p.decomposition_temp_k - 1.0));
     /// ```
+    #[inline]
     pub fn min_hardness_pa(&self) -> f64 {
         self.hardness_pa(self.decomposition_temp_k)
     }
