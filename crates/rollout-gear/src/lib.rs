@@ -80,24 +80,26 @@
 //!
 //! Energy books of the main 3 m/s drop close to 3e-4 J out of 6.9 kJ lost. Static strokes under
 //! the \[T\] wheel loads: main 176.7 mm (7.72 MPa, tire 23.6 mm), nose 176.5 mm (6.53 MPa, tire
-//! 19.1 mm). Cost: `leg_derivative` ≈ 60 ns per call, a 0.6 s drop ≈ 23 ms
-//! (`cargo bench -p rollout-gear`).
+//! 19.1 mm). `cargo bench -p rollout-gear` prints the cost of `leg_derivative` and of a drop
+//! test.
 
 mod drop;
 mod error;
 mod leg;
+pub mod limits;
+mod math;
 mod strut;
 mod tire;
 mod track;
 mod walk;
 
 pub use drop::{drop_test, DropSample, DropSummary, DropTestConfig, DropTestResult};
-pub use error::GearError;
+pub use error::{GearError, Readable};
 pub use leg::{
-    leg_derivative, GearLegOutput, GearLegParams, GearLegState, LegKinematics, StaticEquilibrium,
-    ATTACHMENT_DEPTH_BELOW_CG_M, CG_HEIGHT_STRUTS_EXTENDED_M, MAIN_GEAR_BEHIND_CG_M,
-    MAIN_STATIC_LOAD_N, MAIN_UNSPRUNG_MASS_KG, NOSE_GEAR_AHEAD_OF_CG_M, NOSE_STATIC_LOAD_N,
-    NOSE_UNSPRUNG_MASS_KG, STANDARD_GRAVITY_M_S2,
+    leg_derivative, leg_dynamics, GearLegOutput, GearLegParams, GearLegState, LegKinematics,
+    StaticEquilibrium, ATTACHMENT_DEPTH_BELOW_CG_M, CG_HEIGHT_STRUTS_EXTENDED_M,
+    MAIN_GEAR_BEHIND_CG_M, MAIN_STATIC_LOAD_N, MAIN_UNSPRUNG_MASS_KG, NOSE_GEAR_AHEAD_OF_CG_M,
+    NOSE_STATIC_LOAD_N, NOSE_UNSPRUNG_MASS_KG, STANDARD_GRAVITY_M_S2,
 };
 pub use strut::{StrutForces, StrutParams};
 pub use tire::{

@@ -195,152 +195,116 @@ impl TreadParams {
 
     /// Checks every field against its physical range; the first violation is returned.
     pub fn validate(&self) -> Result<(), WearError> {
-        check_range("outside_diameter_m", self.outside_diameter_m, 0.1, 3.0)?;
+        use crate::limits as l;
+        l::OUTSIDE_DIAMETER_M.check(self.outside_diameter_m)?;
+        l::SECTION_WIDTH_M.check(self.section_width_m)?;
         check_range(
-            "section_width_m",
+            l::SECTION_WIDTH_M.field,
             self.section_width_m,
-            0.02,
+            l::SECTION_WIDTH_M.min,
             self.outside_diameter_m,
         )?;
+        l::INFLATION_PRESSURE_PA.check(self.inflation_pressure_pa)?;
+        l::TREAD_WIDTH_M.check(self.tread_width_m)?;
         check_range(
-            "inflation_pressure_pa",
-            self.inflation_pressure_pa,
-            1.0e4,
-            5.0e6,
-        )?;
-        check_range(
-            "tread_width_m",
+            l::TREAD_WIDTH_M.field,
             self.tread_width_m,
-            0.01,
+            l::TREAD_WIDTH_M.min,
             self.section_width_m,
         )?;
-        check_range("tread_thickness_m", self.tread_thickness_m, 1.0e-3, 0.05)?;
+        l::TREAD_THICKNESS_M.check(self.tread_thickness_m)?;
+        l::GROOVE_DEPTH_M.check(self.groove_depth_m)?;
         check_range(
-            "groove_depth_m",
+            l::GROOVE_DEPTH_M.field,
             self.groove_depth_m,
-            0.5e-3,
+            l::GROOVE_DEPTH_M.min,
             self.tread_thickness_m,
         )?;
+        l::RUBBER_CONDUCTIVITY_W_MK.check(self.rubber_conductivity_w_mk)?;
+        l::RUBBER_DENSITY_KG_M3.check(self.rubber_density_kg_m3)?;
+        l::RUBBER_SPECIFIC_HEAT_J_KGK.check(self.rubber_specific_heat_j_kgk)?;
+        l::RUNWAY_CONDUCTIVITY_W_MK.check(self.runway_conductivity_w_mk)?;
+        l::RUNWAY_DENSITY_KG_M3.check(self.runway_density_kg_m3)?;
+        l::RUNWAY_SPECIFIC_HEAT_J_KGK.check(self.runway_specific_heat_j_kgk)?;
+        l::LOCKED_CONTACT_TIME_RATIO.check(self.locked_contact_time_ratio)?;
+        l::HEATED_AREA_EXPONENT.check(self.heated_area_exponent)?;
+        l::HEATED_DEPTH_FACTOR.check(self.heated_depth_factor)?;
+        l::CONVECTION_COEFFICIENT_W_M2K.check(self.convection_coefficient_w_m2k)?;
+        l::SHORE_A_AT_23C.check(self.shore_a_at_23c)?;
+        l::SHORE_A_SLOPE_PER_K.check(self.shore_a_slope_per_k)?;
+        l::SHORE_A_MIN.check(self.shore_a_min)?;
         check_range(
-            "rubber_conductivity_w_mk",
-            self.rubber_conductivity_w_mk,
-            0.01,
-            10.0,
+            l::SHORE_A_MIN.field,
+            self.shore_a_min,
+            l::SHORE_A_MIN.min,
+            self.shore_a_at_23c,
         )?;
+        l::DECOMPOSITION_TEMP_K.check(self.decomposition_temp_k)?;
+        l::WEAR_COEFFICIENT.check(self.wear_coefficient)?;
+        l::LOCK_BLEND_WIDTH.check(self.lock_blend_width)?;
+        l::LOCK_SLIP_RATIO.check(self.lock_slip_ratio)?;
         check_range(
-            "rubber_density_kg_m3",
-            self.rubber_density_kg_m3,
-            100.0,
-            5_000.0,
-        )?;
-        check_range(
-            "rubber_specific_heat_j_kgk",
-            self.rubber_specific_heat_j_kgk,
-            100.0,
-            10_000.0,
-        )?;
-        check_range(
-            "runway_conductivity_w_mk",
-            self.runway_conductivity_w_mk,
-            0.01,
-            100.0,
-        )?;
-        check_range(
-            "runway_density_kg_m3",
-            self.runway_density_kg_m3,
-            100.0,
-            10_000.0,
-        )?;
-        check_range(
-            "runway_specific_heat_j_kgk",
-            self.runway_specific_heat_j_kgk,
-            100.0,
-            10_000.0,
-        )?;
-        check_range(
-            "locked_contact_time_ratio",
-            self.locked_contact_time_ratio,
-            1.0,
-            1.0e6,
-        )?;
-        check_range("heated_area_exponent", self.heated_area_exponent, 0.1, 10.0)?;
-        check_range("heated_depth_factor", self.heated_depth_factor, 0.1, 10.0)?;
-        check_range(
-            "initial_heated_depth_m",
-            self.initial_heated_depth_m,
-            1.0e-6,
-            self.max_heated_depth_m(),
-        )?;
-        check_range(
-            "convection_coefficient_w_m2k",
-            self.convection_coefficient_w_m2k,
-            0.0,
-            1.0e4,
-        )?;
-        check_range("shore_a_at_23c", self.shore_a_at_23c, 20.0, SHORE_A_MAX)?;
-        check_range("shore_a_slope_per_k", self.shore_a_slope_per_k, 0.0, 1.0)?;
-        check_range("shore_a_min", self.shore_a_min, 1.0, self.shore_a_at_23c)?;
-        check_range(
-            "decomposition_temp_k",
-            self.decomposition_temp_k,
-            SHORE_REFERENCE_K + 2.0 * DECOMPOSITION_BLEND_K,
-            2_000.0,
-        )?;
-        check_range("wear_coefficient", self.wear_coefficient, 0.0, 1.0)?;
-        check_range("lock_blend_width", self.lock_blend_width, 1.0e-3, 0.2)?;
-        check_range(
-            "lock_slip_ratio",
+            l::LOCK_SLIP_RATIO.field,
             self.lock_slip_ratio,
-            0.5,
+            l::LOCK_SLIP_RATIO.min,
             1.0 - self.lock_blend_width / 2.0,
         )?;
+        l::RATED_LOAD_N.check(self.rated_load_n)?;
         // The locked-wheel footprint must fit on the tread band.
         let band = self.band_area_m2();
         check_range(
-            "rated_load_n",
+            l::RATED_LOAD_N.field,
             self.rated_load_n,
-            1.0,
+            l::RATED_LOAD_N.min,
             band * self.inflation_pressure_pa,
         )?;
         Ok(())
     }
 
     /// Outside radius d/2 \[m\] \[D\].
+    #[inline]
     pub fn outside_radius_m(&self) -> f64 {
         self.outside_diameter_m / 2.0
     }
 
     /// Tread circumference π·d \[m\] \[D\].
+    #[inline]
     pub fn circumference_m(&self) -> f64 {
         core::f64::consts::PI * self.outside_diameter_m
     }
 
     /// Tread band area A_band = π·d·w_tread \[m²\] \[D\]: the whole tread a rolling wheel heats.
+    #[inline]
     pub fn band_area_m2(&self) -> f64 {
         self.circumference_m() * self.tread_width_m
     }
 
     /// Reference footprint A_p = rated load / p \[m²\] \[D\]: the area a locked skid heats.
+    #[inline]
     pub fn reference_patch_area_m2(&self) -> f64 {
         self.rated_load_n / self.inflation_pressure_pa
     }
 
     /// Volumetric heat capacity of the rubber ρ·c \[J/(m³·K)\] \[D\].
+    #[inline]
     pub fn rubber_volumetric_heat_j_m3k(&self) -> f64 {
         self.rubber_density_kg_m3 * self.rubber_specific_heat_j_kgk
     }
 
     /// Thermal diffusivity of the rubber κ = k/(ρc) \[m²/s\] \[D\] (≈ 1.1e-7 for the defaults).
+    #[inline]
     pub fn rubber_diffusivity_m2_s(&self) -> f64 {
         self.rubber_conductivity_w_mk / self.rubber_volumetric_heat_j_m3k()
     }
 
     /// Thermal effusivity of the rubber sqrt(kρc) \[W·s^½/(m²·K)\] \[D\] (≈ 724).
+    #[inline]
     pub fn rubber_effusivity(&self) -> f64 {
         (self.rubber_conductivity_w_mk * self.rubber_volumetric_heat_j_m3k()).sqrt()
     }
 
     /// Thermal effusivity of the runway sqrt(kρc) \[W·s^½/(m²·K)\] \[D\] (≈ 1,683).
+    #[inline]
     pub fn runway_effusivity(&self) -> f64 {
         (self.runway_conductivity_w_mk
             * self.runway_density_kg_m3
@@ -349,29 +313,34 @@ impl TreadParams {
     }
 
     /// Blok partition at equal contact times, e_tire/(e_tire + e_runway) \[-\] \[D\] (≈ 0.30).
+    #[inline]
     pub fn equal_time_partition(&self) -> f64 {
         let e_t = self.rubber_effusivity();
         e_t / (e_t + self.runway_effusivity())
     }
 
     /// Saturation depth of the heated layer, half the bulk tread thickness \[m\] \[E\].
+    #[inline]
     pub fn max_heated_depth_m(&self) -> f64 {
         self.tread_thickness_m / 2.0
     }
 
     /// Heat capacity of the bulk tread node ρ·c·A_band·t_tread \[J/K\] \[D\].
+    #[inline]
     pub fn bulk_heat_capacity_j_k(&self) -> f64 {
         self.rubber_volumetric_heat_j_m3k() * self.band_area_m2() * self.tread_thickness_m
     }
 
     /// Critical worn volume 2π·R·w_tread·d_groove \[m³\] (MODEL.md §10): the tread down to the
     /// bottom of the grooves; the tire is removed when it is worn (≈ 1,256 cm³ for the main tire).
+    #[inline]
     pub fn critical_volume_m3(&self) -> f64 {
         self.band_area_m2() * self.groove_depth_m
     }
 
     /// Shore A hardness at temperature `temperature_k`:
     /// S(T) = S23 − slope·(T − 23 °C), floored at `shore_a_min` (MODEL.md §10) \[S, weak\].
+    #[inline]
     pub fn shore_a(&self, temperature_k: f64) -> f64 {
         (self.shore_a_at_23c - self.shore_a_slope_per_k * (temperature_k - SHORE_REFERENCE_K))
             .clamp(self.shore_a_min, SHORE_A_MAX)
@@ -380,6 +349,7 @@ impl TreadParams {
     /// Tread hardness H(T) used in Archard's law \[Pa\]: Young's modulus from Gent's relation
     /// E(S) = 0.0981·(56 + 7.62336·S)/(0.137505·(254 − 2.54·S)) MPa at S = S(min(T, T_dec))
     /// \[S\]: rubber is not softer than at its decomposition temperature.
+    #[inline]
     pub fn hardness_pa(&self, temperature_k: f64) -> f64 {
         gent_modulus_pa(self.shore_a(temperature_k.min(self.decomposition_temp_k)))
     }
@@ -394,12 +364,14 @@ impl TreadParams {
     /// assert!((p.min_hardness_pa() - p.hardness_pa(2_000.0)).abs() < 1e-6);
     /// assert!(p.min_hardness_pa() < p.hardness_pa(p.decomposition_temp_k - 1.0));
     /// ```
+    #[inline]
     pub fn min_hardness_pa(&self) -> f64 {
         self.hardness_pa(self.decomposition_temp_k)
     }
 
     /// Weight ∈ [0, 1] of the decomposition limit at surface temperature `temperature_k`:
     /// smoothstep from 0 at T_dec − [`DECOMPOSITION_BLEND_K`] to 1 at T_dec and above \[-\].
+    #[inline]
     pub fn decomposition_weight(&self, temperature_k: f64) -> f64 {
         let x = ((temperature_k - (self.decomposition_temp_k - DECOMPOSITION_BLEND_K))
             / DECOMPOSITION_BLEND_K)
@@ -426,6 +398,7 @@ impl TreadParams {
 
 /// Young's modulus from Shore A hardness by Gent's relation \[Pa\] \[S\]; S is clamped to
 /// [0, 95] to stay away from the relation's pole at S = 100.
+#[inline]
 pub fn gent_modulus_pa(shore_a: f64) -> f64 {
     let s = shore_a.clamp(0.0, SHORE_A_MAX);
     gent::A_MPA * (gent::B + gent::C * s) / (gent::D * (gent::F - gent::G * s)) * PA_PER_MPA
