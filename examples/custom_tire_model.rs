@@ -18,7 +18,7 @@ const STIFFNESS_PER_LOAD: f64 = 7.52;
 const PEAK_OVER_RUNWAY_DRY: f64 = 0.86 / 0.8;
 /// Same on a wet runway: 0.43/0.4 \[D\].
 const PEAK_OVER_RUNWAY_WET: f64 = 0.43 / 0.4;
-/// Rolling-resistance coefficient, \[E\] (MODEL.md §6.4).
+/// Rolling-resistance coefficient, \[E\] (docs/model.md §6.4).
 const ROLLING_RESISTANCE: f64 = 0.02;
 /// Smallest 1 − λ used in the theoretical slip (a locked wheel slides fully) \[E\].
 const MIN_ROLLING_FRACTION: f64 = 1e-9;

@@ -1,5 +1,5 @@
 //! Example: a small parameter sweep through the library API — the stand-by latency after a
-//! steering jam (MODEL.md §8.1: t_l ∈ {0, 150, 250, 500, 1000} ms) on a dry and a wet runway,
+//! steering jam (docs/model.md §8.1: t_l ∈ {0, 150, 250, 500, 1000} ms) on a dry and a wet runway,
 //! run in parallel with rayon (`simulate` is pure and `Send`).
 //!
 //! Run with `cargo run --release --example scenario_sweep`.

@@ -1,5 +1,5 @@
 //! The jet life: the physical simulator composed with the on-board PHM model and the
-//! Remaining-Useful-Life prognostics (CAMPAIGNS.md C6–C7, MODEL.md §11).
+//! Remaining-Useful-Life prognostics (docs/campaigns.md C6–C7, docs/model.md §11).
 //!
 //! # Architecture invariant
 //!
@@ -37,7 +37,7 @@
 //!
 //! # Equations
 //!
-//! - Critical volume V_crit = 2π·R·w_tread·d_groove (MODEL.md §10, ≈ 1,256 cm³ for the main
+//! - Critical volume V_crit = 2π·R·w_tread·d_groove (docs/model.md §10, ≈ 1,256 cm³ for the main
 //!   tire); worn fraction = V/V_crit.
 //! - Expected RUL (renewal rate) N̄ = V_crit / E\[ΔV\], E\[ΔV\] = Σ_c share_c·mean_c.
 //! - Gauge reading at a check d = d_new − V/A_band + ε, ε ~ N(0, σ_g²), A_band = 2π·R·w_tread.

@@ -43,7 +43,7 @@ impl LandingOutcome {
 /// Physical worn volume of each main tire of a finished run, m³ — the one place that knows
 /// where the simulator reports it (`Summary::tires`, its tread heat and wear model integrated
 /// inside the RK4: Archard wear with the temperature-dependent hardness and the full slip
-/// velocity, MODEL.md §10). An error if the scenario ran with the tread model off.
+/// velocity, docs/model.md §10). An error if the scenario ran with the tread model off.
 pub fn physical_worn_volume_m3(run: &RunOutput) -> Result<PerWheel, LifeError> {
     let tires = run
         .summary

@@ -11,7 +11,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 
-/// The seven landing-condition classes of CAMPAIGNS.md C5/C7, in table order.
+/// The seven landing-condition classes of docs/campaigns.md C5/C7, in table order.
 pub const LIFE_CONDITIONS: [LandingCondition; 7] = [
     LandingCondition::DRY_CALM,
     LandingCondition::DRY_BUMP,
@@ -113,7 +113,7 @@ impl Dispersion {
 
 /// The nominal C5 scenario of a landing-condition class, built by campaign C5's own scenario
 /// builder ([`campaign::wear::scenario`](crate::sim::campaign::wear::scenario)) from the
-/// default scenario: the reference aircraft and settings (MODEL.md §3), steering active with
+/// default scenario: the reference aircraft and settings (docs/model.md §3), steering active with
 /// the differential brakes as stand-by, the runway and gust of the class, the tread model on,
 /// no failure — except with a steering failure: jam in place at 5 s, differential brakes after
 /// [`STEERING_FAILURE_LATENCY_S`]. Flight data at [`FLIGHT_DATA_RATE_HZ`]. The name is C5's

@@ -42,7 +42,7 @@ fn c5_scenarios_follow_the_campaign_definitions() {
         match (&s.gust, c.to_string().split('-').nth(1).unwrap()) {
             (Gust::None, "calm") => {}
             (Gust::Bump(p), "bump") | (Gust::Constant(p), "constant") => {
-                // U_de = 50 ft/s = 15.24 m/s (MODEL.md §4).
+                // U_de = 50 ft/s = 15.24 m/s (docs/model.md §4).
                 assert!((p.amplitude_m_s - 15.24).abs() < 1e-9);
             }
             (g, name) => panic!("{}: gust {g:?} for class {name}", s.name),
@@ -50,7 +50,7 @@ fn c5_scenarios_follow_the_campaign_definitions() {
         match (&s.control.failure, c.steering_failure) {
             (Failure::None, false) => {}
             (Failure::Steering { schedule, standby }, true) => {
-                // t_f = 5 s (MODEL.md §8.1), the thesis's longest latency t_l = 1 s.
+                // t_f = 5 s (docs/model.md §8.1), the thesis's longest latency t_l = 1 s.
                 assert!((schedule.time_s - 5.0).abs() < 1e-12);
                 assert!(matches!(
                     standby,
@@ -67,7 +67,7 @@ fn c5_scenarios_follow_the_campaign_definitions() {
 fn flight_data_record_captures_the_spin_up_energy() {
     // A wheel spun up from rest by tire friction at (nearly) constant ground speed dissipates in
     // the slip exactly the kinetic energy it gains: ½·J·(V/Re)² = ½·1.2·(50/0.25)² = 24.0 kJ per
-    // main tire (MODEL.md §10 [D]). The PHM's friction work over the spin-up, computed from the
+    // main tire (docs/model.md §10 [D]). The PHM's friction work over the spin-up, computed from the
     // 1 kHz record, must find it.
     let expected_j = 0.5 * 1.2 * (50.0_f64 / 0.25).powi(2);
     let calm = &nominal_landings()[0];
@@ -107,7 +107,7 @@ fn phm_estimate_matches_the_physical_simulation_per_c5_scenario() {
             r.scenario,
             r.tire
         );
-        // A landing wears a few cm³ at most from a main tire (MODEL.md §10): the comparison is
+        // A landing wears a few cm³ at most from a main tire (docs/model.md §10): the comparison is
         // between physically sized volumes, not two zeros.
         assert!(
             r.simulated_worn_m3 > 0.1e-6 && r.simulated_worn_m3 < 50e-6,
@@ -167,7 +167,7 @@ fn jet_life_follows_renewal_theory_and_is_reproducible() {
         (p.simulation.expected_landings - a.critical_volume_m3 / mean_wear).abs() < 1e-6,
         "{p:?}"
     );
-    // V_crit = 2π·R·w_tread·d_groove = 2π·0.2795·0.11·0.0065 m³ (MODEL.md §10).
+    // V_crit = 2π·R·w_tread·d_groove = 2π·0.2795·0.11·0.0065 m³ (docs/model.md §10).
     let v_crit = 2.0 * std::f64::consts::PI * 0.2795 * 0.11 * 0.0065;
     assert!((a.critical_volume_m3 - v_crit).abs() < 1e-3 * v_crit);
 

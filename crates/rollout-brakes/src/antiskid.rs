@@ -1,7 +1,7 @@
 //! Slip-ratio antiskid: a PI law on the slip ratio plus a derivative on the slip velocity,
 //! with anti-windup, touchdown, locked-wheel and low-speed protections and a gear-walk notch.
 //!
-//! # Control law (MODEL.md §7.4)
+//! # Control law (docs/model.md §7.4)
 //!
 //! Each main wheel has its own controller, sampled every `dt` (explicit in [`Antiskid::update`],
 //! zero-order hold between samples). With the ground-speed reference `V`, the wheel speed `ω`
@@ -35,7 +35,7 @@
 //! G(s) = g0 · a / ((s + a)(τ_p s + 1)),   g0 = K_b/(Re·Fz·k),   a = Re²·Fz·k/(J·V)
 //! ```
 //!
-//! (MODEL.md §7.3 numbers: g0 = 8.2e-9 /Pa, i.e. 1.2 MPa per 0.01 of slip, and
+//! (docs/model.md §7.3 numbers: g0 = 8.2e-9 /Pa, i.e. 1.2 MPa per 0.01 of slip, and
 //! a = 148 rad/s at 50 m/s dry, growing ∝ 1/V to 1,850 rad/s at 4 m/s). Two facts shape the
 //! design: the DC gain g0 does not depend on speed, and the high-frequency gain
 //! `g0·a = K_b·Re/(J·V)` does not depend on friction.
@@ -69,7 +69,7 @@
 //!   `locked_wheel_speed_ratio` (30 %) of its pair is released (`P_cmd = 0`) until it is back
 //!   above it; the PI restarts bumplessly from zero. It guards the differential channel only
 //!   if `locked_wheel_guards_differential` (default no: the differential brakes may lock a
-//!   wheel, MODEL.md §7.4).
+//!   wheel, docs/model.md §7.4).
 //! - **Low-speed hand-over**: below `hand_over_speed_m_s` (≈ 4 m/s) the antiskid stops
 //!   modulating. [`HandOver::HoldCommand`] (default) freezes the last modulated command
 //!   (still capped by the demand, so the pilot can only lower it); [`HandOver::PassDemand`]
@@ -83,14 +83,14 @@ use crate::notch::{NotchFilter, NotchParams};
 use crate::wheel::{MAIN_WHEEL_INERTIA_KG_M2, MAIN_WHEEL_ROLLING_RADIUS_M};
 use serde::{Deserialize, Serialize};
 
-/// Antiskid slip-ratio target λ*, – (0.05, MODEL.md §3 \[T\]).
+/// Antiskid slip-ratio target λ*, – (0.05, docs/model.md §3 \[T\]).
 pub const REFERENCE_SLIP_TARGET: f64 = 0.05;
 /// Controller sample time, s (1 kHz, docs/architecture.md \[E\]).
 pub const REFERENCE_SAMPLE_TIME_S: f64 = 1.0e-3;
-/// Static load of one main wheel used for the gain design, N (18,909, MODEL.md §2 \[T\]).
+/// Static load of one main wheel used for the gain design, N (18,909, docs/model.md §2 \[T\]).
 pub const DESIGN_LOAD_N: f64 = 18_909.0;
 /// Friction slope dμ/dλ at λ* on a dry runway used for the gain design, – (7.5: the Magic
-/// Formula's B·C·D = 7.52, MODEL.md §6.1 \[D\]).
+/// Formula's B·C·D = 7.52, docs/model.md §6.1 \[D\]).
 pub const DESIGN_FRICTION_SLOPE: f64 = 7.5;
 /// Low-frequency (PI) design crossover ω_f on the nominal dry wheel, rad/s (20 \[D\]).
 pub const DESIGN_PI_CROSSOVER_RAD_S: f64 = 20.0;
@@ -120,7 +120,7 @@ pub const REFERENCE_LOCKED_WHEEL_SPEED_RATIO: f64 = 0.3;
 pub const REFERENCE_LOCKED_WHEEL_MIN_SPEED_M_S: f64 = 12.0;
 /// Low-speed hand-over speed, m/s (≈ 4 \[S\]).
 pub const REFERENCE_HAND_OVER_SPEED_M_S: f64 = 4.0;
-/// Maximum slip target of the differential-brake channel λ_max,DB, – (1, MODEL.md §7.4 \[T\]).
+/// Maximum slip target of the differential-brake channel λ_max,DB, – (1, docs/model.md §7.4 \[T\]).
 pub const REFERENCE_MAX_DIFFERENTIAL_SLIP_TARGET: f64 = 1.0;
 /// Ground speed below which no slip is estimated (λ̂ = 0), m/s (0.1 \[E\]; far below any
 /// modulating speed, it only guards the division).
@@ -178,7 +178,7 @@ pub struct AntiskidParams {
 }
 
 impl AntiskidParams {
-    /// The reference antiskid of the main wheels (MODEL.md §7.4, gains from the design in the
+    /// The reference antiskid of the main wheels (docs/model.md §7.4, gains from the design in the
     /// module docs).
     ///
     /// ```

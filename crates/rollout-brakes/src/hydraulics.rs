@@ -1,6 +1,6 @@
 //! Hydraulic brake actuation (pressure lag, rate limit, saturation) and brake torque.
 //!
-//! First-order valve (default, MODEL.md §7.3):
+//! First-order valve (default, docs/model.md §7.3):
 //!
 //! ```text
 //! P_c = clamp(P_cmd, 0, P_max)
@@ -14,7 +14,7 @@
 //! Ṗ = clamp(Q, −R, +R)                   (0 while P ≥ P_max and Q > 0, or P ≤ 0 and Q < 0)
 //! ```
 //!
-//! Brake torque capacity: `T_b = K_b·max(0, P − P_ret)` (MODEL.md §7.3).
+//! Brake torque capacity: `T_b = K_b·max(0, P − P_ret)` (docs/model.md §7.3).
 //!
 //! Saturation. The first-order law never carries `P` outside `[0, P_max]` when started inside
 //! it (the target `P_c` is inside and a fixed-step RK4 of a stable first-order lag with
@@ -25,15 +25,15 @@
 use crate::error::{positive, BrakeError};
 use serde::{Deserialize, Serialize};
 
-/// Pressure lag time constant τ_p, s (0.03 s, MODEL.md §7.3 \[S\]\[E\]).
+/// Pressure lag time constant τ_p, s (0.03 s, docs/model.md §7.3 \[S\]\[E\]).
 pub const REFERENCE_TIME_CONSTANT_S: f64 = 0.03;
-/// Pressure rate limit, Pa/s (60 MPa/s, MODEL.md §7.3 \[S\]\[E\]).
+/// Pressure rate limit, Pa/s (60 MPa/s, docs/model.md §7.3 \[S\]\[E\]).
 pub const REFERENCE_RATE_LIMIT_PA_S: f64 = 60.0e6;
-/// Maximum (system) pressure P_max, Pa (20.7 MPa = 3,000 psi, MODEL.md §7.3 \[S\]).
+/// Maximum (system) pressure P_max, Pa (20.7 MPa = 3,000 psi, docs/model.md §7.3 \[S\]).
 pub const REFERENCE_MAX_PRESSURE_PA: f64 = 20.7e6;
-/// Return-spring (retraction) pressure P_ret, Pa (0.3 MPa, MODEL.md §7.3 \[E\]).
+/// Return-spring (retraction) pressure P_ret, Pa (0.3 MPa, docs/model.md §7.3 \[E\]).
 pub const REFERENCE_RETURN_PRESSURE_PA: f64 = 0.3e6;
-/// Torque gain K_b = n_f·μ_b·A_p·r_eff, N·m/Pa (2.9e-4, ≈ 6 kN·m at P_max, MODEL.md §7.3 \[E\]).
+/// Torque gain K_b = n_f·μ_b·A_p·r_eff, N·m/Pa (2.9e-4, ≈ 6 kN·m at P_max, docs/model.md §7.3 \[E\]).
 pub const REFERENCE_TORQUE_GAIN_NM_PER_PA: f64 = 2.9e-4;
 /// Natural frequency of the optional second-order valve, rad/s (2π·8 Hz \[E\]: a servo valve
 /// with a bandwidth comparable to the first-order lag's 1/τ_p ≈ 5.3 Hz).
@@ -45,10 +45,10 @@ pub const REFERENCE_VALVE_DAMPING_RATIO: f64 = 0.7;
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case", deny_unknown_fields)]
 pub enum ValveModel {
-    /// First-order lag with time constant `time_constant_s` (default, MODEL.md §7.3).
+    /// First-order lag with time constant `time_constant_s` (default, docs/model.md §7.3).
     FirstOrder,
     /// Second-order valve `ω_v²/(s² + 2ζ_v ω_v s + ω_v²)` with the same rate limit and bounds
-    /// (option, MODEL.md §7.3). `time_constant_s` is not used by it.
+    /// (option, docs/model.md §7.3). `time_constant_s` is not used by it.
     SecondOrder {
         /// Natural frequency ω_v, rad/s (default [`REFERENCE_VALVE_NATURAL_FREQUENCY_RAD_S`] \[E\]).
         natural_frequency_rad_s: f64,
@@ -87,7 +87,7 @@ pub struct BrakeParams {
 }
 
 impl BrakeParams {
-    /// The main-gear brake of the reference aircraft (MODEL.md §7.3).
+    /// The main-gear brake of the reference aircraft (docs/model.md §7.3).
     ///
     /// ```
     /// use rollout_brakes::{brake_torque_nm, BrakeParams};

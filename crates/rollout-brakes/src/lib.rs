@@ -11,7 +11,7 @@
 //! discrete controller with explicit state and explicit sample time; there is no clock, no
 //! global and no I/O.
 //!
-//! # Models (MODEL.md §7.2–7.4)
+//! # Models (docs/model.md §7.2–7.4)
 //!
 //! - [`hydraulics`]: `Ṗ = clamp((clamp(P_cmd, 0, P_max) − P)/τ_p, ±R)` with τ_p = 0.03 s,
 //!   R = 60 MPa/s, P_max = 20.7 MPa (a second-order valve is an option), and the torque
@@ -38,7 +38,7 @@
 //! [`project_wheel_speed`]. [`Antiskid::update`] is sampled between steps (1 kHz reference)
 //! and its pressure command is held across the RK4 stages.
 //!
-//! # Design notes (where MODEL.md is silent)
+//! # Design notes (where docs/model.md is silent)
 //!
 //! - Stiction: the hold is exact at ω = 0 (after the projection), with no hold band; the
 //!   rolling moment is a resisting moment like the brake and cannot reverse the wheel either.
@@ -56,7 +56,7 @@
 //! - The slip estimate is the raw `(V − ωRe)/V` from the supplied ground-speed reference,
 //!   through the notch; no slip is estimated below 0.1 m/s.
 //! - Not built: the optional brake-torque fade with temperature or speed (an extension in
-//!   MODEL.md §7.3); [`brake_torque_nm`] is the linear law.
+//!   docs/model.md §7.3); [`brake_torque_nm`] is the linear law.
 
 pub mod antiskid;
 mod error;

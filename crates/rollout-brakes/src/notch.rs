@@ -16,7 +16,7 @@
 use crate::error::{positive, BrakeError};
 use serde::{Deserialize, Serialize};
 
-/// Gear-walk frequency, Hz (≈ 15 Hz, MODEL.md §7.1 \[E\]).
+/// Gear-walk frequency, Hz (≈ 15 Hz, docs/model.md §7.1 \[E\]).
 pub const REFERENCE_GEAR_WALK_FREQUENCY_HZ: f64 = 15.0;
 /// Notch denominator damping ratio ζ, – (0.2 \[E\]: −3 dB width ≈ 0.4·f0 = 6 Hz, wide enough
 /// for the gear-walk frequency shifting with load, narrow enough to cost only 5° of phase at

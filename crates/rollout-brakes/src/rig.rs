@@ -15,9 +15,9 @@
 //!
 //! with `m_rig = n_wheels·mass_kg`. Rolling resistance acts as the moment `c_rr·Fz·Re` on the
 //! spinning wheel (it reaches the rig through the slip it causes). Everything is integrated
-//! with fixed-step RK4 (h = 1e-4 s, MODEL.md §3), ω projected to `≥ 0` and the pressure to
+//! with fixed-step RK4 (h = 1e-4 s, docs/model.md §3), ω projected to `≥ 0` and the pressure to
 //! `[0, P_max]` after each step; the antiskid is sampled every `sample_time_s` (zero-order
-//! hold). The rig stops at `stop_speed_m_s` (1 m/s, the taxi-speed stop condition of MODEL.md
+//! hold). The rig stops at `stop_speed_m_s` (1 m/s, the taxi-speed stop condition of docs/model.md
 //! §3) — below it the slip ratio, a quotient by V, stops being a useful variable.
 //!
 //! # Energy ledger
@@ -46,17 +46,17 @@ use serde::{Deserialize, Serialize};
 /// Share of the aircraft mass per braked main wheel, kg (4,536/2 = 2,268 \[D\]: the nose wheel
 /// is unbraked, so the two main wheels decelerate the whole aircraft).
 pub const REFERENCE_MASS_PER_WHEEL_KG: f64 = 4536.0 / 2.0;
-/// Static load of one main wheel, N (18,909, MODEL.md §2 \[T\]).
+/// Static load of one main wheel, N (18,909, docs/model.md §2 \[T\]).
 pub const REFERENCE_NORMAL_LOAD_N: f64 = 18_909.0;
-/// Rolling resistance coefficient, – (0.02, MODEL.md §6.4 \[E\]).
+/// Rolling resistance coefficient, – (0.02, docs/model.md §6.4 \[E\]).
 pub const REFERENCE_ROLLING_RESISTANCE_COEFFICIENT: f64 = 0.02;
-/// Initial (touchdown) speed, m/s (50, MODEL.md §3 \[T\]).
+/// Initial (touchdown) speed, m/s (50, docs/model.md §3 \[T\]).
 pub const REFERENCE_INITIAL_SPEED_M_S: f64 = 50.0;
-/// Stop speed (taxi speed), m/s (1, MODEL.md §3 \[T\]).
+/// Stop speed (taxi speed), m/s (1, docs/model.md §3 \[T\]).
 pub const REFERENCE_STOP_SPEED_M_S: f64 = 1.0;
-/// Integration step, s (1e-4, MODEL.md §3 \[T\]).
+/// Integration step, s (1e-4, docs/model.md §3 \[T\]).
 pub const REFERENCE_STEP_S: f64 = 1.0e-4;
-/// Slip above which a wheel counts as locked, – (0.9, MODEL.md §8.1 \[T\]).
+/// Slip above which a wheel counts as locked, – (0.9, docs/model.md §8.1 \[T\]).
 pub const REFERENCE_LOCK_SLIP: f64 = 0.9;
 /// Time cap of one rig run, s (120 \[E\]: a wet stop from 50 m/s takes ≈ 30 s).
 pub const REFERENCE_MAX_TIME_S: f64 = 120.0;
@@ -174,7 +174,7 @@ impl RigParams {
 }
 
 /// A longitudinal Magic Formula friction curve `μ(λ) = D·sin(C·atan(Bλ − E(Bλ − atan Bλ)))`
-/// (MODEL.md §6.1), a self-contained example of the caller-supplied curve.
+/// (docs/model.md §6.1), a self-contained example of the caller-supplied curve.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MagicFormulaCurve {

@@ -1,6 +1,6 @@
 //! Wheel spin dynamics with a stiction-safe treatment of the stopped (locked) wheel.
 //!
-//! MODEL.md §7.3: `J·ω̇ = Fx·Re − T_b·sgn(ω) − M_roll`. With the ground torque
+//! docs/model.md §7.3: `J·ω̇ = Fx·Re − T_b·sgn(ω) − M_roll`. With the ground torque
 //! `G = −Fx·Re` (a braking ground force, `Fx < 0`, spins the wheel up) and the resisting
 //! torque `C = T_b + M_roll` (brake capacity plus rolling moment, both magnitudes ≥ 0), the
 //! wheel only ever rolls forwards (`ω ≥ 0`) and
@@ -28,13 +28,13 @@
 use crate::error::{positive, BrakeError};
 use serde::{Deserialize, Serialize};
 
-/// Main wheel + tire + rotor spin inertia, kg·m² (1.2, MODEL.md §7.2 \[S\]\[E\]).
+/// Main wheel + tire + rotor spin inertia, kg·m² (1.2, docs/model.md §7.2 \[S\]\[E\]).
 pub const MAIN_WHEEL_INERTIA_KG_M2: f64 = 1.2;
-/// Main tire effective rolling radius Re, m (0.25, MODEL.md §7.2 \[S\]\[E\]).
+/// Main tire effective rolling radius Re, m (0.25, docs/model.md §7.2 \[S\]\[E\]).
 pub const MAIN_WHEEL_ROLLING_RADIUS_M: f64 = 0.25;
-/// Nose wheel + tire spin inertia, kg·m² (0.3, MODEL.md §7.2 \[S\]\[E\]).
+/// Nose wheel + tire spin inertia, kg·m² (0.3, docs/model.md §7.2 \[S\]\[E\]).
 pub const NOSE_WHEEL_INERTIA_KG_M2: f64 = 0.3;
-/// Nose tire effective rolling radius Re, m (0.185, MODEL.md §7.2 \[S\]\[E\]).
+/// Nose tire effective rolling radius Re, m (0.185, docs/model.md §7.2 \[S\]\[E\]).
 pub const NOSE_WHEEL_ROLLING_RADIUS_M: f64 = 0.185;
 
 /// Spin parameters of one wheel.
@@ -48,7 +48,7 @@ pub struct WheelParams {
 }
 
 impl WheelParams {
-    /// The main wheel of the reference aircraft (22x5.75-12 class, MODEL.md §7.2).
+    /// The main wheel of the reference aircraft (22x5.75-12 class, docs/model.md §7.2).
     ///
     /// ```
     /// use rollout_brakes::{wheel_acceleration, WheelParams};
@@ -64,7 +64,7 @@ impl WheelParams {
         }
     }
 
-    /// The nose wheel of the reference aircraft (16x4.4 class, MODEL.md §7.2).
+    /// The nose wheel of the reference aircraft (16x4.4 class, docs/model.md §7.2).
     pub fn reference_nose() -> Self {
         Self {
             inertia_kg_m2: NOSE_WHEEL_INERTIA_KG_M2,

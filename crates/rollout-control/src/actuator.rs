@@ -5,7 +5,7 @@
 //! RK4: the states implement `Add` and `Mul<f64>`), a projection applied after each step (the
 //! limits), and a convenience discrete update ([`step_steering`], [`step_rudder`]) that does both.
 //!
-//! Steering (MODEL.md §8 \[S\]\[E\]), for the command `u` clamped to the travel `[δmin, δmax]`:
+//! Steering (docs/model.md §8 \[S\]\[E\]), for the command `u` clamped to the travel `[δmin, δmax]`:
 //!
 //! ```text
 //! δ̇ = sat(ω, ±ω̇max)                      (rate limit 30°/s)
@@ -24,7 +24,7 @@
 //!   vehicle model (`caster_angle_rad`, clamped to the caster travel) through a fast first-order
 //!   lag `δ̇ = (δcaster − δ)/τc`; the rate limit does not apply.
 //!
-//! Rudder (MODEL.md §8 \[E\]): `δ̇r = (sat(u) − δr)/τr`, τr = 0.05 s, |δr| ≤ 10° \[T\].
+//! Rudder (docs/model.md §8 \[E\]): `δ̇r = (sat(u) − δr)/τr`, τr = 0.05 s, |δr| ≤ 10° \[T\].
 
 use core::ops::{Add, Mul};
 
@@ -55,7 +55,7 @@ pub(crate) fn finite_or(x: f64, fallback: f64) -> f64 {
     }
 }
 
-/// Parameters of the nose-wheel steering electromechanical actuator (MODEL.md §8).
+/// Parameters of the nose-wheel steering electromechanical actuator (docs/model.md §8).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SteeringActuatorParams {
@@ -79,7 +79,7 @@ pub struct SteeringActuatorParams {
 }
 
 impl SteeringActuatorParams {
-    /// The reference steering actuator: ωn = 2π·6 rad/s, ζ = 0.7, 30°/s, ±10° (MODEL.md §8),
+    /// The reference steering actuator: ωn = 2π·6 rad/s, ζ = 0.7, 30°/s, ±10° (docs/model.md §8),
     /// caster lag 0.02 s and caster travel ±45° \[E\].
     ///
     /// ```
@@ -379,7 +379,7 @@ pub fn step_steering(
     s
 }
 
-/// Parameters of the rudder actuator (MODEL.md §8, §5).
+/// Parameters of the rudder actuator (docs/model.md §8, §5).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RudderActuatorParams {

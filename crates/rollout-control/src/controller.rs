@@ -7,7 +7,7 @@ use crate::error::ControlError;
 use crate::failure::{ControlMode, FailureSchedule, Reconfiguration, EVENT_TIME_TOLERANCE_S};
 use crate::params::{ControllerParams, EnabledAxes};
 
-/// What the controller measures at a sample (SI units, runway/body frames of MODEL.md §1).
+/// What the controller measures at a sample (SI units, runway/body frames of docs/model.md §1).
 ///
 /// Under a left/right mirror, `lateral_offset_m`, `lateral_velocity_m_s`, `heading_rad`,
 /// `yaw_rate_rad_s` and `steering_angle_rad` change sign; time and speeds do not.
@@ -55,7 +55,7 @@ pub struct Commands {
     pub active_axes: EnabledAxes,
 }
 
-/// The nested-loop directional controller with its reconfiguration logic (MODEL.md §8, §8.1).
+/// The nested-loop directional controller with its reconfiguration logic (docs/model.md §8, §8.1).
 ///
 /// Per sample (call [`update`](Self::update) once every `sample_time_s`):
 ///

@@ -1,5 +1,5 @@
 //! Steering failure modes, the failure schedule, and the active/stand-by reconfiguration
-//! settings and modes (MODEL.md §8.1).
+//! settings and modes (docs/model.md §8.1).
 
 use serde::{Deserialize, Serialize};
 
@@ -11,7 +11,7 @@ use crate::error::{self, ControlError};
 /// (`t += 0.001`, rounding errors ~1e-13 s) still hits the sample the event falls on \[E\].
 pub const EVENT_TIME_TOLERANCE_S: f64 = 1e-9;
 
-/// How the nose-wheel steering actuator fails (MODEL.md §8.1 \[T\]).
+/// How the nose-wheel steering actuator fails (docs/model.md §8.1 \[T\]).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub enum SteeringFailureMode {
@@ -50,14 +50,14 @@ impl SteeringFailureMode {
 #[serde(deny_unknown_fields)]
 pub struct FailureSchedule {
     /// Failure time t_f, s (same clock as `Measurements::time_s`). Default 5.0 s \[E\]
-    /// (MODEL.md §8.1: the constant gust is at its plateau).
+    /// (docs/model.md §8.1: the constant gust is at its plateau).
     pub time_s: f64,
     /// Failure mode. Default jam in place \[T\].
     pub mode: SteeringFailureMode,
 }
 
 impl FailureSchedule {
-    /// The thesis's failure: jam in place at t_f = 5.0 s (MODEL.md §8.1 \[T\]\[E\]).
+    /// The thesis's failure: jam in place at t_f = 5.0 s (docs/model.md §8.1 \[T\]\[E\]).
     ///
     /// ```
     /// use rollout_control::{ActuatorMode, FailureSchedule};

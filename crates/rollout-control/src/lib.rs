@@ -1,5 +1,5 @@
 //! `rollout-control`: ground directional control laws — nested loops, allocation, actuators,
-//! steering failures and active/stand-by reconfiguration (MODEL.md §8, §8.1).
+//! steering failures and active/stand-by reconfiguration (docs/model.md §8, §8.1).
 //!
 //! # Architecture invariant
 //!
@@ -16,7 +16,7 @@
 //! (Stengel: +δr yaws nose left, Cnδr = −0.0698 /rad) and positive differential slip Δλ
 //! (right main wheel's slip target raised by Δλ, left one's lowered).
 //!
-//! # The loops (MODEL.md §8 \[T\]), sampled at `sample_time_s` (1 kHz default)
+//! # The loops (docs/model.md §8 \[T\]), sampled at `sample_time_s` (1 kHz default)
 //!
 //! ```text
 //! ground-path loop:  ψcmd = sat(−(ky·y + kv·ẏ), ±ψmax)
@@ -55,7 +55,7 @@
 //! Rudder: first order τ = 0.05 s \[E\], ±10° \[T\]. Each is a `Copy` state with a pure
 //! derivative, a projection (limits) after each step, and a discrete update.
 //!
-//! # Reconfiguration (MODEL.md §8.1)
+//! # Reconfiguration (docs/model.md §8.1)
 //!
 //! Steering active, differential brakes stand-by. [`Reconfiguration::FixedLatency`]: active at
 //! the first sample at or after t_f + t_l (t_l = 0: the failure sample). [`Reconfiguration::Monitor`]:
@@ -112,7 +112,7 @@
 //! # }
 //! ```
 //!
-//! # Design notes (choices where MODEL.md is silent)
+//! # Design notes (choices where docs/model.md is silent)
 //!
 //! - Heading loop PD with rate feedback on the measured yaw rate (no derivative kick, no
 //!   closed-loop zero); no integral terms (the thesis's loops are PD; a steady crosswind leaves

@@ -6,38 +6,38 @@ use serde::{Deserialize, Serialize};
 use crate::actuator::{RudderActuatorParams, SteeringActuatorParams};
 use crate::error::{self, ControlError};
 
-/// Reference aircraft yaw inertia Izz, kg·m² (MODEL.md §2, Stengel's Business Jet A) \[S\].
+/// Reference aircraft yaw inertia Izz, kg·m² (docs/model.md §2, Stengel's Business Jet A) \[S\].
 pub const REFERENCE_IZZ_KG_M2: f64 = 67_085.5;
-/// Sea-level ISA air density, kg/m³ (MODEL.md §2) \[S\].
+/// Sea-level ISA air density, kg/m³ (docs/model.md §2) \[S\].
 pub const SEA_LEVEL_AIR_DENSITY_KG_M3: f64 = 1.225;
-/// Reference wing area S, m² (MODEL.md §2) \[S\].
+/// Reference wing area S, m² (docs/model.md §2) \[S\].
 pub const REFERENCE_WING_AREA_M2: f64 = 21.5;
-/// Reference wing span b, m (MODEL.md §2) \[S\].
+/// Reference wing span b, m (docs/model.md §2) \[S\].
 pub const REFERENCE_SPAN_M: f64 = 10.4;
-/// Rudder yaw-moment derivative Cnδr, 1/rad (MODEL.md §5; negative: +δr yaws nose left) \[S\].
+/// Rudder yaw-moment derivative Cnδr, 1/rad (docs/model.md §5; negative: +δr yaws nose left) \[S\].
 pub const REFERENCE_CN_DELTA_R_PER_RAD: f64 = -0.0698;
-/// Nose gear distance ahead of the CG, ln, m (MODEL.md §2) \[T\].
+/// Nose gear distance ahead of the CG, ln, m (docs/model.md §2) \[T\].
 pub const REFERENCE_NOSE_ARM_M: f64 = 4.19;
-/// Static nose-wheel load, N (MODEL.md §2) \[T\].
+/// Static nose-wheel load, N (docs/model.md §2) \[T\].
 pub const REFERENCE_NOSE_LOAD_N: f64 = 6_679.0;
-/// Static load on each main wheel, N (MODEL.md §2) \[T\].
+/// Static load on each main wheel, N (docs/model.md §2) \[T\].
 pub const REFERENCE_MAIN_LOAD_N: f64 = 18_909.0;
-/// Nominal main half-track at full strut extension, m (MODEL.md §2) \[T\].
+/// Nominal main half-track at full strut extension, m (docs/model.md §2) \[T\].
 pub const REFERENCE_HALF_TRACK_M: f64 = 1.255;
 /// Nose cornering stiffness per unit load at the static load, 1/rad: Cα(6,679 N)/6,679 N
-/// (MODEL.md §6.2 check) \[D\].
+/// (docs/model.md §6.2 check) \[D\].
 pub const REFERENCE_NOSE_CORNERING_PER_RAD: f64 = 6.72;
 /// Initial slope of the dry main-gear longitudinal friction curve, μ per unit slip: B·C·D
-/// (MODEL.md §6.1 check) \[D\].
+/// (docs/model.md §6.1 check) \[D\].
 pub const REFERENCE_SLIP_FORCE_SLOPE: f64 = 7.52;
 /// Largest heading-loop damping ratio a [`LoopDesign`] accepts (beyond it the loop is
 /// sluggish and the pole-placement formulas lose meaning) \[E\].
 pub const MAX_DESIGN_DAMPING: f64 = 2.0;
-/// Touchdown speed, m/s (MODEL.md §3) \[T\]: the speed the path loop is designed at.
+/// Touchdown speed, m/s (docs/model.md §3) \[T\]: the speed the path loop is designed at.
 pub const REFERENCE_DESIGN_SPEED_M_S: f64 = 50.0;
-/// Differential-brake yaw-moment authority M_DB,max = 0.8·18,909·1.605 N·m (MODEL.md §8) \[T\]\[D\].
+/// Differential-brake yaw-moment authority M_DB,max = 0.8·18,909·1.605 N·m (docs/model.md §8) \[T\]\[D\].
 pub const DIFFERENTIAL_BRAKE_AUTHORITY_NM: f64 = 24_279.0;
-/// Nose-wheel steering yaw-moment authority M_S,max = 0.8·6,679·4.19 N·m (MODEL.md §8) \[T\]\[D\].
+/// Nose-wheel steering yaw-moment authority M_S,max = 0.8·6,679·4.19 N·m (docs/model.md §8) \[T\]\[D\].
 pub const STEERING_AUTHORITY_NM: f64 = 22_388.0;
 
 /// One command axis of the directional controller.
@@ -328,7 +328,7 @@ pub struct AllocationParams {
     /// airspeed the rudder command saturates instead of diverging. Default 61.25 Pa (q at
     /// 10 m/s) \[E\].
     pub min_dynamic_pressure_pa: f64,
-    /// Nose cornering stiffness per unit nose load, 1/rad. Default 6.72 \[D\] (MODEL.md §6.2).
+    /// Nose cornering stiffness per unit nose load, 1/rad. Default 6.72 \[D\] (docs/model.md §6.2).
     pub nose_cornering_per_rad: f64,
     /// Nose-wheel load assumed by the allocation, N. Default 6,679 (static) \[T\].
     pub nose_load_n: f64,
@@ -340,7 +340,7 @@ pub struct AllocationParams {
     pub main_load_n: f64,
     /// Main half-track, m. Default 1.255 (struts extended) \[T\].
     pub half_track_m: f64,
-    /// Differential slip limit λ_max,DB: |Δλ| ≤ this, in (0, 1]. Default 1 \[T\] (MODEL.md §7.4).
+    /// Differential slip limit λ_max,DB: |Δλ| ≤ this, in (0, 1]. Default 1 \[T\] (docs/model.md §7.4).
     pub max_differential_slip: f64,
 }
 

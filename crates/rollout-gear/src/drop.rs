@@ -33,7 +33,7 @@ pub struct DropTestConfig {
     /// Wing lift during the impact as a fraction of the dropped weight (M + m_u)·g, acting on
     /// the sprung mass, in [0, 1.5]. Default 1.0 (lift = weight, CS 25.473 / 25.723) \[S\].
     pub lift_ratio: f64,
-    /// Gravity, m/s². Default 9.80665 \[S\] (MODEL.md §2).
+    /// Gravity, m/s². Default 9.80665 \[S\] (docs/model.md §2).
     pub gravity_m_s2: f64,
     /// Simulated time after first contact, s. Default 0.6 \[E\]: compression, rebound and
     /// top-out of a 1–3 m/s drop of the reference legs.

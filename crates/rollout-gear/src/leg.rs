@@ -10,26 +10,26 @@ use core::ops::{Add, Mul};
 use serde::{Deserialize, Serialize};
 
 /// CG height above the ground with the struts fully extended and the tires just touching
-/// (unloaded), m \[E\] (MODEL.md §2).
+/// (unloaded), m \[E\] (docs/model.md §2).
 pub const CG_HEIGHT_STRUTS_EXTENDED_M: f64 = 1.40;
 /// Depth of every gear attachment (trunnion) below the CG, body z, m \[E\]: at the lower skin of
 /// a low wing / the fuselage keel of a light business jet. With
 /// [`CG_HEIGHT_STRUTS_EXTENDED_M`] it fixes the extended lengths (see
 /// [`GearLegParams::reference_main`]).
 pub const ATTACHMENT_DEPTH_BELOW_CG_M: f64 = 0.40;
-/// Nose-gear distance ahead of the CG, ln, m \[T\] (MODEL.md §2).
+/// Nose-gear distance ahead of the CG, ln, m \[T\] (docs/model.md §2).
 pub const NOSE_GEAR_AHEAD_OF_CG_M: f64 = 4.19;
-/// Main-gear distance behind the CG, lm, m \[D\] (MODEL.md §2, static moment balance).
+/// Main-gear distance behind the CG, lm, m \[D\] (docs/model.md §2, static moment balance).
 pub const MAIN_GEAR_BEHIND_CG_M: f64 = 0.740;
-/// Main-gear unsprung mass (strut lower part, wheel, tire, brake), kg \[E\] (MODEL.md §7.1).
+/// Main-gear unsprung mass (strut lower part, wheel, tire, brake), kg \[E\] (docs/model.md §7.1).
 pub const MAIN_UNSPRUNG_MASS_KG: f64 = 40.0;
-/// Nose-gear unsprung mass, kg \[E\] (MODEL.md §7.1).
+/// Nose-gear unsprung mass, kg \[E\] (docs/model.md §7.1).
 pub const NOSE_UNSPRUNG_MASS_KG: f64 = 15.0;
-/// Static normal load on each main wheel, N \[T\] (MODEL.md §2).
+/// Static normal load on each main wheel, N \[T\] (docs/model.md §2).
 pub const MAIN_STATIC_LOAD_N: f64 = 18_909.0;
-/// Static normal load on the nose wheel, N \[T\] (MODEL.md §2).
+/// Static normal load on the nose wheel, N \[T\] (docs/model.md §2).
 pub const NOSE_STATIC_LOAD_N: f64 = 6_679.0;
-/// Standard gravity, m/s² (MODEL.md §2).
+/// Standard gravity, m/s² (docs/model.md §2).
 pub const STANDARD_GRAVITY_M_S2: f64 = 9.80665;
 
 /// Parameters of one gear leg.
@@ -53,7 +53,7 @@ pub struct GearLegParams {
     pub strut: StrutParams,
     /// The tire's vertical spring-damper and unloaded radius.
     pub tire: TireSpringParams,
-    /// Unsprung mass between strut and tire, kg. Main 40, nose 15 \[E\] (MODEL.md §7.1).
+    /// Unsprung mass between strut and tire, kg. Main 40, nose 15 \[E\] (docs/model.md §7.1).
     pub unsprung_mass_kg: f64,
     /// Attachment point from the CG in body axes (x forward, y right, z down), m.
     /// Main (right leg) [−0.740, +1.255, 0.40], nose [4.19, 0, 0.40]: x from ln \[T\] / lm \[D\],
@@ -180,7 +180,7 @@ pub struct StaticEquilibrium {
 }
 
 impl GearLegParams {
-    /// The reference aircraft's right main gear (MODEL.md §2, §7.1, §7.2): the main strut,
+    /// The reference aircraft's right main gear (docs/model.md §2, §7.1, §7.2): the main strut,
     /// the 22x5.75-12 tire, 40 kg unsprung, tripod track 1.255 → 1.605 m, no gear walk.
     ///
     /// Geometry derivation \[D\]: struts extended and tires touching unloaded, the CG is

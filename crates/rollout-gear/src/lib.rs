@@ -10,7 +10,7 @@
 //! [`leg_derivative`] with the attachment point's motion and integrates [`GearLegState`] with
 //! its own integrator; [`drop_test`] is this crate's own small rig (private fixed-step RK4).
 //!
-//! # Model (MODEL.md §7.1–7.2)
+//! # Model (docs/model.md §7.1–7.2)
 //!
 //! The strut axis is treated as vertical (1-D); heights are above the ground, up positive.
 //! The leg is airframe attachment → strut → unsprung mass m_u → tire spring → ground:
@@ -28,7 +28,7 @@
 //! - tripod half-track linear in stroke, 1.255 m extended → 1.605 m compressed \[T\];
 //! - gear walk: fore-aft spring-damper on m_u, ≈ 15 Hz, ζ ≈ 0.05 \[E\].
 //!
-//! References: MODEL.md §2 (loads, geometry, g = 9.80665 m/s²), §7.1 (strut, tire spring,
+//! References: docs/model.md §2 (loads, geometry, g = 9.80665 m/s²), §7.1 (strut, tire spring,
 //! unsprung masses, tripod, gear walk), §7.2 (tire sizes); N. S. Currey, *Aircraft Landing
 //! Gear Design: Principles and Practices*, AIAA 1988, ch. 5 (oleo sizing and shock-absorber
 //! efficiency).
@@ -61,11 +61,11 @@
 //!   assumption, CS 25.473 / CS 25.723). Shock-absorber efficiency = ∫F_s ds up to the maximum
 //!   stroke / (peak strut force × maximum stroke); load factor = peak tire load / (M·g).
 //!   The default dropped mass is the leg's static tire load / g (conservative by m_u).
-//! - **No rebound orifice** in the presets (MODEL.md §7.1 makes it optional): with lift =
+//! - **No rebound orifice** in the presets (docs/model.md §7.1 makes it optional): with lift =
 //!   weight a 3 m/s main-gear drop rebounds at 1.4 m/s and the strut tops out on its extension
 //!   stop (a short stop-force spike on the unsprung mass); set
 //!   [`StrutParams::rebound_orifice_area_m2`] to study snubbing.
-//! - **\[E\] presets kept as MODEL.md gives them**: the main gear meets the design drop
+//! - **\[E\] presets kept as docs/model.md gives them**: the main gear meets the design drop
 //!   (below). The nose strut carrying its full static-load mass bottoms at 3 m/s with lift =
 //!   weight; it absorbs 2 m/s within its stroke. A nose-only 3 m/s drop at that mass is not a
 //!   design case (the nose touches down after the mains, at a lower sink rate), so its values

@@ -1,4 +1,4 @@
-//! The oleo-pneumatic shock absorber (MODEL.md §7.1): polytropic air spring, orifice damping,
+//! The oleo-pneumatic shock absorber (docs/model.md §7.1): polytropic air spring, orifice damping,
 //! smooth seal friction and penalty end stops, with the dissipated powers for energy audits.
 
 use crate::error::{in_range, non_negative, positive, GearError};
@@ -12,7 +12,7 @@ const ISOTHERMAL_EPS: f64 = 1e-12;
 /// each time: 200 iterations reach machine precision from any finite bracket).
 const STATIC_SOLVER_ITERATIONS: usize = 200;
 
-/// Parameters of one oleo-pneumatic strut (MODEL.md §7.1).
+/// Parameters of one oleo-pneumatic strut (docs/model.md §7.1).
 ///
 /// Stroke `s` is measured from full extension (s = 0) towards full compression
 /// (s = `max_stroke_m`); forces are compressive-positive (a positive strut force pushes the
@@ -28,7 +28,7 @@ const STATIC_SOLVER_ITERATIONS: usize = 200;
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StrutParams {
-    /// Air-piston area A_a, m². Main 2.4e-3, nose 1.0e-3 \[E\] (MODEL.md §7.1).
+    /// Air-piston area A_a, m². Main 2.4e-3, nose 1.0e-3 \[E\] (docs/model.md §7.1).
     pub air_area_m2: f64,
     /// Hydraulic (oil-piston) area A_h, m². Equal to A_a by default: main 2.4e-3, nose 1.0e-3 \[E\].
     pub hydraulic_area_m2: f64,
@@ -39,7 +39,7 @@ pub struct StrutParams {
     /// Maximum stroke s_max (full compression), m. Main 0.22, nose 0.20 \[E\].
     pub max_stroke_m: f64,
     /// Polytropic index n of the gas, in [1, 1.4]. Default 1.1 (slow, near-isothermal
-    /// compression); 1.3–1.4 for impacts \[E\] (MODEL.md §7.1).
+    /// compression); 1.3–1.4 for impacts \[E\] (docs/model.md §7.1).
     pub polytropic_index: f64,
     /// Hydraulic-oil density ρ, kg/m³. Default 850 \[S\] (MIL-PRF-5606 class oil).
     pub oil_density_kg_m3: f64,
@@ -49,7 +49,7 @@ pub struct StrutParams {
     /// static load at 2.5 m/s stroke rate).
     pub orifice_area_m2: f64,
     /// Net orifice area in extension (rebound), m²; `None` = the compression orifice is used
-    /// both ways. Default `None` \[E\] (MODEL.md §7.1: the separate rebound orifice is optional).
+    /// both ways. Default `None` \[E\] (docs/model.md §7.1: the separate rebound orifice is optional).
     pub rebound_orifice_area_m2: Option<f64>,
     /// Seal-friction coefficient μ_seal (friction force / air-spring force), in [0, 1).
     /// Default 0.05 \[E\].
@@ -95,7 +95,7 @@ pub struct StrutForces {
 }
 
 impl StrutParams {
-    /// The reference aircraft's main-gear strut (MODEL.md §7.1, all \[E\] unless noted).
+    /// The reference aircraft's main-gear strut (docs/model.md §7.1, all \[E\] unless noted).
     ///
     /// ```
     /// let strut = rollout_gear::StrutParams::reference_main();
@@ -120,7 +120,7 @@ impl StrutParams {
         }
     }
 
-    /// The reference aircraft's nose-gear strut (MODEL.md §7.1, all \[E\] unless noted).
+    /// The reference aircraft's nose-gear strut (docs/model.md §7.1, all \[E\] unless noted).
     ///
     /// ```
     /// let strut = rollout_gear::StrutParams::reference_nose();
@@ -276,7 +276,7 @@ impl StrutParams {
     }
 
     /// Every force of the strut at stroke `s` and stroke rate `ṡ` (compression positive),
-    /// with the dissipated powers (MODEL.md §7.1):
+    /// with the dissipated powers (docs/model.md §7.1):
     ///
     /// - F_air = p0·A_a·(V0/(V0 − A_a·s))^n
     /// - F_oil = ρ·A_h³/(2·(Cd·A_n)²)·ṡ·|ṡ|

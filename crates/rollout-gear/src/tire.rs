@@ -1,4 +1,4 @@
-//! The tire's vertical spring-damper (MODEL.md §7.1–7.2): pushes only, never pulls.
+//! The tire's vertical spring-damper (docs/model.md §7.1–7.2): pushes only, never pulls.
 
 use crate::error::{non_negative, positive, GearError};
 use serde::{Deserialize, Serialize};
@@ -15,18 +15,18 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TireSpringParams {
-    /// Vertical stiffness k_t, N/m. Main 0.80e6, nose 0.35e6 \[S\]\[E\] (MODEL.md §7.1).
+    /// Vertical stiffness k_t, N/m. Main 0.80e6, nose 0.35e6 \[S\]\[E\] (docs/model.md §7.1).
     pub stiffness_n_m: f64,
-    /// Vertical damping c_t, N·s/m. Default 2.0e3 on both gears \[S\]\[E\] (MODEL.md §7.1).
+    /// Vertical damping c_t, N·s/m. Default 2.0e3 on both gears \[S\]\[E\] (docs/model.md §7.1).
     pub damping_n_s_m: f64,
     /// Unloaded tire radius (half the outside diameter), m. Main 0.559/2 = 0.2795
-    /// (22x5.75-12), nose 0.406/2 = 0.203 (16x4.4) \[S\] (MODEL.md §7.2).
+    /// (22x5.75-12), nose 0.406/2 = 0.203 (16x4.4) \[S\] (docs/model.md §7.2).
     pub unloaded_radius_m: f64,
 }
 
-/// Main-tire outside diameter, m \[S\] (MODEL.md §7.2, 22x5.75-12 class).
+/// Main-tire outside diameter, m \[S\] (docs/model.md §7.2, 22x5.75-12 class).
 pub const MAIN_TIRE_OUTSIDE_DIAMETER_M: f64 = 0.559;
-/// Nose-tire outside diameter, m \[S\] (MODEL.md §7.2, 16x4.4 class).
+/// Nose-tire outside diameter, m \[S\] (docs/model.md §7.2, 16x4.4 class).
 pub const NOSE_TIRE_OUTSIDE_DIAMETER_M: f64 = 0.406;
 
 /// The tire's vertical force and its damping dissipation at one instant.

@@ -1,12 +1,12 @@
 //! Main-gear wheel-track geometry: a fixed half-track or the tripod gear whose half-track grows
-//! with stroke (MODEL.md §2, §7.1).
+//! with stroke (docs/model.md §2, §7.1).
 
 use crate::error::{non_negative, GearError};
 use serde::{Deserialize, Serialize};
 
-/// Main half-track at full extension, m \[T\] (MODEL.md §2: nominal 1.255 m).
+/// Main half-track at full extension, m \[T\] (docs/model.md §2: nominal 1.255 m).
 pub const MAIN_HALF_TRACK_EXTENDED_M: f64 = 1.255;
-/// Main half-track at full compression of the tripod gear, m \[T\] (MODEL.md §2: +0.35 m).
+/// Main half-track at full compression of the tripod gear, m \[T\] (docs/model.md §2: +0.35 m).
 pub const MAIN_HALF_TRACK_COMPRESSED_M: f64 = 1.605;
 
 /// How the lateral position of the contact point (the half-track) depends on the stroke.

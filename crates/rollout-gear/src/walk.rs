@@ -1,5 +1,5 @@
 //! Gear walk: the optional fore-aft compliance of the axle that brake torque excites
-//! (MODEL.md §7.1).
+//! (docs/model.md §7.1).
 
 use crate::error::{in_range, positive, GearError};
 use serde::{Deserialize, Serialize};
@@ -19,9 +19,9 @@ use serde::{Deserialize, Serialize};
 #[serde(deny_unknown_fields)]
 pub struct GearWalkParams {
     /// Natural frequency of the fore-aft axle mode with the unsprung mass, Hz.
-    /// Default 15 \[E\] (MODEL.md §7.1).
+    /// Default 15 \[E\] (docs/model.md §7.1).
     pub natural_frequency_hz: f64,
-    /// Damping ratio ζ of that mode, in [0, 1]. Default 0.05 \[E\] (MODEL.md §7.1).
+    /// Damping ratio ζ of that mode, in [0, 1]. Default 0.05 \[E\] (docs/model.md §7.1).
     pub damping_ratio: f64,
 }
 

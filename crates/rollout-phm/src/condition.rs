@@ -1,7 +1,7 @@
 //! Landing-condition classes (runway × gust × steering failure) and their names.
 //!
 //! A condition is written `<runway>-<gust>[-steering-failure]`, e.g. `dry-calm`, `wet-bump`,
-//! `dry-constant-steering-failure` (CAMPAIGNS.md C7). The composition that simulates a jet life
+//! `dry-constant-steering-failure` (docs/campaigns.md C7). The composition that simulates a jet life
 //! maps each field to a scenario: the runway to the surface, the gust class to the gust profile
 //! and the failure flag to a steering-failure schedule.
 
@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::PhmError;
 use crate::record::RunwayCondition;
 
-/// Lateral gust class of a landing (MODEL.md §4).
+/// Lateral gust class of a landing (docs/model.md §4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum GustClass {

@@ -2,10 +2,10 @@
 //!
 //! Per sample, with ground speed V, wheel speed ω, rolling radius Re and normal load Fz:
 //!
-//! - slip velocity v_s = V − ω·Re, slip ratio λ = v_s / V (MODEL.md §1 sign convention);
+//! - slip velocity v_s = V − ω·Re, slip ratio λ = v_s / V (docs/model.md §1 sign convention);
 //! - friction power P_f = μ(|λ|)·Fz·|v_s| = μ(|λ|)·Fz·|λ|·V, with μ the reduced Magic-Formula
 //!   curve of the runway condition ([`MagicFormulaCurve`]);
-//! - Archard wear rate q = (k_w / H_ref)·Fz·|v_s| (MODEL.md §10 with the hardness frozen at its
+//! - Archard wear rate q = (k_w / H_ref)·Fz·|v_s| (docs/model.md §10 with the hardness frozen at its
 //!   room-temperature value H_ref).
 //!
 //! Friction work W = ∫ P_f dt and worn volume ΔV = ∫ q dt are integrated with the trapezoidal
@@ -40,14 +40,14 @@ pub const DEFAULT_MIN_GROUND_SPEED_M_S: f64 = 1.0;
 pub const DEFAULT_SPIN_UP_END_SLIP: f64 = 0.02;
 
 /// Brake pressure above which a sample counts as braked, Pa \[E\] (the brake retraction pressure
-/// P_ret = 0.3 MPa of MODEL.md §7.3).
+/// P_ret = 0.3 MPa of docs/model.md §7.3).
 pub const DEFAULT_BRAKE_ON_PRESSURE_PA: f64 = 0.3e6;
 
 /// Slip ratio above which a wheel counts as locked (after spin-up), − \[E\].
 pub const DEFAULT_LOCKED_SLIP: f64 = 0.9;
 
 /// Gent's relation E(S) = 0.0981·(56 + 7.62336·S)/(0.137505·(254 − 2.54·S)) MPa, returned in Pa
-/// (MODEL.md §10 \[S\]); valid for 0 ≤ S < 100 Shore A.
+/// (docs/model.md §10 \[S\]); valid for 0 ≤ S < 100 Shore A.
 ///
 /// ```
 /// let h = rollout_phm::gent_modulus_pa(62.0);

@@ -37,11 +37,11 @@ pub const DEFAULT_RUL_HORIZON_LANDINGS: u64 = 100_000;
 /// Default Liu–West kernel bandwidth after resampling, − \[E\] (Liu & West 2001 use
 /// h² = 1 − ((3δ − 1)/(2δ))² ≈ 0.005–0.02 for discount factors δ = 0.95–0.99).
 pub const DEFAULT_KERNEL_BANDWIDTH: f64 = 0.1;
-/// Main-tire tread band width w_tread, m \[E\] (MODEL.md §10).
+/// Main-tire tread band width w_tread, m \[E\] (docs/model.md §10).
 pub const MAIN_TREAD_WIDTH_M: f64 = 0.11;
-/// Main-tire groove depth when new d_groove, m \[E\] (MODEL.md §10).
+/// Main-tire groove depth when new d_groove, m \[E\] (docs/model.md §10).
 pub const MAIN_GROOVE_DEPTH_M: f64 = 6.5e-3;
-/// Main-tire outside radius R, m \[S\] (22x5.75-12, 0.559 m diameter, MODEL.md §7.2).
+/// Main-tire outside radius R, m \[S\] (22x5.75-12, 0.559 m diameter, docs/model.md §7.2).
 pub const MAIN_OUTSIDE_RADIUS_M: f64 = 0.2795;
 
 /// Converts tread depth to worn volume: V = A_band·(d_new − d), A_band = 2π·R·w_tread.
@@ -55,11 +55,11 @@ pub struct TreadGauge {
 }
 
 impl TreadGauge {
-    /// The main tire of MODEL.md §7.2/§10: d_new 6.5 mm, A_band = 2π·0.2795 m·0.11 m.
+    /// The main tire of docs/model.md §7.2/§10: d_new 6.5 mm, A_band = 2π·0.2795 m·0.11 m.
     ///
     /// ```
     /// let g = rollout_phm::TreadGauge::reference_main();
-    /// // Critical volume ≈ 2π·R·w·d ≈ 1.26e-3 m³ (MODEL.md §10).
+    /// // Critical volume ≈ 2π·R·w·d ≈ 1.26e-3 m³ (docs/model.md §10).
     /// assert!((g.critical_volume_m3() - 1.2557e-3).abs() < 1e-6);
     /// ```
     pub fn reference_main() -> Self {

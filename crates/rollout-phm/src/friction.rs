@@ -1,6 +1,6 @@
 //! The reduced tire model of the PHM estimator: the thesis's longitudinal Magic-Formula curve.
 //!
-//! μ(λ) = D·sin(C·atan(B·λ − E·(B·λ − atan(B·λ)))), Sh = Sv = 0 (MODEL.md §6.1, thesis
+//! μ(λ) = D·sin(C·atan(B·λ − E·(B·λ − atan(B·λ)))), Sh = Sv = 0 (docs/model.md §6.1, thesis
 //! Table 2.1 \[T\]). It is **re-implemented here** rather than taken from `rollout-tire`, because a
 //! focused crate may not depend on another `rollout-*` crate, and because the on-board model is
 //! deliberately reduced: pure longitudinal slip, no combined slip, no load or speed dependence.
@@ -41,7 +41,7 @@ impl MagicFormulaCurve {
     ///
     /// ```
     /// let dry = rollout_phm::MagicFormulaCurve::thesis_dry();
-    /// assert!((dry.mu(0.05) - 0.393).abs() < 1e-3); // MODEL.md §6.1 check value [D]
+    /// assert!((dry.mu(0.05) - 0.393).abs() < 1e-3); // docs/model.md §6.1 check value [D]
     /// ```
     pub fn thesis_dry() -> Self {
         Self {
@@ -56,7 +56,7 @@ impl MagicFormulaCurve {
     ///
     /// ```
     /// let wet = rollout_phm::MagicFormulaCurve::thesis_wet();
-    /// assert!((wet.mu(0.05) - 0.274).abs() < 1e-3); // MODEL.md §6.1 check value [D]
+    /// assert!((wet.mu(0.05) - 0.274).abs() < 1e-3); // docs/model.md §6.1 check value [D]
     /// ```
     pub fn thesis_wet() -> Self {
         Self {

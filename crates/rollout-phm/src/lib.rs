@@ -11,13 +11,13 @@
 //! # The on-board PHM model ([`PhmModel`])
 //!
 //! From ground speed V, wheel speed ω (rolling radius Re) and normal load Fz, per sample:
-//! slip velocity v_s = V − ω·Re and slip ratio λ = v_s/V (MODEL.md §1). With the thesis
+//! slip velocity v_s = V − ω·Re and slip ratio λ = v_s/V (docs/model.md §1). With the thesis
 //! Magic-Formula curve μ(λ) = D·sin(C·atan(B·λ − E·(B·λ − atan(B·λ)))) of the runway condition
 //! (Table 2.1 \[T\]: dry B 6.5, C 1.346, D 0.86, E −4.0; wet B 10.5, C 1.323, D 0.43, E −1.2,
 //! re-implemented in [`MagicFormulaCurve`] because this crate may not depend on `rollout-tire`):
 //!
 //! - friction work W = ∫ μ(|λ|)·Fz·|λ|·V dt (includes the touchdown spin-up, where λ starts at 1);
-//! - worn volume ΔV = (k_w / H_ref)·∫ Fz·|v_s| dt (Archard, MODEL.md §10, with the hardness
+//! - worn volume ΔV = (k_w / H_ref)·∫ Fz·|v_s| dt (Archard, docs/model.md §10, with the hardness
 //!   frozen at its room-temperature value H_ref; the physical model's H falls with temperature,
 //!   so this reduced model under-predicts hot-tread wear — its error is measured against the
 //!   simulation in campaign C6).
@@ -29,7 +29,7 @@
 //!
 //! A jet life is a sequence of landings whose conditions ([`LandingCondition`]: runway × gust ×
 //! steering failure, named like `dry-calm` or `dry-constant-steering-failure`) are drawn from a
-//! [`LandingMix`] (default [`LandingMix::c7_default`], CAMPAIGNS.md C7; also dry- and
+//! [`LandingMix`] (default [`LandingMix::c7_default`], docs/campaigns.md C7; also dry- and
 //! wet-climate presets). Each condition has a per-landing wear ([`WearDistribution`]: a constant,
 //! a normal law, or the samples of dispersed simulations). A [`LifeModel`] joins the critical
 //! volume, the mix and the wear table:

@@ -238,7 +238,7 @@ impl RulDistribution {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LifeModel {
-    /// Critical (removal) worn volume V_crit, m³ (> 0; ≈ 2π·R·w_tread·d_groove, MODEL.md §10).
+    /// Critical (removal) worn volume V_crit, m³ (> 0; ≈ 2π·R·w_tread·d_groove, docs/model.md §10).
     pub critical_volume_m3: f64,
     /// Landing-condition mix.
     pub mix: LandingMix,

@@ -46,7 +46,7 @@ impl LandingMix {
         Ok(mix)
     }
 
-    /// CAMPAIGNS.md C7 default mix \[E\] (the thesis's own percentages are not available):
+    /// docs/campaigns.md C7 default mix \[E\] (the thesis's own percentages are not available):
     /// dry-calm 55 %, dry-bump 20 %, dry-constant 10 %, wet-calm 8 %, wet-bump 4 %,
     /// wet-constant 2 %, dry-constant-steering-failure 1 %.
     ///

@@ -58,7 +58,7 @@ pub struct TireChannel {
     /// Tire position name (e.g. `main-left`), echoed in the estimate.
     pub name: String,
     /// Effective rolling radius Re used to turn wheel speed into a circumferential speed, m
-    /// (> 0; 0.25 m main, 0.185 m nose, MODEL.md §7.2 \[S\]\[E\]).
+    /// (> 0; 0.25 m main, 0.185 m nose, docs/model.md §7.2 \[S\]\[E\]).
     pub rolling_radius_m: f64,
     /// Wheel spin rate from the wheel-speed transducer, rad/s, ≥ 0.
     pub wheel_speed_rad_s: Vec<f64>,

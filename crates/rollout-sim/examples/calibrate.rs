@@ -1,4 +1,4 @@
-//! The calibration search against thesis Table 3.1, dry runway, bump gust (CAMPAIGNS.md):
+//! The calibration search against thesis Table 3.1, dry runway, bump gust (docs/campaigns.md):
 //! coordinate descent over the calibration parameters inside their ranges
 //! (`rollout_sim::calibration::RANGES`), each candidate evaluated by the five C2 runs of the
 //! calibration condition, candidates run in parallel with rayon.

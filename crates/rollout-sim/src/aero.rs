@@ -1,9 +1,9 @@
-//! Ground-roll aerodynamics in the landing configuration (MODEL.md §5).
+//! Ground-roll aerodynamics in the landing configuration (docs/model.md §5).
 //!
 //! With the relative wind V_a = V_body − W_body (W the wind, i.e. the gust, in body axes),
 //! q = ½ρ|V_a|² and sin β = V_a,y/|V_a|:
 //!
-//! - lateral-directional (total dynamic pressure, MODEL.md §5):
+//! - lateral-directional (total dynamic pressure, docs/model.md §5):
 //!   Y = q·S·(CYβ·sin β + CYδr·δr),
 //!   L = q·S·b·(Clβ·sin β + Clδr·δr + Clp·p·b/(2|V_a|)),
 //!   N = q·S·b·(Cnβ·sin β + Cnδr·δr + Cnr·r·b/(2|V_a|));
@@ -26,7 +26,7 @@ pub struct AeroOutput {
     /// Moment about the CG, body axes (roll, pitch, yaw), N·m.
     pub moment_body_nm: Vec3,
     /// The yawing moment due to the rudder alone, q·S·b·Cnδr·δr, N·m (the rudder axis's
-    /// contribution, CAMPAIGNS.md).
+    /// contribution, docs/campaigns.md).
     pub rudder_yaw_moment_nm: f64,
     /// Airspeed |V_a|, m/s.
     pub airspeed_m_s: f64,
@@ -101,7 +101,7 @@ pub fn aero_forces(
     }
 }
 
-/// Maximum rudder yaw-moment authority at speed V (MODEL.md §5):
+/// Maximum rudder yaw-moment authority at speed V (docs/model.md §5):
 /// M_R,max(V) = ½ρV²·S·b·|Cnδr|·δr,max, N·m.
 ///
 /// ```

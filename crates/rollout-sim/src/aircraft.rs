@@ -1,4 +1,4 @@
-//! Airframe parameters of the reference aircraft (MODEL.md §2, §5) and the environment.
+//! Airframe parameters of the reference aircraft (docs/model.md §2, §5) and the environment.
 //!
 //! The gear geometry (attachment points, struts, tires) lives in the gear-leg parameters of
 //! the scenario; this module holds what belongs to the rigid airframe: mass, inertia,
@@ -54,13 +54,13 @@ impl Default for Environment {
     }
 }
 
-/// Ground-roll aerodynamic coefficients, landing configuration (MODEL.md §5).
+/// Ground-roll aerodynamic coefficients, landing configuration (docs/model.md §5).
 ///
 /// Naming: `c_lift`, `c_drag` lift and drag; `c_y_*` side force, `c_l_*` rolling moment,
 /// `c_m*` pitching moment, `c_n_*` yawing moment; suffix `beta` per rad of sideslip (applied
 /// to sin β), `dr` per rad of rudder, `r`/`p` per unit of non-dimensional rate r·b/2V, p·b/2V.
 ///
-/// The field defaults below are MODEL.md's ([`business_jet_a`](Self::business_jet_a)); the
+/// The field defaults below are docs/model.md's ([`business_jet_a`](Self::business_jet_a)); the
 /// type's `Default` (what a scenario gets) has CL, CD, CYβ and Cnβ calibrated to thesis
 /// Table 3.1 dry/bump \[D\], inside those ranges ([`Calibration`](crate::Calibration)).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -93,7 +93,7 @@ pub struct AeroCoefficients {
 }
 
 impl AeroCoefficients {
-    /// Stengel's Business Jet A values as MODEL.md §5 tabulates them.
+    /// Stengel's Business Jet A values as docs/model.md §5 tabulates them.
     ///
     /// ```
     /// let c = rollout_sim::AeroCoefficients::business_jet_a();
@@ -146,7 +146,7 @@ impl Default for AeroCoefficients {
     }
 }
 
-/// Mass, inertia and reference geometry of the airframe (MODEL.md §2).
+/// Mass, inertia and reference geometry of the airframe (docs/model.md §2).
 ///
 /// The mass is the whole aircraft's, unsprung gear masses included (the gear legs hold
 /// their unsprung masses; the simulator gives the rigid airframe the rest in the vertical).
@@ -175,7 +175,7 @@ pub struct AircraftParams {
 }
 
 impl AircraftParams {
-    /// The thesis aircraft: Stengel's Business Jet A (MODEL.md §2).
+    /// The thesis aircraft: Stengel's Business Jet A (docs/model.md §2).
     ///
     /// ```
     /// let a = rollout_sim::AircraftParams::business_jet_a();

@@ -1,9 +1,9 @@
 //! Calibration of the reference scenario against thesis Table 3.1, dry runway, bump gust
-//! (CAMPAIGNS.md "Calibration target"): the calibrated parameter set, its allowed ranges, the
+//! (docs/campaigns.md "Calibration target"): the calibrated parameter set, its allowed ranges, the
 //! target table and the residuals.
 //!
-//! Only the parameters CAMPAIGNS.md/MODEL.md leave to calibration are moved, each inside the
-//! range MODEL.md gives (or, for the controller design, inside the range its own design
+//! Only the parameters docs/campaigns.md and docs/model.md leave to calibration are moved, each inside the
+//! range docs/model.md gives (or, for the controller design, inside the range its own design
 //! rules admit); the model structure is untouched. [`Calibration::reference`] is what
 //! [`Scenario::default_scenario`](crate::Scenario::default_scenario) uses; the search that
 //! produced it is `cargo run --release -p rollout-sim --example calibrate`.
@@ -14,26 +14,26 @@ use crate::metrics::Summary;
 use crate::scenario::NoseWheelMode;
 use rollout_control::ControllerParams;
 
-/// Stengel's CYβ, /rad \[S\] (MODEL.md §5): the reference of the CYβ scale.
+/// Stengel's CYβ, /rad \[S\] (docs/model.md §5): the reference of the CYβ scale.
 pub const STENGEL_C_Y_BETA: f64 = -0.626;
-/// Stengel's Cnβ, /rad \[S\] (MODEL.md §5): the reference of the Cnβ scale.
+/// Stengel's Cnβ, /rad \[S\] (docs/model.md §5): the reference of the Cnβ scale.
 pub const STENGEL_C_N_BETA: f64 = 0.1434;
 
 /// CL_ground after the calibration to thesis Table 3.1 dry/bump \[S\]\[D\] (range 0.4–1.2,
-/// MODEL.md §5): left at MODEL.md's 0.61. The thesis's 738 m path needs CL ≈ 1.0 with CD at its
+/// docs/model.md §5): left at docs/model.md's 0.61. The thesis's 738 m path needs CL ≈ 1.0 with CD at its
 /// floor, which unloads the wheels so much that the aircraft can no longer hold the constant
 /// gust (docs/validation.md); the path residual is reported instead.
 pub const CALIBRATED_C_LIFT: f64 = 0.61;
-/// CD_ground after the calibration \[S\]\[D\] (range 0.10–0.30, MODEL.md §5): left at
-/// MODEL.md's 0.157 (see [`CALIBRATED_C_LIFT`]).
+/// CD_ground after the calibration \[S\]\[D\] (range 0.10–0.30, docs/model.md §5): left at
+/// docs/model.md's 0.157 (see [`CALIBRATED_C_LIFT`]).
 pub const CALIBRATED_C_DRAG: f64 = 0.157;
-/// CYβ as a multiple of Stengel's −0.626 /rad, calibrated \[D\] (range 0.25–1.0, MODEL.md §5):
+/// CYβ as a multiple of Stengel's −0.626 /rad, calibrated \[D\] (range 0.25–1.0, docs/model.md §5):
 /// CYβ = −0.281 /rad; the gust's side force sets the lateral drift under the bump.
 pub const CALIBRATED_C_Y_BETA_SCALE: f64 = 0.4487;
-/// Cnβ as a multiple of Stengel's +0.1434 /rad, calibrated \[D\] (range 0.25–1.0, MODEL.md
+/// Cnβ as a multiple of Stengel's +0.1434 /rad, calibrated \[D\] (range 0.25–1.0, docs/model.md
 /// §5): Cnβ = 0.0930 /rad, a gust yawing moment below the gear's restoring moment.
 pub const CALIBRATED_C_N_BETA_SCALE: f64 = 0.6484;
-/// Symmetric brake demand, calibrated \[D\] (range 0–P_max, MODEL.md §7.3): P_max, braking
+/// Symmetric brake demand, calibrated \[D\] (range 0–P_max, docs/model.md §7.3): P_max, braking
 /// governed by the antiskid at λ* (a lower demand also caps the differential brakes).
 pub const CALIBRATED_BRAKE_DEMAND_PA: f64 = 20.7e6;
 /// Heading-loop kp multiple, calibrated \[D\] (range 0.25–10 \[E\]): kp = 849,839 N·m/rad.
@@ -48,15 +48,20 @@ pub const CALIBRATED_PATH_KV_SCALE: f64 = 1.586;
 /// One calibration parameter's allowed range: (name, min, max, source of the range).
 pub type ParameterRange = (&'static str, f64, f64, &'static str);
 
-/// The ranges the calibration may use. Aerodynamic ranges are MODEL.md §5's; the brake demand
-/// is bounded by the hydraulic system (MODEL.md §7.3); MODEL.md gives no range for the
+/// The ranges the calibration may use. Aerodynamic ranges are docs/model.md §5's; the brake demand
+/// is bounded by the hydraulic system (docs/model.md §7.3); docs/model.md gives no range for the
 /// controller gains, so they may move by 0.25–10× rollout-control's reference design \[E\].
 pub const RANGES: [ParameterRange; 9] = [
-    ("c_lift", 0.4, 1.2, "MODEL.md §5"),
-    ("c_drag", 0.10, 0.30, "MODEL.md §5"),
-    ("c_y_beta_scale", 0.25, 1.0, "MODEL.md §5 (× Stengel)"),
-    ("c_n_beta_scale", 0.25, 1.0, "MODEL.md §5 (× Stengel)"),
-    ("brake_demand_pa", 0.0, 20.7e6, "MODEL.md §7.3 (0–P_max)"),
+    ("c_lift", 0.4, 1.2, "docs/model.md §5"),
+    ("c_drag", 0.10, 0.30, "docs/model.md §5"),
+    ("c_y_beta_scale", 0.25, 1.0, "docs/model.md §5 (× Stengel)"),
+    ("c_n_beta_scale", 0.25, 1.0, "docs/model.md §5 (× Stengel)"),
+    (
+        "brake_demand_pa",
+        0.0,
+        20.7e6,
+        "docs/model.md §7.3 (0–P_max)",
+    ),
     (
         "heading_kp_scale",
         0.25,
@@ -83,7 +88,7 @@ pub const RANGES: [ParameterRange; 9] = [
     ),
 ];
 
-/// The calibrated quantities (CAMPAIGNS.md: ground-roll lift and drag, the lateral-directional
+/// The calibrated quantities (docs/campaigns.md: ground-roll lift and drag, the lateral-directional
 /// derivatives, the nose-wheel mode with steering off, the symmetric brake demand, the
 /// controller gains through their design).
 #[derive(Clone, Debug, PartialEq)]
@@ -115,7 +120,7 @@ pub struct Calibration {
 }
 
 impl Calibration {
-    /// The uncalibrated starting point: MODEL.md's defaults (Stengel's derivatives, full
+    /// The uncalibrated starting point: docs/model.md's defaults (Stengel's derivatives, full
     /// braking demand, nose wheel held straight) and rollout-control's reference design.
     pub fn uncalibrated() -> Self {
         Self {
@@ -238,7 +243,7 @@ pub struct TargetRow {
     pub time_s: f64,
 }
 
-/// Thesis Table 3.1, dry runway, bump gust \[T\] (CAMPAIGNS.md), in configuration order.
+/// Thesis Table 3.1, dry runway, bump gust \[T\] (docs/campaigns.md), in configuration order.
 pub const TABLE_3_1_DRY_BUMP: [TargetRow; 5] = [
     TargetRow {
         config: "R",
@@ -277,7 +282,7 @@ pub const TABLE_3_1_DRY_BUMP: [TargetRow; 5] = [
     },
 ];
 
-/// Test tolerance on the path, relative (CAMPAIGNS.md: ±5 %).
+/// Test tolerance on the path, relative (docs/campaigns.md: ±5 %).
 pub const PATH_TOLERANCE: f64 = 0.05;
 /// Test tolerance on max yaw and max lateral displacement, relative (±25 %, docs/campaigns.md "Calibration target").
 pub const LATERAL_TOLERANCE: f64 = 0.25;
@@ -333,12 +338,12 @@ pub fn calibration_table_markdown(runs: &[Summary]) -> String {
     out
 }
 
-/// The calibrated parameter set in Markdown: name, uncalibrated (MODEL.md) value, calibrated
+/// The calibrated parameter set in Markdown: name, uncalibrated (docs/model.md) value, calibrated
 /// value, allowed range and its source; the nose-wheel mode last.
 pub fn parameters_markdown(c: &Calibration) -> String {
     let u = Calibration::uncalibrated();
     let mut out = String::from(
-        "| parameter | MODEL.md default | calibrated [D] | range | range source |\n|---|---|---|---|---|\n",
+        "| parameter | docs/model.md default | calibrated [D] | range | range source |\n|---|---|---|---|---|\n",
     );
     let fmt = |name: &str, v: f64| {
         if name == "brake_demand_pa" {
@@ -357,7 +362,7 @@ pub fn parameters_markdown(c: &Calibration) -> String {
         ));
     }
     out.push_str(&format!(
-        "| nose_wheel (steering off) | {:?} | {:?} | HeldStraight, FreeCaster | MODEL.md §8 |\n",
+        "| nose_wheel (steering off) | {:?} | {:?} | HeldStraight, FreeCaster | docs/model.md §8 |\n",
         u.nose_wheel, c.nose_wheel
     ));
     out

@@ -1,4 +1,4 @@
-//! Lateral gusts (MODEL.md §4): the classical 1−cos discrete gust as a function of the
+//! Lateral gusts (docs/model.md §4): the classical 1−cos discrete gust as a function of the
 //! distance penetrated since onset, s(t) = ∫_{t_g}^{t} V dt (V the ground speed).
 //!
 //! - bump: v_w = (U/2)·(1 − cos(2π·s/L)) for 0 < s < L, zero otherwise;
@@ -6,7 +6,7 @@
 //!
 //! U = U_de = 15.24 m/s (50 ft/s) \[T\], L = 25·c̄ = 53.5 m \[T\]\[D\] (the thesis text is garbled
 //! around the length, so it is a parameter). A gust "from the left" blows toward +y
-//! (positive, MODEL.md §1): the aircraft weathercocks left (negative yaw) and drifts right.
+//! (positive, docs/model.md §1): the aircraft weathercocks left (negative yaw) and drifts right.
 
 use crate::error::{check_range, ScenarioError};
 use serde::{Deserialize, Serialize};
@@ -21,7 +21,7 @@ pub const GUST_LENGTH_M: f64 = 25.0 * 2.14;
 /// Which side the gust comes from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum GustSide {
-    /// Wind from the left, blowing toward +y (positive gust, MODEL.md §1).
+    /// Wind from the left, blowing toward +y (positive gust, docs/model.md §1).
     FromLeft,
     /// Wind from the right, blowing toward −y.
     FromRight,

@@ -1,7 +1,7 @@
 //! Time integration, kept apart from the models so another mode can be added beside the
 //! reference without touching it.
 //!
-//! The reference is the classical fixed-step 4th-order Runge–Kutta method (MODEL.md §3,
+//! The reference is the classical fixed-step 4th-order Runge–Kutta method (docs/model.md §3,
 //! h = 1e-4 s \[T\]): k1 = f(t, y), k2 = f(t + h/2, y + h/2·k1), k3 = f(t + h/2, y + h/2·k2),
 //! k4 = f(t + h, y + h·k3), y' = y + h/6·(k1 + 2·k2 + 2·k3 + k4). The operations are always
 //! done in this order, so a run is bit-for-bit reproducible. Any `Copy` state with
@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 /// Reference integration step, s \[T\].
 pub const REFERENCE_STEP_S: f64 = 1e-4;
-/// Default controller sampling rate, Hz \[T\]\[E\] (MODEL.md §8: 1 kHz).
+/// Default controller sampling rate, Hz \[T\]\[E\] (docs/model.md §8: 1 kHz).
 pub const CONTROLLER_RATE_HZ: f64 = 1000.0;
 
 /// A state an integrator can advance: `state + derivative·h`.

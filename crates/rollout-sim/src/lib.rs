@@ -27,7 +27,7 @@
 //! - [`Scenario`]: everything that defines one roll-out, RON with `deny_unknown_fields`,
 //!   defaults field by field, [`Scenario::validate`] naming the field path.
 //!
-//! # Model (MODEL.md §2–§5, §9)
+//! # Model (docs/model.md §2–§5, §9)
 //!
 //! State ([`AircraftState`], one typed `Copy` struct per subsystem): rigid airframe (CG
 //! position and velocity in the runway frame, Euler angles 3-2-1, body rates), three gear legs
@@ -40,13 +40,13 @@
 //!   struts vertically); Euler's equations with Ixz in body axes; φ̇ = p + (q sinφ + r cosφ)
 //!   tanθ, θ̇ = q cosφ − r sinφ, ψ̇ = (q sinφ + r cosφ)/cosθ (Etkin; Stengel, *Flight
 //!   Dynamics*, 2nd ed., §4).
-//! - Aerodynamics ([`aero_forces`], MODEL.md §5): relative wind V_a = V − W (gust W in the
+//! - Aerodynamics ([`aero_forces`], docs/model.md §5): relative wind V_a = V − W (gust W in the
 //!   runway y direction), Y = q·S·(CYβ sinβ + CYδr δr), N = q·S·b·(Cnβ sinβ + Cnδr δr + Cnr
 //!   rb/2V), L = q·S·b·(Clβ sinβ + Clδr δr + Clp pb/2V); lift, drag and Cm0 from the flow in the
 //!   plane of symmetry.
-//! - Gust ([`Gust`], MODEL.md §4): 1−cos of the distance s = ∫V dt since onset; bump or
+//! - Gust ([`Gust`], docs/model.md §4): 1−cos of the distance s = ∫V dt since onset; bump or
 //!   constant (held after the half wavelength).
-//! - Thrust ([`thrust_n`], MODEL.md §3): the drag at touchdown until brakes-on, then
+//! - Thrust ([`thrust_n`], docs/model.md §3): the drag at touchdown until brakes-on, then
 //!   T0·exp(−(t − t_b)/0.25 s).
 //! - Gear and tires ([`Vehicle::derivative`]): the legs give the strut force (on the airframe,
 //!   along the runway vertical, at the attachment point) and the tire normal load; the tire
@@ -58,7 +58,7 @@
 //!   +Δλ).
 //! - Controllers: the directional controller and both antiskids are sampled at 1 kHz
 //!   between steps; their outputs are held (zero-order hold) across the RK4 stages.
-//! - Tread heat and wear (`rollout-wear`, MODEL.md §10; docs/wear.md "Coupling"): each tire's
+//! - Tread heat and wear (`rollout-wear`, docs/model.md §10; docs/wear.md "Coupling"): each tire's
 //!   `TreadState` advances inside the RK4 with the rest of the state, its derivative
 //!   `rollout_wear::evaluate` fed by the contact (Fz, deflection, Vx, actual slip velocities
 //!   Vsx = Vx − ωRe and Vsy, Fx, Fy, λ, `tread.ambient_c`); nothing reads it back, so it does

@@ -1,4 +1,4 @@
-//! Summary metrics of one roll-out (CAMPAIGNS.md "Metrics of one roll-out"), accumulated
+//! Summary metrics of one roll-out (docs/campaigns.md "Metrics of one roll-out"), accumulated
 //! step by step while the run goes, so nothing has to be stored.
 
 use crate::events::StopReason;
@@ -35,7 +35,7 @@ pub struct AxisMoments {
     pub passive_brakes_nm: f64,
 }
 
-/// Peak non-dimensional yaw moment per axis, |M| / M_max (MODEL.md §8).
+/// Peak non-dimensional yaw moment per axis, |M| / M_max (docs/model.md §8).
 #[derive(Clone, Copy, Debug, PartialEq, Default, Serialize)]
 pub struct AxisRatios {
     /// Rudder: peak of |M_R(t)| / M_R,max at the same dynamic pressure, i.e. the peak rudder
@@ -49,7 +49,7 @@ pub struct AxisRatios {
     pub passive_brakes: f64,
 }
 
-/// The maximum yaw-moment authorities of the scenario (MODEL.md §8), N·m.
+/// The maximum yaw-moment authorities of the scenario (docs/model.md §8), N·m.
 #[derive(Clone, Copy, Debug, PartialEq, Default, Serialize)]
 pub struct Authorities {
     /// M_S,max = μ·Fz,nose,static·ln.

@@ -1,4 +1,4 @@
-//! 6-DOF rigid airframe with Euler angles 3-2-1 (yaw ψ, pitch θ, roll φ), MODEL.md §9.
+//! 6-DOF rigid airframe with Euler angles 3-2-1 (yaw ψ, pitch θ, roll φ), docs/model.md §9.
 //!
 //! Formulation (flat, non-rotating Earth; runway frame R inertial, z down):
 //!

@@ -32,13 +32,13 @@ pub const STOP_SPEED_M_S: f64 = 1.0;
 pub const TIME_CAP_S: f64 = 90.0;
 /// Default recorder rate, Hz \[E\].
 pub const RECORDER_RATE_HZ: f64 = 100.0;
-/// Default lateral corridor half-width, m (CAMPAIGNS.md).
+/// Default lateral corridor half-width, m (docs/campaigns.md).
 pub const CORRIDOR_HALF_WIDTH_M: f64 = 1.0;
-/// Slip ratio above which a main wheel counts as locked (CAMPAIGNS.md, MODEL.md §8.1).
+/// Slip ratio above which a main wheel counts as locked (docs/campaigns.md, docs/model.md §8.1).
 pub const LOCKED_SLIP_RATIO: f64 = 0.9;
 /// Speed floor of the slip-ratio denominator, max(|Vx|, V_ε), m/s \[E\].
 pub const SLIP_SPEED_FLOOR_M_S: f64 = 0.5;
-/// Steering failure time t_f of the default scenario, s \[E\] (MODEL.md §8.1).
+/// Steering failure time t_f of the default scenario, s \[E\] (docs/model.md §8.1).
 pub const FAILURE_TIME_S: f64 = 5.0;
 /// Stand-by latency t_l of the default scenario, s \[T\].
 pub const STANDBY_LATENCY_S: f64 = 0.25;
@@ -124,7 +124,7 @@ impl Default for InitialConditions {
     }
 }
 
-/// Symmetric braking demand (MODEL.md §3, §7.4).
+/// Symmetric braking demand (docs/model.md §3, §7.4).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct BrakingSettings {
@@ -312,17 +312,17 @@ impl Default for RecorderSettings {
     }
 }
 
-/// Metric definitions (CAMPAIGNS.md).
+/// Metric definitions (docs/campaigns.md).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct MetricSettings {
-    /// Lateral corridor half-width, m. Default 1.0 (CAMPAIGNS.md). Allowed 0.01–50.
+    /// Lateral corridor half-width, m. Default 1.0 (docs/campaigns.md). Allowed 0.01–50.
     pub corridor_half_width_m: f64,
-    /// Slip ratio above which a main wheel counts as locked. Default 0.9 (CAMPAIGNS.md).
+    /// Slip ratio above which a main wheel counts as locked. Default 0.9 (docs/campaigns.md).
     /// Allowed 0.5–1.
     pub locked_slip_ratio: f64,
     /// Locked-wheel time is counted only above this ground speed, m/s. Default 4 \[E\]: the
-    /// antiskid's low-speed hand-over speed (MODEL.md §7.4), below which braking is no longer
+    /// antiskid's low-speed hand-over speed (docs/model.md §7.4), below which braking is no longer
     /// antiskid-governed and a skid at taxi speed is not the failure transient the metric is
     /// about. Allowed 0–20.
     pub locked_wheel_min_speed_m_s: f64,

@@ -264,7 +264,7 @@ pub(crate) fn initial_thrust_n(sc: &Scenario, state: &AircraftState) -> f64 {
     }
 }
 
-/// The yaw-moment authorities of the scenario (MODEL.md §8).
+/// The yaw-moment authorities of the scenario (docs/model.md §8).
 pub(crate) fn authorities(sc: &Scenario, legs: &MainLegs) -> Authorities {
     let (load_nose, load_main) = static_wheel_loads_n(sc);
     let mu = sc.runway.surface().friction;

@@ -1,7 +1,7 @@
-//! Thrust during the roll-out (MODEL.md §3): constant until brakes-on, then an exponential
+//! Thrust during the roll-out (docs/model.md §3): constant until brakes-on, then an exponential
 //! decay to idle (modelled as zero), T(t) = T0 for t < t_b, T0·exp(−(t − t_b)/τ_T) after.
 //!
-//! Thrust acts along the body x axis through the CG (symmetric thrust, MODEL.md §9; the
+//! Thrust acts along the body x axis through the CG (symmetric thrust, docs/model.md §9; the
 //! engines' vertical offset is neglected \[E\]).
 
 use crate::error::{check_range, ScenarioError};

@@ -3,7 +3,7 @@
 //! [`check`] evaluates a model over a fixed grid of contact states (loads 0 N to 100 kN, slip
 //! ratios −1 to 1 including the locked wheel, slip angles up to ±90°, speeds 0 to 100 m/s, dry,
 //! wet and custom-friction surfaces including μ = 0) and checks the promises every model makes
-//! (MODEL.md §6.4):
+//! (docs/model.md §6.4):
 //!
 //! 1. every output is finite and the rolling resistance is ≥ 0;
 //! 2. the tangential force is bounded: √(Fx² + Fy²) ≤ μ_peak·Fz (with μ_peak from

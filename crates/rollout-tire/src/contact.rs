@@ -13,10 +13,10 @@ pub const MAX_SLIP_ANGLE_RAD: f64 = std::f64::consts::FRAC_PI_2;
 /// [`ContactInput::validate`] rejects values outside it.
 pub const SLIP_RATIO_RANGE: (f64, f64) = (-1.0, 1.0);
 
-/// Default rolling-resistance coefficient c_rr, [-]: 0.02 on every wheel \[E\] (MODEL.md §6.4).
+/// Default rolling-resistance coefficient c_rr, [-]: 0.02 on every wheel \[E\] (docs/model.md §6.4).
 pub const DEFAULT_ROLLING_RESISTANCE: f64 = 0.02;
 
-/// The contact state of one tire, in the wheel frame (MODEL.md §1).
+/// The contact state of one tire, in the wheel frame (docs/model.md §1).
 ///
 /// ```
 /// use rollout_tire::{ContactInput, Surface};

@@ -1,5 +1,5 @@
 //! The Dugoff tire model (the thesis's previous model; an alternative on every wheel),
-//! MODEL.md §6.3.
+//! docs/model.md §6.3.
 //!
 //! With t = tan α, S = √((Cx·λ)² + (Cy·t)²) and μ_eff = μ·(1 − ε_r·|V|·√(λ² + t²)) (≥ 0):
 //!
@@ -22,14 +22,14 @@ use crate::{ContactInput, Surface, SurfaceCondition, TireError, TireForces, Tire
 use serde::{Deserialize, Serialize};
 
 /// Dry longitudinal stiffness per unit load, [1/unit slip]: B·C·D of the dry λ curve of
-/// Table 2.1, 6.5·1.346·0.86 = 7.524 (MODEL.md rounds it to 7.52) \[D\].
+/// Table 2.1, 6.5·1.346·0.86 = 7.524 (docs/model.md rounds it to 7.52) \[D\].
 pub const DUGOFF_DRY_CX_PER_LOAD: f64 = 6.5 * 1.346 * 0.86;
-/// Dry lateral stiffness per unit load, [1/rad]: 10.3·1.324·0.457 = 6.232 (MODEL.md: 6.23) \[D\].
+/// Dry lateral stiffness per unit load, [1/rad]: 10.3·1.324·0.457 = 6.232 (docs/model.md: 6.23) \[D\].
 pub const DUGOFF_DRY_CY_PER_LOAD: f64 = 10.3 * 1.324 * 0.457;
 /// Wet longitudinal stiffness per unit load, [1/unit slip]: 10.5·1.323·0.43 = 5.973
-/// (MODEL.md: 5.97) \[D\].
+/// (docs/model.md: 5.97) \[D\].
 pub const DUGOFF_WET_CX_PER_LOAD: f64 = 10.5 * 1.323 * 0.43;
-/// Wet lateral stiffness per unit load, [1/rad]: 12.4·1.312·0.229 = 3.726 (MODEL.md: 3.73) \[D\].
+/// Wet lateral stiffness per unit load, [1/rad]: 12.4·1.312·0.229 = 3.726 (docs/model.md: 3.73) \[D\].
 pub const DUGOFF_WET_CY_PER_LOAD: f64 = 12.4 * 1.312 * 0.229;
 
 /// Largest allowed stiffness per unit load, [1/unit slip]: 100 \[E\].
@@ -98,7 +98,7 @@ impl Dugoff {
         }
     }
 
-    /// The thesis's nose-wheel Dugoff tire. MODEL.md §6.3 gives one set of per-load
+    /// The thesis's nose-wheel Dugoff tire. docs/model.md §6.3 gives one set of per-load
     /// stiffnesses for every wheel, so this equals [`Dugoff::thesis_main_gear`]; the separate
     /// preset is where a nose-specific calibration belongs.
     ///

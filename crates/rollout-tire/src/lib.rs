@@ -10,7 +10,7 @@
 //! this crate's `examples/tire_in_vehicle.rs`. Every model is a pure function of
 //! (parameters, input); models hold no state.
 //!
-//! # Conventions (MODEL.md §1)
+//! # Conventions (docs/model.md §1)
 //!
 //! SI units. Slip ratio λ = (Vx − ω·Re)/Vx, braking positive, in [−1, 1] (−1: wheel spinning at
 //! twice its rolling speed; 1: locked). Slip angle α = atan2(Vy, |Vx|) − δ in rad. Forces are in
@@ -27,7 +27,7 @@
 //! | [`Dugoff`] | Dugoff's closed form with friction reduction ε_r \[T\] ([`dugoff`]) | alternative |
 //!
 //! Rolling resistance is part of every model's output but kept apart from the slip force:
-//! [`TireForces::rolling_resistance_n`] = c_rr·Fz, c_rr = 0.02 by default \[E\] (MODEL.md §6.4).
+//! [`TireForces::rolling_resistance_n`] = c_rr·Fz, c_rr = 0.02 by default \[E\] (docs/model.md §6.4).
 //! `fx_n` never contains it; the caller applies it (as a moment c_rr·Fz·Re on a spinning wheel
 //! or as a force opposing the travel), because only the caller knows which way the wheel rolls.
 //!
@@ -64,7 +64,7 @@
 //! |F| ≤ μ_peak·Fz, odd in α, no force at zero slip). All three built-in models pass it, and a
 //! user's own model can run it in its tests.
 //!
-//! # Design notes (where MODEL.md was silent)
+//! # Design notes (where docs/model.md was silent)
 //!
 //! - **Combined slip** (Magic Formula): normalised similarity (Pacejka & Bakker) with slips
 //!   normalised by the stiffness factors (w = B·slip) and the secant min(G(own slip),
@@ -75,7 +75,7 @@
 //! - **Nose stiffness at high load**: the fitted Cα(Fz) turns negative above 23.1 kN; it is held
 //!   at its value at 15.12 kN (twice the nose tire's rated load) above that load \[E\].
 //! - **Dugoff stiffnesses** are the exact B·C·D products of Table 2.1 (7.524, 6.232, 5.973,
-//!   3.726), which MODEL.md quotes rounded (7.52, 6.23, 5.97, 3.73). Dugoff's μ is the runway
+//!   3.726), which docs/model.md quotes rounded (7.52, 6.23, 5.97, 3.73). Dugoff's μ is the runway
 //!   friction (0.8 dry, 0.4 wet), so its locked-wheel force is μ·Fz.
 //! - **Clamping**: |α| > 90° is evaluated at 90° (full side slide), λ outside [−1, 1] at the
 //!   nearest end, negative load as 0; the speed enters only Dugoff's ε_r term, by magnitude.

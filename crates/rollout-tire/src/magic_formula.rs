@@ -28,7 +28,7 @@
 //!
 //! where G(w) = Y(w)/w is the secant of the pure-slip curve. Plain similarity uses G(ρ) alone,
 //! μx = Y_x(ρ)·w_x/ρ. Taking the minimum with the secant at the own slip is what keeps the
-//! three properties MODEL.md §6.1 asks for, even for the dry longitudinal curve whose E = −4
+//! three properties docs/model.md §6.1 asks for, even for the dry longitudinal curve whose E = −4
 //! makes it convex near the origin (its secant rises by 4.9 % up to λ ≈ 0.06):
 //!
 //! - **exact reduction**: with α = 0, ρ = w_x and μx = sgn(λ)·Y_x(w_x) = y_x(λ) (the code

@@ -1,5 +1,5 @@
 //! The nose-gear cornering law: tanh saturation with a Magic-Formula load-dependent cornering
-//! stiffness (MODEL.md §6.2).
+//! stiffness (docs/model.md §6.2).
 //!
 //! Fy = −μ·Fz·tanh(Cα(Fz)·α/(μ·Fz)), Cα(Fz) = −p1·Fz0·sin(p3·atan(Fz/(p2·Fz0))) \[T\], the MF 6.x
 //! cornering-stiffness form with p1 = pKy1, p2 = pKy2, p3 = pKy4 \[S\]; μ is the runway friction
@@ -17,7 +17,7 @@ use crate::magic_formula::MAX_ROLLING_RESISTANCE;
 use crate::{ContactInput, Surface, TireError, TireForces, TireModel};
 use serde::{Deserialize, Serialize};
 
-/// Rated load of the 16x4.4 nose tire, N: 7,560 \[S\] (MODEL.md §7.2).
+/// Rated load of the 16x4.4 nose tire, N: 7,560 \[S\] (docs/model.md §7.2).
 pub const NOSE_TIRE_RATED_LOAD_N: f64 = 7_560.0;
 
 /// Default load above which the nose cornering stiffness is held constant, N: twice the rated
@@ -119,7 +119,7 @@ pub struct NoseCornering {
 }
 
 impl NoseCornering {
-    /// The thesis's nose tire (MODEL.md §6.2) with c_rr 0.02 \[E\].
+    /// The thesis's nose tire (docs/model.md §6.2) with c_rr 0.02 \[E\].
     ///
     /// ```
     /// use rollout_tire::NoseCornering;

@@ -2,10 +2,10 @@
 
 use serde::{Deserialize, Serialize};
 
-/// Runway friction coefficient of a dry runway: μ = 0.8 \[T\] (MODEL.md §3).
+/// Runway friction coefficient of a dry runway: μ = 0.8 \[T\] (docs/model.md §3).
 pub const DRY_RUNWAY_FRICTION: f64 = 0.8;
 
-/// Runway friction coefficient of a wet runway: μ = 0.4 \[T\] (MODEL.md §3).
+/// Runway friction coefficient of a wet runway: μ = 0.4 \[T\] (docs/model.md §3).
 pub const WET_RUNWAY_FRICTION: f64 = 0.4;
 
 /// Largest runway friction coefficient accepted by validation: 1.5 \[E\]. No rubber–pavement

@@ -10,7 +10,7 @@ const AMBIENT_K: f64 = 288.15;
 /// Celsius offset \[K\].
 const ZERO_C_K: f64 = 273.15;
 
-/// Pacejka longitudinal dry curve (MODEL.md §6.1, Table 2.1).
+/// Pacejka longitudinal dry curve (docs/model.md §6.1, Table 2.1).
 fn mf_dry(lambda: f64) -> f64 {
     let (b, c, d, e) = (6.5, 1.346, 0.86, -4.0);
     let x = b * lambda;

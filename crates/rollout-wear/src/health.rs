@@ -75,7 +75,7 @@ pub struct TireHealth {
 }
 
 impl TireHealth {
-    /// Health from the state and the peaks. Removal when V ≥ V_crit (MODEL.md §10), or when the
+    /// Health from the state and the peaks. Removal when V ≥ V_crit (docs/model.md §10), or when the
     /// flat spot wears through the remaining groove depth \[E\].
     ///
     /// ```

@@ -9,7 +9,7 @@
 //! pure function [`rates`]`(params, state, sample) → d(state)/dt`; integration is the caller's
 //! (the simulator's RK4), with [`TreadModel`] / [`rk4_step`] as a convenience for standalone use.
 //!
-//! # Equations (MODEL.md §10; calibration and choices in `docs/wear.md`)
+//! # Equations (docs/model.md §10; calibration and choices in `docs/wear.md`)
 //!
 //! * **Footprint** \[S\]: A = 2.3·sqrt(w·d)·δ, l = 1.7·sqrt(d·δ − δ²); check A ≈ Fz/p
 //!   ([`ContactPatch`]).

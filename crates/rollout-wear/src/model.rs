@@ -62,7 +62,7 @@ pub fn rates(p: &TreadParams, s: &TreadState, c: &ContactSample) -> TreadState {
     evaluate(p, s, c).derivative
 }
 
-/// Heat partition into the tire (Jaeger/Blok, MODEL.md §10):
+/// Heat partition into the tire (Jaeger/Blok, docs/model.md §10):
 /// η = 1/(1 + (e_runway/e_tire)·sqrt(r)), r = t_tire/t_runway = (1 + ε)/(1 − λ + ε),
 /// ε = 1/R_lock, λ clamped to [−1, 1]. At λ = 0 (equal contact times) η = e_t/(e_t + e_r).
 pub fn heat_partition(p: &TreadParams, slip_ratio: f64) -> f64 {
@@ -117,7 +117,7 @@ pub fn stored_heat_j(p: &TreadParams, s: &TreadState) -> f64 {
 }
 
 /// Archard wear rate dV/dt = k_w·Fn·|V_slip|/H(T) \[m³/s\] at surface temperature
-/// `temperature_k` (MODEL.md §10).
+/// `temperature_k` (docs/model.md §10).
 pub fn archard_wear_rate_m3_s(
     p: &TreadParams,
     load_n: f64,

@@ -1,4 +1,4 @@
-//! Tire footprint (contact patch) from load and deflection, MODEL.md §10.
+//! Tire footprint (contact patch) from load and deflection, docs/model.md §10.
 
 use crate::params::TreadParams;
 use crate::sample::ContactSample;
@@ -33,7 +33,7 @@ pub struct ContactPatch {
 }
 
 impl ContactPatch {
-    /// Footprint of a sample (MODEL.md §10): A = 2.3·sqrt(w·d)·δ and l = 1.7·sqrt(d·δ − δ²),
+    /// Footprint of a sample (docs/model.md §10): A = 2.3·sqrt(w·d)·δ and l = 1.7·sqrt(d·δ − δ²),
     /// with δ clamped to [0, d/2] (where the length formula peaks); if the sample's deflection
     /// is 0 (unknown), A = Fz/p and δ = A/(2.3·sqrt(w·d)).
     ///
@@ -42,7 +42,7 @@ impl ContactPatch {
     /// let p = TreadParams::reference_main();
     /// let mut c = ContactSample::airborne(288.15);
     /// c.load_n = 18_909.0;
-    /// c.deflection_m = 0.0236; // 18,909 N on the 0.8 MN/m tire spring (MODEL.md §7.1)
+    /// c.deflection_m = 0.0236; // 18,909 N on the 0.8 MN/m tire spring (docs/model.md §7.1)
     /// let patch = ContactPatch::from_sample(&p, &c);
     /// // 2.3·sqrt(0.146·0.559)·0.0236 = 0.0155 m², Fz/p = 0.0203 m²
     /// assert!((patch.area_m2 - 0.01551).abs() < 1e-4);

@@ -12,7 +12,7 @@
 pub const SHAPE_C: f64 = 1.6;
 /// Slip at the friction peak.
 pub const PEAK_SLIP: f64 = 0.15;
-/// Dry peak friction (the Magic Formula's D, MODEL.md §6.1).
+/// Dry peak friction (the Magic Formula's D, docs/model.md §6.1).
 pub const DRY_PEAK: f64 = 0.86;
 /// Wet peak friction.
 pub const WET_PEAK: f64 = 0.43;

@@ -185,7 +185,7 @@ fn torque_is_zero_below_return_pressure_and_linear_above() {
     assert_relative_eq!(brake_torque_nm(&p, 1.3e6), 290.0, max_relative = 1e-12);
     assert_relative_eq!(brake_torque_nm(&p, 20.7e6), 5916.0, max_relative = 1e-12);
     // Locking a static-loaded main wheel on dry needs ≈ 0.8·18,909·0.25 = 3.78 kN·m
-    // (MODEL.md §7.3): reached at 3781.8/2.9e-4 + 0.3e6 = 13.34 MPa, well below P_max.
+    // (docs/model.md §7.3): reached at 3781.8/2.9e-4 + 0.3e6 = 13.34 MPa, well below P_max.
     let lock_torque = 0.8 * 18_909.0 * 0.25;
     assert!(brake_torque_nm(&p, 13.3e6) < lock_torque);
     assert!(brake_torque_nm(&p, 13.4e6) > lock_torque);

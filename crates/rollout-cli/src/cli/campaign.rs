@@ -1,4 +1,4 @@
-//! `rollout campaign <name>`: runs one of the simulation campaigns of CAMPAIGNS.md (or all of
+//! `rollout campaign <name>`: runs one of the simulation campaigns of docs/campaigns.md (or all of
 //! them), in parallel, with a progress bar on stderr; prints each campaign's table and writes
 //! it (CSV and Markdown) with its SVG figures into `<out>/<campaign>/`.
 

@@ -12,9 +12,9 @@ use rollout::tire::{
 };
 use std::path::PathBuf;
 
-/// Static load on each main wheel, N [T] (MODEL.md §2): the load of the main-gear curves.
+/// Static load on each main wheel, N [T] (docs/model.md §2): the load of the main-gear curves.
 const MAIN_STATIC_LOAD_N: f64 = 18_909.0;
-/// Static load on the nose wheel, N [T] (MODEL.md §2): the load of the nose curves.
+/// Static load on the nose wheel, N [T] (docs/model.md §2): the load of the nose curves.
 const NOSE_STATIC_LOAD_N: f64 = 6_679.0;
 /// Default contact speed of a point evaluation, m/s: the touchdown speed, 50 m/s [T].
 const DEFAULT_SPEED_M_S: f64 = 50.0;

@@ -43,7 +43,7 @@ fn dry_and_wet_settle_at_the_slip_target_without_locking() {
         );
         assert_eq!(f(&doc["locked_wheel_time_s"]).to_bits(), 0.0_f64.to_bits());
         // Stopping from 50 to 1 m/s at the settled tire force: a = μ(0.05)·Fz/m with the
-        // Table 2.1 values μ(0.05) = 0.393 dry, 0.274 wet (MODEL.md §6.1 checks):
+        // Table 2.1 values μ(0.05) = 0.393 dry, 0.274 wet (docs/model.md §6.1 checks):
         // t ≈ 49/a, s ≈ (50² − 1)/(2a); the 0.1–0.2 s pressure build-up adds a little.
         let mu = if surface == "dry" { 0.393 } else { 0.274 };
         let a = mu * 18_909.0 / 2268.0;

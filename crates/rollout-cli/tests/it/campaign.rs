@@ -95,7 +95,7 @@ fn commands_campaign_writes_table_3_1_for_every_condition() {
         header[..8].join(","),
         "runway,gust,config,max_yaw_deg,max_lateral_m,path_m,time_s,locked_wheel_time_s"
     );
-    // 2 runways × 2 gusts × 5 configurations (CAMPAIGNS.md C2).
+    // 2 runways × 2 gusts × 5 configurations (docs/campaigns.md C2).
     assert_eq!(rows.len(), 20);
     let (config, time, path) = (
         column(&header, "config"),
@@ -165,7 +165,7 @@ fn latency_campaigns_report_every_latency_and_the_admissible_latency() {
         column(&header, "first_inadmissible_latency_ms"),
     );
     for r in &rows {
-        // Bisection to 10 ms (CAMPAIGNS.md C4): the bracket is at most 10 ms wide.
+        // Bisection to 10 ms (docs/campaigns.md C4): the bracket is at most 10 ms wide.
         if let (Ok(a), Ok(b)) = (r[ok].parse::<f64>(), r[bad].parse::<f64>()) {
             assert!(b > a && b - a <= 10.0 + 1e-9, "{r:?}");
         }
@@ -194,7 +194,7 @@ fn authority_campaign_csv_is_identical_with_one_and_two_threads() {
     }
     assert_eq!(csv[0], csv[1], "bitwise identical CSV for 1 and 2 threads");
     let text = String::from_utf8(csv[0].clone()).unwrap();
-    // One row per condition (CAMPAIGNS.md C1), all three axes active.
+    // One row per condition (docs/campaigns.md C1), all three axes active.
     assert_eq!(text.lines().count(), 1 + 4);
     assert!(text.lines().skip(1).all(|l| l.contains(",S+DB+R,")));
 }

@@ -34,7 +34,7 @@ fn wear_campaign_writes_the_table_and_the_figures() {
         rows[23][..4],
         ["wet", "constant", "constant-gust-failure", "right"]
     );
-    // Plausibility (MODEL.md §10): a dry calm landing wears 1–10 cm³ per main tire
+    // Plausibility (docs/model.md §10): a dry calm landing wears 1–10 cm³ per main tire
     // with a touchdown peak of 80–300 °C.
     for row in &rows[1..3] {
         let worn: f64 = row[4].parse().unwrap();
@@ -81,7 +81,7 @@ fn run_json_has_the_per_tire_heat_and_wear() {
         }
     }
     // The first second holds the main-wheel spin-up: ½·J·(V/Re)² = ½·1.2·(50/0.25)² = 24 kJ
-    // of slip dissipation per main tire (MODEL.md §10), within 3 %.
+    // of slip dissipation per main tire (docs/model.md §10), within 3 %.
     let w = v["tires"]["left"]["friction_work_j"].as_f64().unwrap();
     assert!((w / 24_000.0 - 1.0).abs() < 0.03, "{w} J");
     let csv = std::fs::read_to_string(dir.join("o").join("time_history.csv")).unwrap();

@@ -33,7 +33,7 @@ fn life_json_prints_the_rul_with_its_band_and_writes_the_figures() {
     );
     let removal = get("landings_to_removal");
     assert!(p05 <= mean && mean <= p95, "{p05} {mean} {p95}");
-    // A business-jet main tire lasts a few hundred landings (MODEL.md §10: ≈ 250–400).
+    // A business-jet main tire lasts a few hundred landings (docs/model.md §10: ≈ 250–400).
     assert!(p05 > 100.0 && p95 < 1000.0, "RUL band {p05}–{p95} landings");
     assert!(
         removal > 100.0 && removal < 1000.0,

@@ -28,7 +28,7 @@ fn default_run_writes_every_output_and_prints_the_metrics() {
     assert!(v["locked_wheel_time_s"]["right"].as_f64().is_some());
     assert!(v["corridor_excursion"].as_bool().is_some());
     // A landing at 50 m/s braked at λ* = 0.05 on a dry runway stops in a few hundred metres
-    // (MODEL.md §3; CAMPAIGNS.md's thesis runs: 737–739 m).
+    // (docs/model.md §3; docs/campaigns.md's thesis runs: 737–739 m).
     let path = v["path_m"].as_f64().unwrap();
     assert!(path > 300.0 && path < 800.0, "path {path}");
     for f in [

@@ -24,7 +24,7 @@ fn number(v: &Value, key: &str) -> f64 {
 
 #[test]
 fn point_evaluation_reproduces_the_thesis_figures() {
-    // MODEL.md §6.1 checks [D]: dry μ(0.05) = 0.393, μ(1) = 0.757, wet μ(0.05) = 0.274.
+    // docs/model.md §6.1 checks [D]: dry μ(0.05) = 0.393, μ(1) = 0.757, wet μ(0.05) = 0.274.
     let cases = [
         ("dry", "0.05", 0.393),
         ("dry", "1", 0.757),

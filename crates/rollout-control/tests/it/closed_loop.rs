@@ -1,5 +1,5 @@
 //! Closed-loop checks of the loop design on the yaw plant `Izz·ψ̈ = N` with the reference
-//! aircraft's Izz = 67,085.5 kg·m² (MODEL.md §2), sampled at the controller's 1 kHz with a
+//! aircraft's Izz = 67,085.5 kg·m² (docs/model.md §2), sampled at the controller's 1 kHz with a
 //! zero-order hold (the plant is integrated exactly over each sample).
 //!
 //! Sampling: the hold delays the command by T/2 = 0.5 ms on average, a phase loss of

@@ -6,7 +6,7 @@ use rollout_control::{
     SteeringActuatorState,
 };
 
-/// The simulator's reference integration step, s (MODEL.md §3).
+/// The simulator's reference integration step, s (docs/model.md §3).
 pub const SIM_STEP_S: f64 = 1e-4;
 
 /// One RK4 step of the steering actuator of size `h` followed by the projection, exactly as a

@@ -1,5 +1,5 @@
 //! Steering failure modes applied through the schedule, and the stand-by activation timing of
-//! the fixed-latency and monitor reconfigurations (MODEL.md §8.1).
+//! the fixed-latency and monitor reconfigurations (docs/model.md §8.1).
 
 use approx::assert_abs_diff_eq;
 use rollout_control::{

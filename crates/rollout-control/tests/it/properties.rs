@@ -95,7 +95,7 @@ proptest! {
         let p = ControllerParams::reference();
         let a = allocate(&p, EnabledAxes::all(), demand, airspeed);
         prop_assert!(a.steering_rad > 0.0 && a.rudder_rad < 0.0 && a.differential_slip > 0.0);
-        // hand-computed effectiveness (MODEL.md §2, §5, §6): q·S·b·Cnδr, Cα/Fz·Fz·ln, k·Fz·y
+        // hand-computed effectiveness (docs/model.md §2, §5, §6): q·S·b·Cnδr, Cα/Fz·Fz·ln, k·Fz·y
         let q = (0.5 * 1.225 * airspeed * airspeed).max(0.5 * 1.225 * 100.0);
         let rudder_eff = q * 21.5 * 10.4 * -0.0698;
         let steer_eff = 6.72 * 6_679.0 * 4.19;

@@ -167,7 +167,7 @@ fn reference_geometry_matches_model_md() {
     assert!((main.attachment_body_m[1] - 1.255).abs() < 1e-12);
     assert!((nose.attachment_body_m[0] - 4.19).abs() < 1e-12);
     assert!((main.mirrored().attachment_body_m[1] + 1.255).abs() < 1e-12);
-    // Static moment balance about the CG (MODEL.md §2): 2·18,909·0.740 ≈ 6,679·4.19.
+    // Static moment balance about the CG (docs/model.md §2): 2·18,909·0.740 ≈ 6,679·4.19.
     let main_moment = 2.0 * MAIN_STATIC_LOAD_N * 0.740;
     let nose_moment = NOSE_STATIC_LOAD_N * 4.19;
     assert!((main_moment / nose_moment - 1.0).abs() < 1e-3);

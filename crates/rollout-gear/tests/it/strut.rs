@@ -20,7 +20,7 @@ fn strut(p0: f64, area: f64, v0: f64, n: f64, s_max: f64) -> StrutParams {
 
 #[test]
 fn main_strut_static_stroke_hand_calculation() {
-    // Hand calculation (MODEL.md §2, §7.1): the strut carries the wheel load minus the 40 kg
+    // Hand calculation (docs/model.md §2, §7.1): the strut carries the wheel load minus the 40 kg
     // unsprung weight, F = 18,909 − 40·9.80665 = 18,516.73 N; p0·A = 2.0e6·2.4e-3 = 4,800 N;
     // (4800/18516.73)^(1/1.1) = 0.29302; s = (6e-4/2.4e-3)·(1 − 0.29302) = 0.17674 m.
     let s = StrutParams::reference_main().static_stroke_m(18_516.734);
@@ -64,7 +64,7 @@ fn air_energy_is_the_integral_of_the_air_force() {
 
 #[test]
 fn orifice_force_matches_spec_sizing_note() {
-    // MODEL.md §7.1: K = ρ·A_h³/(2·(Cd·A_n)²) = 850·(2.4e-3)³/(2·(0.7·4e-5)²) = 7,494 N·s²/m²;
+    // docs/model.md §7.1: K = ρ·A_h³/(2·(Cd·A_n)²) = 850·(2.4e-3)³/(2·(0.7·4e-5)²) = 7,494 N·s²/m²;
     // at 2.5 m/s: 46.8 kN, i.e. 2.5× the 18.5 kN static strut load ("≈ 2–2.5×").
     let p = StrutParams::reference_main();
     let f = p.forces(0.1, 2.5).orifice_n;

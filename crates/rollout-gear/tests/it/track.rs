@@ -1,4 +1,4 @@
-//! Tripod wheel track: monotone in stroke and within its bounds (MODEL.md §7.1).
+//! Tripod wheel track: monotone in stroke and within its bounds (docs/model.md §7.1).
 
 use proptest::prelude::*;
 use rollout_gear::{GearLegParams, TrackGeometry};
@@ -6,7 +6,7 @@ use rollout_gear::{GearLegParams, TrackGeometry};
 #[test]
 fn reference_tripod_spans_the_thesis_track_extension() {
     let main = GearLegParams::reference_main();
-    // MODEL.md §2: 1.255 m extended, up to +0.35 m (1.605 m) compressed.
+    // docs/model.md §2: 1.255 m extended, up to +0.35 m (1.605 m) compressed.
     assert!((main.half_track_m(0.0) - 1.255).abs() < 1e-12);
     assert!((main.half_track_m(main.strut.max_stroke_m) - 1.605).abs() < 1e-12);
     // End-stop penetration does not move the wheel beyond its bounds.

@@ -3,7 +3,7 @@
 use approx::assert_relative_eq;
 use rollout_phm::{LandingRecord, PhmModel, PhmParams, RunwayCondition, TireChannel};
 
-/// The thesis longitudinal Magic-Formula curve, written out again from MODEL.md §6.1 so the
+/// The thesis longitudinal Magic-Formula curve, written out again from docs/model.md §6.1 so the
 /// test does not reuse the crate's implementation.
 fn mf(b: f64, c: f64, d: f64, e: f64, x: f64) -> f64 {
     d * (c * (b * x - e * (b * x - (b * x).atan())).atan()).sin()
@@ -55,7 +55,7 @@ fn wear_factor() -> f64 {
 
 #[test]
 fn spec_check_values_of_the_reduced_curve() {
-    // MODEL.md §6.1 [D]: dry μ(0.05) = 0.393, μ(1) = 0.757; wet μ(0.05) = 0.274.
+    // docs/model.md §6.1 [D]: dry μ(0.05) = 0.393, μ(1) = 0.757; wet μ(0.05) = 0.274.
     let p = PhmParams::reference();
     assert_relative_eq!(p.dry_curve.mu(0.05), 0.393, epsilon = 5e-4);
     assert_relative_eq!(p.dry_curve.mu(1.0), 0.757, epsilon = 5e-4);
@@ -177,7 +177,7 @@ fn locked_wheel_after_spin_up_counts_locked_time_and_full_sliding_wear() {
     // The lock starts with a one-sample step: the trapezoid puts half an interval on each side.
     let step = 0.5 * dt;
     assert_relative_eq!(tire.locked_time_s, locked_s - step, max_relative = 1e-12);
-    // Locked: λ = 1, μ(1) = 0.757 (MODEL.md §6.1), sliding speed V.
+    // Locked: λ = 1, μ(1) = 0.757 (docs/model.md §6.1), sliding speed V.
     assert_relative_eq!(
         tire.friction_work_j,
         mu_dry(1.0) * fz * v * (locked_s - step),

@@ -1,7 +1,7 @@
 //! Directional-control campaigns C1–C4 and the calibration condition.
 //!
 //! Every campaign is a list of scenarios derived from one base scenario (normally the
-//! calibrated reference, [`Scenario::default_scenario`]) by changing only what CAMPAIGNS.md
+//! calibrated reference, [`Scenario::default_scenario`]) by changing only what docs/campaigns.md
 //! varies: runway, gust shape, active command axes, the steering failure and its stand-by
 //! latency, and the time cap of the rudder-only runs. The runs go through
 //! [`par_map`](super::par_map()), so the results come back in scenario order whatever the
@@ -14,7 +14,7 @@
 //! | C3 [`latency`] | 12 | dry/wet × (no failure, t_l ∈ 0/150/250/500/1000 ms), constant gust |
 //! | C4 [`latency_requirement`] | 2 × ≤ 9 | dry/wet, bisection on t_l to 10 ms |
 //!
-//! Choices where CAMPAIGNS.md is silent (also in `docs/validation.md`):
+//! Choices where docs/campaigns.md is silent (also in `docs/validation.md`):
 //! - C1 uses no failure and no time cap other than the base scenario's.
 //! - C3/C4 keep the base scenario's failure time and mode (jam in place at t_f = 5 s) and use a
 //!   fixed stand-by latency; the no-failure reference has steering active throughout.
@@ -32,15 +32,15 @@ use crate::scenario::{Failure, Runway, Scenario};
 use crate::sim::simulate;
 use rollout_control::{EnabledAxes, FailureSchedule, Reconfiguration, SteeringFailureMode};
 
-/// Time cap of the rudder-only runs, s \[T\] (thesis Table 3.1, CAMPAIGNS.md C2).
+/// Time cap of the rudder-only runs, s \[T\] (thesis Table 3.1, docs/campaigns.md C2).
 pub const RUDDER_ONLY_TIME_CAP_S: f64 = 20.0;
 /// Stand-by latencies of campaign C3, s \[T\] (thesis Tables 3.2, 3.3).
 pub const LATENCIES_S: [f64; 5] = [0.0, 0.15, 0.25, 0.5, 1.0];
-/// Resolution of the C4 bisection, s (CAMPAIGNS.md C4).
+/// Resolution of the C4 bisection, s (docs/campaigns.md C4).
 pub const LATENCY_RESOLUTION_S: f64 = 0.01;
 /// Upper end of the C4 search interval, s \[E\] (twice the largest latency of C3).
 pub const LATENCY_SEARCH_MAX_S: f64 = 2.0;
-/// Default locked-wheel threshold of the C4 criterion, s (CAMPAIGNS.md C4).
+/// Default locked-wheel threshold of the C4 criterion, s (docs/campaigns.md C4).
 pub const LOCKED_WHEEL_THRESHOLD_S: f64 = 0.1;
 /// Sampling rate of the recorded histories used for the figures, Hz \[E\] (enough for curves
 /// of a 40 s roll-out; the metrics are computed at every integration step regardless).
@@ -117,7 +117,7 @@ pub struct Condition {
 }
 
 impl Condition {
-    /// The calibration condition (dry runway, bump gust; CAMPAIGNS.md).
+    /// The calibration condition (dry runway, bump gust; docs/campaigns.md).
     pub const CALIBRATION: Self = Self {
         runway: RunwayCase::Dry,
         gust: GustCase::Bump,
@@ -141,7 +141,7 @@ impl Condition {
     ];
 }
 
-/// A combination of active command axes (CAMPAIGNS.md C2 names).
+/// A combination of active command axes (docs/campaigns.md C2 names).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum AxisConfig {
     /// Rudder only (`R`), capped at 20 s.
@@ -532,7 +532,7 @@ pub const SENSITIVITY_FACTORS: [f64; 2] = [0.8, 1.2];
 pub struct SensitivityParameter {
     /// Scenario path (or description) of the parameter.
     pub name: &'static str,
-    /// Source tag and nominal value as MODEL.md gives it.
+    /// Source tag and nominal value as docs/model.md gives it.
     pub nominal: &'static str,
     /// Multiplies the parameter by the factor in the scenario.
     pub apply: fn(&mut Scenario, f64),

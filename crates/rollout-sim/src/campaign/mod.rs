@@ -1,4 +1,4 @@
-//! Simulation campaigns (CAMPAIGNS.md): the scenario sets, their parallel runs and their
+//! Simulation campaigns (docs/campaigns.md): the scenario sets, their parallel runs and their
 //! result tables, as library code — the binary only prints and writes them.
 //!
 //! Runs are independent and executed with rayon; results are collected in scenario order, so

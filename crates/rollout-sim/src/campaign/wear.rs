@@ -1,4 +1,4 @@
-//! Tire heat and wear campaign C5 (CAMPAIGNS.md C5, thesis Figs 4.13–4.25,
+//! Tire heat and wear campaign C5 (docs/campaigns.md C5, thesis Figs 4.13–4.25,
 //! Table 4.4): worn volume, peak temperature and flat spot per tire per scenario.
 //!
 //! Four scenarios on the dry and the wet runway (8 runs), each derived from one base scenario
@@ -13,7 +13,7 @@
 //! | `constant-gust-failure` | constant | jam in place at the base failure time (5 s), stand-by after 1 s |
 //!
 //! Steering is the active axis and the differential brakes the stand-by (the base scenario's
-//! axes); the gust parameters are the base scenario's (MODEL.md §4 defaults for a calm base).
+//! axes); the gust parameters are the base scenario's (docs/model.md §4 defaults for a calm base).
 //! The tread model is always on.
 //!
 //! Histories: the touchdown spin-up lasts ≈ 0.2 s, far too short for the 100 Hz recorder. The
@@ -32,7 +32,7 @@ use crate::sim::simulate_observed;
 use crate::tread::{PerTire, TireWear, CM3_PER_M3};
 use rollout_control::{FailureSchedule, Reconfiguration, SteeringFailureMode};
 
-/// Stand-by latency of the failure scenario, s \[T\] (CAMPAIGNS.md C5 / thesis: 1 s).
+/// Stand-by latency of the failure scenario, s \[T\] (docs/campaigns.md C5 / thesis: 1 s).
 pub const FAILURE_LATENCY_S: f64 = 1.0;
 /// Length of the finely recorded window after touchdown, s \[E\] (the spin-up takes ≈ 0.2 s).
 pub const FINE_WINDOW_S: f64 = 1.0;

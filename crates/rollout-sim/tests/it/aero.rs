@@ -1,4 +1,4 @@
-//! Aerodynamics against hand calculations of MODEL.md §5.
+//! Aerodynamics against hand calculations of docs/model.md §5.
 
 use approx::{assert_abs_diff_eq, assert_relative_eq};
 use rollout_sim::{aero_forces, AircraftParams, Environment, Vec3};

@@ -182,7 +182,7 @@ fn wet_runway_under_the_constant_gust_is_the_hardest_case() {
 
 #[test]
 fn latency_campaign_lateral_displacement_does_not_decrease_with_latency() {
-    // A later stand-by leaves the jammed aircraft uncontrolled for longer (MODEL.md §8.1).
+    // A later stand-by leaves the jammed aircraft uncontrolled for longer (docs/model.md §8.1).
     let runs = latency(&Scenario::default_scenario(), &|| {}).expect("C3 runs");
     for runway in RunwayCase::ALL {
         let lat: Vec<f64> = runs

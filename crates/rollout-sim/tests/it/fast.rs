@@ -1,5 +1,5 @@
 //! The fast integration mode against the reference (RK4, h = 1e-4 s) on the
-//! default scenario and every C2 and C3 condition (CAMPAIGNS.md): the summary metrics agree
+//! default scenario and every C2 and C3 condition (docs/campaigns.md): the summary metrics agree
 //! within 0.5 % (max yaw, max lateral displacement, path, time) and 2 % (locked-wheel time,
 //! worn volume and peak surface-temperature rise above ambient, per tire).
 //!

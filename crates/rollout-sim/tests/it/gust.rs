@@ -1,4 +1,4 @@
-//! Gust shapes of MODEL.md §4.
+//! Gust shapes of docs/model.md §4.
 
 use approx::{assert_abs_diff_eq, assert_relative_eq};
 use rollout_sim::{Gust, GustParams, GustSide};

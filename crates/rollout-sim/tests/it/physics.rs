@@ -93,7 +93,7 @@ fn at_rest_the_aircraft_settles_onto_the_static_wheel_loads() {
     s.stop.time_cap_s = 10.0;
     let out = simulate(&s).unwrap();
     let last = out.history.last().unwrap();
-    // MODEL.md §2 [T]: 18,909 N per main wheel, 6,679 N on the nose wheel.
+    // docs/model.md §2 [T]: 18,909 N per main wheel, 6,679 N on the nose wheel.
     assert_relative_eq!(last.load_left_n, 18_909.0, max_relative = 0.01);
     assert_relative_eq!(last.load_right_n, 18_909.0, max_relative = 0.01);
     assert_relative_eq!(last.load_nose_n, 6_679.0, max_relative = 0.01);

@@ -17,7 +17,7 @@ fn event_time(out: &rollout_sim::RunOutput, pred: impl Fn(&EventKind) -> bool) -
 
 #[test]
 fn events_happen_at_the_scenario_times() {
-    // MODEL.md §3 and §8.1: brakes on 2.5 s, gust 3.0 s, jam 5.0 s, stand-by 250 ms later.
+    // docs/model.md §3 and §8.1: brakes on 2.5 s, gust 3.0 s, jam 5.0 s, stand-by 250 ms later.
     let out = simulate(&short_default(6.0)).unwrap();
     let close = |t: Option<f64>, expected: f64| t.is_some_and(|t| (t - expected).abs() < 1e-9);
     assert!(close(
@@ -40,7 +40,7 @@ fn events_happen_at_the_scenario_times() {
         event_time(&out, |k| matches!(k, EventKind::StandbyActivated)),
         5.25
     ));
-    // Spin-up: a main wheel reaches V/Re in well under 0.1 s of loaded contact (MODEL.md §10);
+    // Spin-up: a main wheel reaches V/Re in well under 0.1 s of loaded contact (docs/model.md §10);
     // the tires load up as the aircraft settles onto its struts, so allow a few tenths.
     let spin = event_time(&out, |k| matches!(k, EventKind::SpinUp { .. })).unwrap();
     assert!(spin > 0.0 && spin < 0.5, "spin-up at {spin} s");

@@ -1,5 +1,5 @@
 //! The tread heat and wear model coupled into the simulator: the
-//! plausibility bounds of MODEL.md §10, the touchdown spin-up energy, the friction work
+//! plausibility bounds of docs/model.md §10, the touchdown spin-up energy, the friction work
 //! against the work ledger, no feedback on the dynamics, and the scenario settings.
 
 use approx::assert_relative_eq;
@@ -26,7 +26,7 @@ fn dry_calm() -> &'static RunOutput {
 
 #[test]
 fn dry_calm_landing_wears_a_few_cm3_per_main_tire() {
-    // MODEL.md §10: a typical dry landing removes a few cm³ from a main tire
+    // docs/model.md §10: a typical dry landing removes a few cm³ from a main tire
     // (plausibility band 1–10 cm³), ≈ 250–400 landings per 1,256 cm³ tread.
     let tires = dry_calm().summary.tires.unwrap();
     for (name, w) in [("left", &tires.left), ("right", &tires.right)] {
@@ -49,7 +49,7 @@ fn dry_calm_landing_wears_a_few_cm3_per_main_tire() {
 
 #[test]
 fn touchdown_spin_up_gives_the_peak_surface_temperature_in_the_reported_range() {
-    // MODEL.md §10: reported touchdown peaks 127 °C (F-16) to 300 °C (B747); the
+    // docs/model.md §10: reported touchdown peaks 127 °C (F-16) to 300 °C (B747); the
     // plausibility band is 80–300 °C. The peak must be the spin-up's, i.e. within the first
     // half second (spin-up well under 0.1 s of loaded contact, tires loading up over a few
     // tenths), not a braking one.
@@ -99,7 +99,7 @@ fn friction_work_of_the_three_tires_is_the_ledger_tire_slip_dissipation() {
 #[test]
 fn main_wheel_spin_up_dissipates_half_j_omega_squared() {
     // A wheel spun up from rest by the ground at constant speed V dissipates ½·J·(V/Re)² in
-    // slip (the same again goes into its spin): MODEL.md §10's 24 kJ. In the simulator the
+    // slip (the same again goes into its spin): docs/model.md §10's 24 kJ. In the simulator the
     // spin-up takes ≈ 0.2 s; two small effects of opposite sign stay inside 2 %: the speed
     // falls by < 1 % meanwhile (−2 % at most on (V/Re)²), and the slipping contact also
     // carries the rolling-resistance moment c_rr·Fz·Re (≈ +2–3 %: c_rr·Fz ≈ 100–160 N over a
@@ -122,7 +122,7 @@ fn main_wheel_spin_up_dissipates_half_j_omega_squared() {
 
 #[test]
 fn wet_calm_landing_wears_more_than_dry() {
-    // At the same slip target the wet roll-out is longer (μ 0.4 against 0.8, MODEL.md §3),
+    // At the same slip target the wet roll-out is longer (μ 0.4 against 0.8, docs/model.md §3),
     // so each main tire slides farther; Archard wear is linear in the sliding distance.
     let wet = simulate(&calm(Runway::Wet)).unwrap().summary;
     let dry = &dry_calm().summary;

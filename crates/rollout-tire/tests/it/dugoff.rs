@@ -1,4 +1,4 @@
-//! The Dugoff model against its textbook form (MODEL.md §6.3).
+//! The Dugoff model against its textbook form (docs/model.md §6.3).
 
 use crate::*;
 use approx::{assert_abs_diff_eq, assert_relative_eq};

@@ -53,7 +53,7 @@ fn combined_slip_is_continuous_with_pure_slip() {
 
 #[test]
 fn braking_reduces_side_force_and_cornering_reduces_braking_force() {
-    // The reason combined slip exists (MODEL.md §6.1): at λ = 0.1 and α = 5° on dry, each force
+    // The reason combined slip exists (docs/model.md §6.1): at λ = 0.1 and α = 5° on dry, each force
     // is clearly below its pure-slip value.
     let mf = MagicFormula::thesis_main_gear();
     let a = 5_f64.to_radians();

@@ -10,9 +10,9 @@ mod validation;
 
 use rollout_tire::{ContactInput, Surface, TireForces, TireModel};
 
-/// Static load on each main wheel, N [T] (MODEL.md §2).
+/// Static load on each main wheel, N [T] (docs/model.md §2).
 pub const MAIN_STATIC_LOAD_N: f64 = 18_909.0;
-/// Static load on the nose wheel, N [T] (MODEL.md §2).
+/// Static load on the nose wheel, N [T] (docs/model.md §2).
 pub const NOSE_STATIC_LOAD_N: f64 = 6_679.0;
 /// Half a unit in the third decimal: the rounding of the thesis's three-decimal figures.
 pub const THREE_DECIMALS: f64 = 5e-4;

@@ -72,7 +72,7 @@ proptest! {
         surface in surface(), load in 1.0..=MAX_LOAD_N, deg in slip_angle_deg(),
         l1 in slip_ratio(), l2 in slip_ratio(),
     ) {
-        // |Fy| non-increasing in |λ| at fixed α (MODEL.md §6.1).
+        // |Fy| non-increasing in |λ| at fixed α (docs/model.md §6.1).
         let mf = MagicFormula::thesis_main_gear();
         let (small, large) = if l1.abs() <= l2.abs() { (l1, l2) } else { (l2, l1) };
         let a = mf.forces(&input(load, small, deg, surface)).fy_n.abs();
@@ -85,7 +85,7 @@ proptest! {
         surface in surface(), load in 1.0..=MAX_LOAD_N, l in slip_ratio(),
         d1 in slip_angle_deg(), d2 in slip_angle_deg(),
     ) {
-        // |Fx| non-increasing in |α| at fixed λ (MODEL.md §6.1).
+        // |Fx| non-increasing in |α| at fixed λ (docs/model.md §6.1).
         let mf = MagicFormula::thesis_main_gear();
         let (small, large) = if d1.abs() <= d2.abs() { (d1, d2) } else { (d2, d1) };
         let a = mf.forces(&input(load, l, small, surface)).fx_n.abs();

@@ -1,4 +1,4 @@
-//! The thesis's own figures (MODEL.md §6): asymptotes, check points, peak, stiffnesses.
+//! The thesis's own figures (docs/model.md §6): asymptotes, check points, peak, stiffnesses.
 //!
 //! Expected values are the published three-decimal figures; the tolerance is their rounding
 //! (±0.0005) unless a looser one is stated by the spec (Cα ±0.1 kN/rad).
@@ -97,7 +97,7 @@ fn nose_cornering_stiffness_at_static_load() {
 
 #[test]
 fn dugoff_initial_slopes_equal_pacejka() {
-    // MODEL.md §6.3: the Dugoff stiffnesses reproduce the Pacejka initial slopes.
+    // docs/model.md §6.3: the Dugoff stiffnesses reproduce the Pacejka initial slopes.
     let mf = MagicFormula::thesis_main_gear();
     let dugoff = Dugoff::thesis_main_gear();
     let h = 1e-7;

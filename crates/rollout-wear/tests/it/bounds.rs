@@ -10,12 +10,12 @@ use rollout_wear::{
 
 use crate::common::{AMBIENT_K, ZERO_C_K};
 
-/// Gent's relation written out from MODEL.md §10 [Pa].
+/// Gent's relation written out from docs/model.md §10 [Pa].
 fn gent_pa(shore: f64) -> f64 {
     0.0981 * (56.0 + 7.62336 * shore) / (0.137505 * (254.0 - 2.54 * shore)) * 1e6
 }
 
-/// Shore A law of MODEL.md §10 for the reference tread, S = 62 − 0.1·(T − 23 °C).
+/// Shore A law of docs/model.md §10 for the reference tread, S = 62 − 0.1·(T − 23 °C).
 fn shore_a(temperature_c: f64) -> f64 {
     62.0 - 0.1 * (temperature_c - 23.0)
 }
@@ -26,14 +26,14 @@ const DECOMPOSITION_C: f64 = 400.0;
 
 /// The locked right main wheel of the dispersed steering-failure landing (life run, seed 1,
 /// `dry-constant-gust-failure-dispersed-3`, t = 8.594 s): Fz = 36.6 kN, ground speed 34 m/s,
-/// Fx = 27.7 kN, so μ = 0.757 (the dry Pacejka curve at λ = 1, MODEL.md §6.1).
+/// Fx = 27.7 kN, so μ = 0.757 (the dry Pacejka curve at λ = 1, docs/model.md §6.1).
 const LOCK_LOAD_N: f64 = 36_600.0;
 const LOCK_SPEED_M_S: f64 = 34.0;
 const LOCK_MU: f64 = 0.757;
 
 #[test]
 fn locked_skid_to_rest_wears_at_most_the_archard_volume_at_the_hottest_admissible_hardness() {
-    // The wheel locks at the touchdown speed V0 = 50 m/s (MODEL.md §3) under the load of the
+    // The wheel locks at the touchdown speed V0 = 50 m/s (docs/model.md §3) under the load of the
     // life run's locked wheel and stays locked to rest under a constant deceleration of
     // 3 m/s² (≈ 0.3 g, hard braking): it slides s = V0²/(2a) = 416.7 m in 16.7 s. Archard with
     // the hardness never below H(T_dec) bounds the worn volume by k_w·Fz·s/H(T_dec); the

@@ -7,16 +7,16 @@ use rollout_wear::{rates, ContactSample, TreadModel, TreadParams, TreadState};
 pub const AMBIENT_K: f64 = 288.15;
 /// Celsius offset [K].
 pub const ZERO_C_K: f64 = 273.15;
-/// Main wheel + tire + rotor inertia J [kg·m²] (MODEL.md §7.2).
+/// Main wheel + tire + rotor inertia J [kg·m²] (docs/model.md §7.2).
 pub const MAIN_INERTIA_KG_M2: f64 = 1.2;
-/// Main tire effective rolling radius Re [m] (MODEL.md §7.2).
+/// Main tire effective rolling radius Re [m] (docs/model.md §7.2).
 pub const MAIN_RE_M: f64 = 0.25;
-/// Touchdown speed [m/s] (MODEL.md §3).
+/// Touchdown speed [m/s] (docs/model.md §3).
 pub const TOUCHDOWN_SPEED_M_S: f64 = 50.0;
-/// Static main-wheel load, rounded [N] (MODEL.md §2: 18,909 N; brief: ≈ 19 kN).
+/// Static main-wheel load, rounded [N] (docs/model.md §2: 18,909 N; brief: ≈ 19 kN).
 pub const MAIN_LOAD_N: f64 = 19_000.0;
 
-/// Pacejka longitudinal dry curve of MODEL.md §6.1 (Table 2.1): μ(λ) for λ ≥ 0.
+/// Pacejka longitudinal dry curve of docs/model.md §6.1 (Table 2.1): μ(λ) for λ ≥ 0.
 pub fn mf_dry(lambda: f64) -> f64 {
     let (b, c, d, e) = (6.5, 1.346, 0.86, -4.0);
     let x = b * lambda;
@@ -40,7 +40,7 @@ pub struct SpinUp {
     pub oracle_heat_j: f64,
 }
 
-/// Blok partition written out from MODEL.md §10 and the rubber/concrete properties, independent
+/// Blok partition written out from docs/model.md §10 and the rubber/concrete properties, independent
 /// of the crate: η = 1/(1 + (e_r/e_t)·sqrt((1 + ε)/(1 − λ + ε))).
 pub fn blok_partition(p: &TreadParams, lambda: f64) -> f64 {
     let e_t =
@@ -120,7 +120,7 @@ pub struct Landing {
 
 /// The synthetic "typical dry landing" of docs/wear.md: spin-up from rest at 50 m/s on the
 /// Pacejka dry curve under `load` (0.3 s), then 35 s of antiskid braking at λ = 0.05, μ = 0.39
-/// (the dry curve at λ = 0.05: 0.393, MODEL.md §6.1), ground speed falling linearly from 50 m/s
+/// (the dry curve at λ = 0.05: 0.393, docs/model.md §6.1), ground speed falling linearly from 50 m/s
 /// to 0, sampled at 100 Hz.
 pub fn typical_dry_landing(p: &TreadParams, load: f64) -> Landing {
     let spin = spin_up(p, mf_dry, load, TOUCHDOWN_SPEED_M_S, 0.3, 1e-5);

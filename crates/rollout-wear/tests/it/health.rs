@@ -7,7 +7,7 @@ use crate::common::AMBIENT_K;
 
 #[test]
 fn critical_volumes_follow_the_band_formula() {
-    // 2π·R·w_tread·d_groove: main 2π·0.2795·0.11·0.0065 = 1.2556e-3 m³ (MODEL.md §10 ≈ 1,250 cm³);
+    // 2π·R·w_tread·d_groove: main 2π·0.2795·0.11·0.0065 = 1.2556e-3 m³ (docs/model.md §10 ≈ 1,250 cm³);
     // nose 2π·0.203·0.085·0.0055 = 5.963e-4 m³.
     assert_relative_eq!(
         TreadParams::reference_main().critical_volume_m3(),

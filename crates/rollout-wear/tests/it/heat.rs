@@ -7,7 +7,7 @@ use crate::common::{blok_partition, mf_dry, spin_up, AMBIENT_K, MAIN_LOAD_N};
 
 #[test]
 fn equal_contact_times_give_the_concrete_partition_of_about_0_3() {
-    // MODEL.md §10: ≈ 0.3 on concrete at equal contact times. Hand calculation:
+    // docs/model.md §10: ≈ 0.3 on concrete at equal contact times. Hand calculation:
     // e_t = sqrt(0.24·1150·1900) = 724.2, e_r = sqrt(1.4·2300·880) = 1683.3,
     // η = 724.2/(724.2 + 1683.3) = 0.3008.
     let p = TreadParams::reference_main();
@@ -17,7 +17,7 @@ fn equal_contact_times_give_the_concrete_partition_of_about_0_3() {
 
 #[test]
 fn partition_falls_as_the_wheel_stops_turning() {
-    // The runway takes most of the heat while the tread barely turns (MODEL.md §10).
+    // The runway takes most of the heat while the tread barely turns (docs/model.md §10).
     let p = TreadParams::reference_main();
     let mut last = f64::INFINITY;
     for i in 0..=20 {

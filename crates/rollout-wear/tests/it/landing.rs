@@ -12,7 +12,7 @@ fn typical_dry_landing_wears_a_few_cubic_centimetres_within_the_archard_bracket(
     let landing = typical_dry_landing(&p, MAIN_LOAD_N);
     let s = landing.model.state();
     let worn_cm3 = s.worn_volume_m3 * 1e6;
-    // MODEL.md §10: 1–10 cm³ per main tire and landing.
+    // docs/model.md §10: 1–10 cm³ per main tire and landing.
     assert!((1.0..=10.0).contains(&worn_cm3), "worn {worn_cm3} cm³");
     // Braking slides λ·∫V dt = 0.05·875 m = 43.75 m, plus the spin-up's ≈ 1–2 m.
     let slid = s.sliding_distance_m;
@@ -31,7 +31,7 @@ fn typical_dry_landing_wears_a_few_cubic_centimetres_within_the_archard_bracket(
         lower * 1e6,
         upper * 1e6
     );
-    // The 250–400 landings per tread of MODEL.md §10 is a service figure over a mix of
+    // The 250–400 landings per tread of docs/model.md §10 is a service figure over a mix of
     // landings: k_w is calibrated to it in the coupled simulator's C7 mix (docs/wear.md §5),
     // where the touchdown loads and roll-outs are the aircraft's. This synthetic landing
     // (static load throughout, 875 m of braking) is harsher than the simulator's dry calm

@@ -1,4 +1,4 @@
-//! Contact patch formulas of MODEL.md §10 and their check against Fz/p.
+//! Contact patch formulas of docs/model.md §10 and their check against Fz/p.
 
 use approx::assert_relative_eq;
 use rollout_wear::{ContactPatch, ContactSample, PatchSource, TreadParams};
@@ -15,7 +15,7 @@ fn loaded(load: f64, deflection: f64) -> ContactSample {
 #[test]
 fn footprint_at_static_load_matches_the_formulas_and_the_pressure_check() {
     let p = TreadParams::reference_main();
-    // Static load 18,909 N on the 0.8 MN/m tire spring (MODEL.md §7.1): δ = 0.023636 m.
+    // Static load 18,909 N on the 0.8 MN/m tire spring (docs/model.md §7.1): δ = 0.023636 m.
     let delta = 18_909.0 / 0.8e6;
     let patch = ContactPatch::from_sample(&p, &loaded(18_909.0, delta));
     assert_eq!(patch.source, PatchSource::Deflection);

@@ -13,7 +13,7 @@ fn exponential_curve(lambda: f64) -> f64 {
 #[test]
 fn spin_up_dissipates_half_j_omega_squared() {
     // J·dω/dt = μ·Fz·Re and D = ∫μFz·(V − ωRe)dt = (J/Re)∫(V − ωRe)dω = ½·J·(V/Re)² whatever
-    // the curve: 0.5·1.2·(50/0.25)² = 24,000 J (MODEL.md §10).
+    // the curve: 0.5·1.2·(50/0.25)² = 24,000 J (docs/model.md §10).
     let p = TreadParams::reference_main();
     let v = 50.0;
     let run = spin_up(&p, exponential_curve, MAIN_LOAD_N, v, 0.3, 1e-5);
@@ -21,7 +21,7 @@ fn spin_up_dissipates_half_j_omega_squared() {
     assert_relative_eq!(expected, 24_000.0, max_relative = 1e-12);
     assert_relative_eq!(run.state.friction_work_j, expected, max_relative = 0.02);
     assert_relative_eq!(run.omega_rad_s, v / MAIN_RE_M, max_relative = 0.01);
-    // "well under 0.1 s" (MODEL.md §10): saturated estimate J·(V/Re)/(0.8·Fz·Re) = 63 ms.
+    // "well under 0.1 s" (docs/model.md §10): saturated estimate J·(V/Re)/(0.8·Fz·Re) = 63 ms.
     assert!(
         run.spin_up_time_s < 0.1,
         "spin-up took {} s",

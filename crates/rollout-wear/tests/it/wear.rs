@@ -5,7 +5,7 @@ use rollout_wear::{evaluate, ContactSample, TreadModel, TreadParams, TreadState}
 
 use crate::common::AMBIENT_K;
 
-/// Gent's relation written out from MODEL.md §10 [Pa].
+/// Gent's relation written out from docs/model.md §10 [Pa].
 fn gent_pa(shore: f64) -> f64 {
     0.0981 * (56.0 + 7.62336 * shore) / (0.137505 * (254.0 - 2.54 * shore)) * 1e6
 }

@@ -113,7 +113,7 @@ pub fn life(ctx: &Context) -> Result<(), CliError> {
     let mut dir = OutputDir::create(&ctx.campaign_dir("life"))?;
     write_life(&mut dir, &report)?;
     let written = dir.commit()?;
-    outln!("C7: remaining useful life over a jet life (CAMPAIGNS.md default mix)")?;
+    outln!("C7: remaining useful life over a jet life (docs/campaigns.md default mix)")?;
     out!("{}", text_report(&report))?;
     outln!(
         "Wrote {} files to {}",
