@@ -2,3 +2,4 @@
 //! The command-line program is tested end to end in the `rollout-cli` package.
 
 mod life;
+mod repo_hygiene;
