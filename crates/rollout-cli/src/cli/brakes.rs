@@ -4,6 +4,7 @@
 //! time, and writes the histories as CSV and SVG.
 
 use super::args::SurfaceArg;
+use super::data::{enum_name, Cell, DataTable};
 use super::output::{pretty_json, OutputDir};
 use super::plot::{panels_svg, LineChart, Series};
 use super::table::Table;
@@ -227,7 +228,7 @@ fn run_rig(a: RigArgs) -> Result<(), CliError> {
     }
 
     let mut out = OutputDir::create(&a.out)?;
-    out.write("history.csv", history_table(&run, &names).to_csv())?;
+    out.write("history.csv", history_table(&run, &names).to_csv()?)?;
     out.write("summary.json", pretty_json(&summary)?)?;
     out.write("rig.svg", rig_svg(&run, &params, &names, a.surface)?)?;
     let written = out.commit()?;
@@ -303,17 +304,9 @@ fn run_rig(a: RigArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-fn mode_name(m: AntiskidMode) -> &'static str {
-    match m {
-        AntiskidMode::Off => "off",
-        AntiskidMode::TouchdownProtection => "touchdown-protection",
-        AntiskidMode::Modulating => "modulating",
-        AntiskidMode::LockedWheelRelease => "locked-wheel-release",
-        AntiskidMode::HandOver => "hand-over",
-    }
-}
-
-fn history_table(run: &RigRun, names: &[&str]) -> Table {
+/// The history CSV: one row per record, the wheel columns prefixed by the wheel's name
+/// (`wheel_speed_rad_s` for the single rig wheel, `left_speed_rad_s` for a pair).
+fn history_table(run: &RigRun, names: &[&str]) -> DataTable {
     let mut header = vec![
         "time_s".to_owned(),
         "ground_speed_m_s".to_owned(),
@@ -321,7 +314,7 @@ fn history_table(run: &RigRun, names: &[&str]) -> Table {
     ];
     for n in names {
         for col in [
-            "wheel_speed_rad_s",
+            "speed_rad_s",
             "slip",
             "slip_estimate",
             "slip_target",
@@ -332,21 +325,23 @@ fn history_table(run: &RigRun, names: &[&str]) -> Table {
             header.push(format!("{n}_{col}"));
         }
     }
-    let mut t = Table::new(header);
+    let mut t = DataTable::new(header);
     for k in 0..run.time_s.len() {
-        let mut row = vec![
-            format!("{:.4}", run.time_s[k]),
-            format!("{:.6}", run.ground_speed_m_s[k]),
-            format!("{:.4}", run.distance_m[k]),
+        let mut row: Vec<Cell> = vec![
+            run.time_s[k].into(),
+            run.ground_speed_m_s[k].into(),
+            run.distance_m[k].into(),
         ];
         for w in &run.wheels {
-            row.push(format!("{:.6}", w.wheel_speed_rad_s[k]));
-            row.push(format!("{:.6}", w.slip[k]));
-            row.push(format!("{:.6}", w.slip_estimate[k]));
-            row.push(format!("{:.6}", w.slip_target[k]));
-            row.push(format!("{:.1}", w.pressure_pa[k]));
-            row.push(format!("{:.1}", w.pressure_command_pa[k]));
-            row.push(mode_name(w.mode[k]).to_owned());
+            row.extend([
+                w.wheel_speed_rad_s[k].into(),
+                w.slip[k].into(),
+                w.slip_estimate[k].into(),
+                w.slip_target[k].into(),
+                w.pressure_pa[k].into(),
+                w.pressure_command_pa[k].into(),
+                enum_name(&w.mode[k]),
+            ]);
         }
         t.push(row);
     }

@@ -2,6 +2,7 @@
 //! printed as text or JSON; the drop test also writes its load–stroke curve and time histories
 //! as CSV and SVG.
 
+use super::data::DataTable;
 use super::output::{pretty_json, OutputDir};
 use super::plot::{panels_svg, LineChart, Series};
 use super::table::Table;
@@ -257,10 +258,10 @@ fn run_drop(a: DropArgs) -> Result<(), CliError> {
     let bottomed = sum.max_stroke_m > params.strut.max_stroke_m;
 
     let mut out = OutputDir::create(&a.out)?;
-    out.write("drop_history.csv", history_table(&result.samples).to_csv())?;
+    out.write("drop_history.csv", history_table(&result.samples).to_csv()?)?;
     out.write(
         "load_stroke.csv",
-        load_stroke_table(&result.samples).to_csv(),
+        load_stroke_table(&result.samples).to_csv()?,
     )?;
     out.write(
         "load_stroke.svg",
@@ -343,8 +344,8 @@ fn run_drop(a: DropArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-fn history_table(samples: &[DropSample]) -> Table {
-    let mut t = Table::new([
+fn history_table(samples: &[DropSample]) -> DataTable {
+    let mut t = DataTable::new([
         "time_s",
         "sprung_height_m",
         "sprung_velocity_m_s",
@@ -367,37 +368,34 @@ fn history_table(samples: &[DropSample]) -> Table {
         "mechanical_energy_lost_j",
     ]);
     for s in samples {
-        t.push(
-            [
-                s.time_s,
-                s.sprung_height_m,
-                s.sprung_velocity_m_s,
-                s.axle_height_m,
-                s.axle_velocity_m_s,
-                s.stroke_m,
-                s.stroke_rate_m_s,
-                s.strut_force_n,
-                s.air_force_n,
-                s.orifice_force_n,
-                s.friction_force_n,
-                s.end_stop_force_n,
-                s.tire_load_n,
-                s.tire_deflection_m,
-                s.spring_energy_j,
-                s.orifice_energy_j,
-                s.friction_energy_j,
-                s.tire_damping_energy_j,
-                s.end_stop_energy_j,
-                s.mechanical_energy_lost_j,
-            ]
-            .map(|v| format!("{v:.6e}")),
-        );
+        t.push([
+            s.time_s,
+            s.sprung_height_m,
+            s.sprung_velocity_m_s,
+            s.axle_height_m,
+            s.axle_velocity_m_s,
+            s.stroke_m,
+            s.stroke_rate_m_s,
+            s.strut_force_n,
+            s.air_force_n,
+            s.orifice_force_n,
+            s.friction_force_n,
+            s.end_stop_force_n,
+            s.tire_load_n,
+            s.tire_deflection_m,
+            s.spring_energy_j,
+            s.orifice_energy_j,
+            s.friction_energy_j,
+            s.tire_damping_energy_j,
+            s.end_stop_energy_j,
+            s.mechanical_energy_lost_j,
+        ]);
     }
     t
 }
 
-fn load_stroke_table(samples: &[DropSample]) -> Table {
-    let mut t = Table::new([
+fn load_stroke_table(samples: &[DropSample]) -> DataTable {
+    let mut t = DataTable::new([
         "time_s",
         "stroke_m",
         "strut_force_n",
@@ -405,16 +403,13 @@ fn load_stroke_table(samples: &[DropSample]) -> Table {
         "air_force_n",
     ]);
     for s in samples {
-        t.push(
-            [
-                s.time_s,
-                s.stroke_m,
-                s.strut_force_n,
-                s.tire_load_n,
-                s.air_force_n,
-            ]
-            .map(|v| format!("{v:.6e}")),
-        );
+        t.push([
+            s.time_s,
+            s.stroke_m,
+            s.strut_force_n,
+            s.tire_load_n,
+            s.air_force_n,
+        ]);
     }
     t
 }

@@ -4,6 +4,7 @@
 //! Each subcommand module exposes `Args` (clap) and `run(Args) -> Result<(), CliError>`.
 
 pub mod args;
+pub mod data;
 pub mod error;
 pub mod output;
 pub mod plot;

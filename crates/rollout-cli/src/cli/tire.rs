@@ -1,9 +1,9 @@
 //! `rollout tire`: the thesis's tire-curve comparisons (CSV + SVG) or one force evaluation.
 
 use super::args::{ModelArg, SurfaceArg};
+use super::data::DataTable;
 use super::output::OutputDir;
 use super::plot::{panels_svg, LineChart, Series};
-use super::table::Table;
 use super::CliError;
 use crate::cli::stdout::outln;
 use rollout::tire::{
@@ -275,16 +275,13 @@ struct Family {
 }
 
 impl Family {
-    fn table(&self) -> Table {
-        let mut t = Table::new(
+    fn table(&self) -> DataTable {
+        let mut t = DataTable::new(
             std::iter::once(self.x_column.to_owned())
                 .chain(self.columns.iter().map(|c| c.0.clone())),
         );
-        for (i, x) in self.x.iter().enumerate() {
-            t.push(
-                std::iter::once(format!("{x:.4}"))
-                    .chain(self.columns.iter().map(|c| format!("{:.6}", c.2[i]))),
-            );
+        for (i, &x) in self.x.iter().enumerate() {
+            t.push(std::iter::once(x).chain(self.columns.iter().map(|c| c.2[i])));
         }
         t
     }
@@ -500,7 +497,7 @@ fn curves(args: &Args) -> Result<(), CliError> {
 
     let mut out = OutputDir::create(&args.out)?;
     for (name, family, charts) in &figures {
-        out.write(&format!("{name}.csv"), family.table().to_csv())?;
+        out.write(&format!("{name}.csv"), family.table().to_csv()?)?;
         out.write(&format!("{name}.svg"), panels_svg(charts, 2)?)?;
     }
     let written = out.commit()?;

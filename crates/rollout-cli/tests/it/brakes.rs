@@ -77,7 +77,7 @@ fn history_csv_has_one_row_per_millisecond_to_the_stop() {
     let csv = std::fs::read_to_string(dir.join("history.csv")).unwrap();
     let mut lines = csv.lines();
     let header = lines.next().unwrap();
-    assert!(header.starts_with("time_s,ground_speed_m_s,distance_m,wheel_wheel_speed_rad_s"));
+    assert!(header.starts_with("time_s,ground_speed_m_s,distance_m,wheel_speed_rad_s,"));
     let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').take(3).map(|c| c.parse().unwrap()).collect())
         .collect();

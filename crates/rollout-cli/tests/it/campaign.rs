@@ -71,6 +71,8 @@ fn commands_campaign_writes_table_3_1_for_every_condition() {
     assert!(out.status.success(), "{}", stderr(&out));
     // Progress goes to a non-terminal stderr as plain lines.
     crate::common::assert_progress_done(&stderr(&out), "commands");
+    // commands.csv and sensitivity.csv are data files.
+    assert_eq!(crate::common::check_csv_files(&dir), 2);
     let c = dir.join("commands");
     for f in [
         "commands.csv",
@@ -122,6 +124,8 @@ fn latency_campaigns_report_every_latency_and_the_admissible_latency() {
         let out = rollout(&["campaign", which, "--out", dir.to_str().unwrap()]);
         assert!(out.status.success(), "{which}: {}", stderr(&out));
     }
+    // latency.csv, latency_requirement.csv and its evaluations are data files.
+    assert_eq!(crate::common::check_csv_files(&dir), 3);
     check_docs_blocks(
         &dir,
         &[
@@ -144,12 +148,24 @@ fn latency_campaigns_report_every_latency_and_the_admissible_latency() {
     // Dry and wet × (no failure + 0/150/250/500/1000 ms) [T].
     assert_eq!(rows.len(), 12);
     let ms = column(&header, "latency_ms");
-    let latencies: Vec<&str> = rows[..6].iter().map(|r| r[ms].as_str()).collect();
-    assert_eq!(latencies, ["none", "0", "150", "250", "500", "1000"]);
+    // No failure: an empty latency cell (a number column holds no word).
+    let latencies: Vec<Option<f64>> = rows[..6].iter().map(|r| r[ms].parse().ok()).collect();
+    assert_eq!(latencies[0], None);
+    assert_eq!(rows[0][ms], "");
+    assert_eq!(
+        latencies[1..],
+        [
+            Some(0.0),
+            Some(150.0),
+            Some(250.0),
+            Some(500.0),
+            Some(1000.0)
+        ]
+    );
     // Without a failure the stand-by never acts, so no differential-brake moment is reported.
     let db = column(&header, "peak_differential_brake_moment_nm");
-    for r in rows.iter().filter(|r| r[ms] == "none") {
-        assert_eq!(r[db], "0", "{r:?}");
+    for r in rows.iter().filter(|r| r[ms].is_empty()) {
+        assert_eq!(r[db].parse::<f64>(), Ok(0.0), "{r:?}");
     }
 
     let text = std::fs::read_to_string(dir.join("latency-requirement/latency_requirement.md"))

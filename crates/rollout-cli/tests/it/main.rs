@@ -1,6 +1,7 @@
 //! End-to-end tests of the `rollout` binary (one integration-test binary).
 
 mod common;
+mod csv;
 
 mod brakes;
 mod campaign;

@@ -183,7 +183,7 @@ fn curve_mode_writes_csv_and_labelled_svg() {
     let long = read("longitudinal.csv");
     let row: Vec<f64> = long
         .lines()
-        .find(|l| l.starts_with("0.0500,"))
+        .find(|l| l.split(',').next().and_then(|x| x.parse::<f64>().ok()) == Some(0.05))
         .expect("λ = 0.05 row")
         .split(',')
         .map(|c| c.parse().expect("number"))
@@ -195,7 +195,7 @@ fn curve_mode_writes_csv_and_labelled_svg() {
     let comb = read("combined_mu_x.csv");
     let row: Vec<f64> = comb
         .lines()
-        .find(|l| l.starts_with("0.2000,"))
+        .find(|l| l.split(',').next().and_then(|x| x.parse::<f64>().ok()) == Some(0.2))
         .expect("λ = 0.2 row")
         .split(',')
         .map(|c| c.parse().expect("number"))

@@ -327,7 +327,7 @@ impl WearRow {
         "friction_work_kj",
         "heat_into_tire_kj",
         "sliding_distance_m",
-        "worn_percent_of_critical",
+        "worn_of_critical_pct",
         "locked_time_s",
     ];
 

@@ -8,6 +8,7 @@
 //! calibration itself was made with the reference, `--integrator reference`).
 
 use super::Context;
+use crate::cli::data::{enum_name, Cell, DataTable};
 use crate::cli::output::OutputDir;
 use crate::cli::plot::{bar_panels_svg, panels_svg, BarChart, LineChart, Series};
 use crate::cli::progress::Progress;
@@ -39,43 +40,44 @@ const METRIC_COLUMNS: [&str; 14] = [
     "peak_differential_brake_moment_ratio",
 ];
 
-fn metric_cells(s: &Summary) -> Vec<String> {
+fn metric_cells(s: &Summary) -> Vec<Cell> {
     let m = &s.peak_yaw_moment;
     let r = &s.peak_nondimensional_yaw_moment;
     vec![
-        format!("{:.3}", s.max_yaw_deg),
-        format!("{:.3}", s.max_lateral_m),
-        format!("{:.1}", s.path_m),
-        format!("{:.2}", s.time_s),
-        format!("{:.3}", s.max_locked_wheel_time_s),
-        s.corridor_excursion.to_string(),
-        format!("{:?}", s.stop_reason),
-        format!("{:.2}", s.max_steering_deg),
-        format!("{:.0}", m.rudder_nm),
-        format!("{:.0}", m.steering_nm),
-        format!("{:.0}", m.differential_brakes_nm),
-        format!("{:.0}", m.passive_brakes_nm),
-        format!("{:.3}", r.steering),
-        format!("{:.3}", r.differential_brakes),
+        s.max_yaw_deg.into(),
+        s.max_lateral_m.into(),
+        s.path_m.into(),
+        s.time_s.into(),
+        s.max_locked_wheel_time_s.into(),
+        s.corridor_excursion.into(),
+        enum_name(&s.stop_reason),
+        s.max_steering_deg.into(),
+        m.rudder_nm.into(),
+        m.steering_nm.into(),
+        m.differential_brakes_nm.into(),
+        m.passive_brakes_nm.into(),
+        r.steering.into(),
+        r.differential_brakes.into(),
     ]
 }
 
-/// The CSV table of a list of runs (`runway,gust,config[,latency_ms]` then the metrics).
-fn runs_table(runs: &[CampaignRun], with_latency: bool) -> Table {
+/// The CSV table of a list of runs (`runway,gust,config[,latency_ms]` then the metrics; the
+/// latency is empty for the runs without a stand-by).
+fn runs_table(runs: &[CampaignRun], with_latency: bool) -> DataTable {
     let mut header: Vec<&str> = vec!["runway", "gust", "config"];
     if with_latency {
         header.push("latency_ms");
     }
     header.extend(METRIC_COLUMNS);
-    let mut t = Table::new(header);
+    let mut t = DataTable::new(header);
     for r in runs {
-        let mut row = vec![
-            r.condition.runway.name().to_owned(),
-            r.condition.gust.name().to_owned(),
-            r.config.name().to_owned(),
+        let mut row: Vec<Cell> = vec![
+            r.condition.runway.name().into(),
+            r.condition.gust.name().into(),
+            r.config.name().into(),
         ];
         if with_latency {
-            row.push(latency_label(r.failure));
+            row.push(r.failure.latency_ms().into());
         }
         row.extend(metric_cells(&r.summary));
         t.push(row);
@@ -180,8 +182,13 @@ fn trajectory_chart(
     chart
 }
 
-fn write_tables(out: &mut OutputDir, name: &str, csv: &Table, md: &Table) -> Result<(), CliError> {
-    out.write(&format!("{name}.csv"), csv.to_csv())?;
+fn write_tables(
+    out: &mut OutputDir,
+    name: &str,
+    csv: &DataTable,
+    md: &Table,
+) -> Result<(), CliError> {
+    out.write(&format!("{name}.csv"), csv.to_csv()?)?;
     out.write(&format!("{name}.md"), md.to_markdown())?;
     Ok(())
 }
@@ -345,10 +352,14 @@ pub fn commands(ctx: &Context) -> Result<(), CliError> {
 
 /// The sensitivity tables: CSV with the absolute metrics, Markdown with the nominal values
 /// and the relative changes.
-fn sensitivity_tables(rows: &[dir::SensitivityRow]) -> (Table, Table) {
-    let mut header = vec!["parameter", "nominal", "factor"];
-    header.extend(dir::SENSITIVITY_METRICS);
-    let mut csv = Table::new(header);
+fn sensitivity_tables(rows: &[dir::SensitivityRow]) -> (DataTable, Table) {
+    let mut header = vec![
+        "parameter".to_owned(),
+        "nominal".to_owned(),
+        "factor".to_owned(),
+    ];
+    header.extend(dir::SENSITIVITY_METRICS.iter().map(|m| m.to_lowercase()));
+    let mut csv = DataTable::new(header);
     let mut md_header = vec![
         "parameter".to_owned(),
         "nominal".to_owned(),
@@ -358,12 +369,16 @@ fn sensitivity_tables(rows: &[dir::SensitivityRow]) -> (Table, Table) {
     let mut md = Table::new(md_header);
     let nominal = rows.first().map(|r| r.metrics).unwrap_or_default();
     for r in rows {
-        let mut row = vec![
-            r.parameter.to_owned(),
-            r.nominal.to_owned(),
-            format!("{:.1}", r.factor),
+        let mut row: Vec<Cell> = vec![
+            r.parameter.into(),
+            if r.nominal.is_empty() {
+                Cell::Empty
+            } else {
+                r.nominal.into()
+            },
+            r.factor.into(),
         ];
-        row.extend(r.metrics.iter().map(|m| format!("{m:.4}")));
+        row.extend(r.metrics.iter().map(|&m| Cell::from(m)));
         csv.push(row);
         let mut row = vec![
             r.parameter.to_owned(),
@@ -487,10 +502,11 @@ pub fn latency_requirement(ctx: &Context) -> Result<(), CliError> {
         "first inadmissible [ms]",
         "runs",
     ]);
-    let mut summary = Table::new([
+    let mut summary = DataTable::new([
         "runway",
         "gust",
         "config",
+        "bound",
         "admissible_latency_ms",
         "first_inadmissible_latency_ms",
         "locked_wheel_threshold_s",
@@ -499,7 +515,7 @@ pub fn latency_requirement(ctx: &Context) -> Result<(), CliError> {
     ]);
     let mut csv_header = vec!["runway", "gust", "config", "latency_ms", "admissible"];
     csv_header.extend(METRIC_COLUMNS);
-    let mut csv = Table::new(csv_header);
+    let mut csv = DataTable::new(csv_header);
     let mut charts = Vec::new();
     for r in &reqs {
         let (ok, bad) = match r.bound {
@@ -515,15 +531,30 @@ pub fn latency_requirement(ctx: &Context) -> Result<(), CliError> {
                 (format!("≥ {:.0}", upper_s * 1e3), "—".to_owned())
             }
         };
-        summary.push([
-            r.runway.name().to_owned(),
-            "constant".to_owned(),
-            AxisConfig::S.name().to_owned(),
-            ok.replace("≥ ", ">="),
-            bad.replace('—', ""),
-            format!("{threshold}"),
-            format!("{}", base.metrics.corridor_half_width_m),
-            r.evaluations.len().to_string(),
+        // `found`: admissible < first inadmissible; `at-least`: every latency searched was
+        // admissible (the admissible column is the largest searched); `none`: even zero fails.
+        let (bound, admissible_ms, inadmissible_ms): (&str, Cell, Cell) = match r.bound {
+            LatencyBound::None => ("none", Cell::Empty, 0.0.into()),
+            LatencyBound::Found {
+                admissible_s,
+                inadmissible_s,
+            } => (
+                "found",
+                (admissible_s * 1e3).into(),
+                (inadmissible_s * 1e3).into(),
+            ),
+            LatencyBound::AtLeast { upper_s } => ("at-least", (upper_s * 1e3).into(), Cell::Empty),
+        };
+        summary.push::<Cell>([
+            r.runway.name().into(),
+            "constant".into(),
+            AxisConfig::S.name().into(),
+            bound.into(),
+            admissible_ms,
+            inadmissible_ms,
+            threshold.into(),
+            base.metrics.corridor_half_width_m.into(),
+            r.evaluations.len().into(),
         ]);
         md.push([
             r.runway.name().to_owned(),
@@ -535,12 +566,12 @@ pub fn latency_requirement(ctx: &Context) -> Result<(), CliError> {
         let mut sorted = r.evaluations.clone();
         sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
         for (t, admissible, s) in &sorted {
-            let mut row = vec![
-                r.runway.name().to_owned(),
-                "constant".to_owned(),
-                AxisConfig::S.name().to_owned(),
-                format!("{:.0}", t * 1e3),
-                admissible.to_string(),
+            let mut row: Vec<Cell> = vec![
+                r.runway.name().into(),
+                "constant".into(),
+                AxisConfig::S.name().into(),
+                (t * 1e3).into(),
+                (*admissible).into(),
             ];
             row.extend(metric_cells(s));
             csv.push(row);
@@ -590,9 +621,9 @@ pub fn latency_requirement(ctx: &Context) -> Result<(), CliError> {
         md.to_text()
     )?;
     let mut out = OutputDir::create(&ctx.campaign_dir("latency-requirement"))?;
-    out.write("latency_requirement.csv", summary.to_csv())?;
+    out.write("latency_requirement.csv", summary.to_csv()?)?;
     out.write("latency_requirement.md", text)?;
-    out.write("latency_requirement_evaluations.csv", csv.to_csv())?;
+    out.write("latency_requirement_evaluations.csv", csv.to_csv()?)?;
     out.write("latency_requirement_search.svg", panels_svg(&charts, 2)?)?;
     commit(out)
 }

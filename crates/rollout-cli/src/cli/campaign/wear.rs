@@ -8,6 +8,7 @@
 //! and zoomed), worn-volume histories and wear rates; plus a bar chart of the worn volume.
 
 use super::Context;
+use crate::cli::data::{Cell, DataTable};
 use crate::cli::output::OutputDir;
 use crate::cli::plot::{bar_panels_svg, panels_svg, BarChart, LineChart, Series};
 use crate::cli::progress::Progress;
@@ -30,11 +31,11 @@ const FULL_SPACING_S: f64 = 1e-2;
 const FULL_EARLY_SPACING_S: f64 = 1e-3;
 
 /// The full CSV table (every column of [`WearRow::COLUMNS`]).
-fn csv_table(rows: &[WearRow]) -> Table {
-    let mut t = Table::new(WearRow::COLUMNS);
+fn csv_table(rows: &[WearRow]) -> DataTable {
+    let mut t = DataTable::new(WearRow::COLUMNS);
     for r in rows {
-        let mut cells: Vec<String> = r.labels().iter().map(|s| (*s).to_owned()).collect();
-        cells.extend(r.values().iter().map(|v| format!("{v:.6}")));
+        let mut cells: Vec<Cell> = r.labels().iter().map(|&s| Cell::from(s)).collect();
+        cells.extend(r.values().iter().map(|&v| Cell::from(v)));
         t.push(cells);
     }
     t
@@ -231,7 +232,7 @@ pub fn wear(ctx: &Context) -> Result<(), CliError> {
     }
 
     let mut out = OutputDir::create(&ctx.campaign_dir("wear"))?;
-    out.write("wear.csv", csv_table(&rows).to_csv())?;
+    out.write("wear.csv", csv_table(&rows).to_csv()?)?;
     out.write("wear.md", report.to_markdown())?;
     for runway in RunwayCase::ALL {
         let these: Vec<&WearRun> = runs.iter().filter(|r| r.case.runway == runway).collect();
