@@ -5,7 +5,7 @@
 
 use super::args::SurfaceArg;
 use super::data::{enum_name, Cell, DataTable};
-use super::output::{pretty_json, OutputDir};
+use super::output::{pretty_json, OutputDir, Provenance};
 use super::plot::{panels_svg, LineChart, Series};
 use super::table::Table;
 use super::CliError;
@@ -221,6 +221,7 @@ fn run_rig(a: RigArgs) -> Result<(), CliError> {
             "relative_residual": (e.kinetic_energy_lost_j() - e.dissipated_j()) / e.kinetic_energy_lost_j(),
         },
         "parameters": params,
+        "provenance": Provenance::of(&(&params, a.surface, a.differential_slip), None)?,
     });
     if run.wheels.len() == 1 {
         summary["slip_target"] = summary["wheels"][0]["slip_target"].clone();

@@ -3,7 +3,7 @@
 //! as CSV and SVG.
 
 use super::data::DataTable;
-use super::output::{pretty_json, OutputDir};
+use super::output::{pretty_json, OutputDir, Provenance};
 use super::plot::{panels_svg, LineChart, Series};
 use super::table::Table;
 use super::CliError;
@@ -196,6 +196,7 @@ fn run_static(a: StaticArgs) -> Result<(), CliError> {
             "attachment_height_m": eq.attachment_height_m,
             "half_track_m": eq.half_track_m,
             "parameters": params,
+            "provenance": Provenance::of(&(&params, load), None)?,
         });
         outln!("{}", pretty_json(&doc)?)?;
     } else {
@@ -275,6 +276,7 @@ fn run_drop(a: DropArgs) -> Result<(), CliError> {
         "max_stroke_limit_m": params.strut.max_stroke_m,
         "bottomed": bottomed,
         "parameters": params,
+        "provenance": Provenance::of(&(&params, &config), None)?,
     });
     out.write("summary.json", pretty_json(&summary_doc)?)?;
     let written = out.commit()?;

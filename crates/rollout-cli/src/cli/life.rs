@@ -5,7 +5,7 @@
 //! (simulation and PHM), and the RUL at successive maintenance checks. Nothing is written when
 //! an input is invalid or a simulation fails.
 
-use super::output::{pretty_json, OutputDir};
+use super::output::{pretty_json, OutputDir, Provenance};
 use super::plot::{LineChart, Series};
 use super::progress::Progress;
 use super::run::Integrator;
@@ -119,7 +119,11 @@ pub fn run(args: Args) -> Result<(), CliError> {
 /// The `--json` object: the RUL of the operator's mix at the top level, then the details.
 pub(crate) fn json_summary(r: &LifeReport) -> serde_json::Value {
     let p = r.primary();
+    let provenance = Provenance::of(&r.config, Some(r.config.seed))
+        .map(|p| p.to_value())
+        .unwrap_or_default();
     serde_json::json!({
+        "provenance": provenance,
         "rul_landings_mean": p.simulation.mean,
         "rul_landings_p05": p.simulation.p05,
         "rul_landings_p95": p.simulation.p95,

@@ -4,7 +4,7 @@
 //! (SVG, including the per-tire tread temperature, heat flux, worn volume and wear rate) into
 //! DIR. Nothing is written when the scenario is invalid or the run fails.
 
-use super::output::{pretty_json, OutputDir};
+use super::output::{pretty_json, OutputDir, Provenance, WithProvenance};
 use super::plot::{panels_svg, LineChart, Series};
 use super::table::Table;
 use super::CliError;
@@ -71,18 +71,25 @@ pub fn run(args: Args) -> Result<(), CliError> {
         other => CliError::failed(other),
     })?;
 
+    // The scenario as run, written beside the outputs; its hash identifies the run (nothing
+    // in a roll-out is random, so there is no seed).
+    let scenario_ron = scenario.to_ron();
+    let summary = WithProvenance {
+        body: &out.summary,
+        provenance: Provenance::of_text(&scenario_ron, None),
+    };
     let mut dir = OutputDir::create(&args.out)?;
     dir.write("time_history.csv", history_csv(&out.history))?;
-    dir.write("summary.json", format!("{}\n", pretty_json(&out.summary)?))?;
+    dir.write("summary.json", format!("{}\n", pretty_json(&summary)?))?;
     dir.write("events.txt", event_log(&out))?;
-    dir.write("scenario.ron", scenario.to_ron())?;
+    dir.write("scenario.ron", scenario_ron)?;
     for (name, svg) in plots(&out, scenario.metrics.corridor_half_width_m)? {
         dir.write(name, svg)?;
     }
     let written = dir.commit()?;
 
     if args.json {
-        let line = serde_json::to_string(&out.summary)
+        let line = serde_json::to_string(&summary)
             .map_err(|e| CliError::failed(format!("summary: {e}")))?;
         outln!("{line}")?;
     } else {

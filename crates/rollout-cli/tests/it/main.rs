@@ -8,6 +8,7 @@ mod campaign;
 mod campaign_wear;
 mod gear;
 mod life;
+mod provenance;
 mod readme;
 mod run;
 mod scenario;
