@@ -9,6 +9,18 @@ use plotters::prelude::*;
 /// Figure size of one panel, pixels.
 const PANEL_SIZE_PX: (u32, u32) = (900, 560);
 
+/// Largest distance, in pixels of one panel, between a drawn line and the data it stands for:
+/// lines are simplified (Ramer–Douglas–Peucker) to this tolerance before drawing, which keeps
+/// every visible feature (peaks included) and bounds the SVG size by the picture rather than by
+/// the number of recorded samples.
+const LINE_TOLERANCE_PX: f64 = 0.5;
+
+/// Tick labels along one axis: about this many, so their decimals follow from the span.
+const TICKS_PER_AXIS: f64 = 10.0;
+
+/// Most decimals a tick label shows.
+const MAX_TICK_DECIMALS: i32 = 6;
+
 /// Colour-blind-safe palette (Okabe–Ito), cycled over series.
 const PALETTE: [RGBColor; 8] = [
     RGBColor(0, 114, 178),
@@ -188,6 +200,70 @@ fn padded_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - 0.05 * span, hi + 0.05 * span)
 }
 
+/// The points of `points` a line through them needs within `tolerance_px`, with x and y
+/// scaled to pixels by `scale` (Ramer–Douglas–Peucker; the first and last points are kept).
+pub fn simplify(points: &[(f64, f64)], scale: (f64, f64), tolerance_px: f64) -> Vec<(f64, f64)> {
+    if points.len() <= 2 {
+        return points.to_vec();
+    }
+    let px = |p: (f64, f64)| (p.0 * scale.0, p.1 * scale.1);
+    let mut keep = vec![false; points.len()];
+    keep[0] = true;
+    keep[points.len() - 1] = true;
+    let mut stack = vec![(0, points.len() - 1)];
+    while let Some((a, b)) = stack.pop() {
+        if b <= a + 1 {
+            continue;
+        }
+        let (ax, ay) = px(points[a]);
+        let (bx, by) = px(points[b]);
+        let (dx, dy) = (bx - ax, by - ay);
+        let len2 = dx * dx + dy * dy;
+        let mut worst = (a, -1.0);
+        for (k, &p) in points.iter().enumerate().take(b).skip(a + 1) {
+            let (x, y) = px(p);
+            // Distance to the segment a–b (to point a when the segment has no length).
+            let t = if len2 > 0.0 {
+                (((x - ax) * dx + (y - ay) * dy) / len2).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            let (ex, ey) = (x - (ax + t * dx), y - (ay + t * dy));
+            let d2 = ex * ex + ey * ey;
+            if d2 > worst.1 {
+                worst = (k, d2);
+            }
+        }
+        if worst.1 > tolerance_px * tolerance_px {
+            keep[worst.0] = true;
+            stack.push((a, worst.0));
+            stack.push((worst.0, b));
+        }
+    }
+    points
+        .iter()
+        .zip(keep)
+        .filter_map(|(p, k)| k.then_some(*p))
+        .collect()
+}
+
+/// A tick label: decimals from the axis span (about [`TICKS_PER_AXIS`] ticks), and a value
+/// that rounds to zero written `0`, never `-0.0`.
+pub fn tick_label(value: f64, span: f64) -> String {
+    let step = (span.abs() / TICKS_PER_AXIS).max(f64::MIN_POSITIVE);
+    let decimals = (-step.log10().floor()).clamp(0.0, f64::from(MAX_TICK_DECIMALS)) as usize;
+    let text = format!("{value:.decimals$}");
+    if text
+        .trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
+        "0".to_owned()
+    } else {
+        text
+    }
+}
+
 fn draw_line_chart<DB: DrawingBackend>(
     chart: &LineChart,
     area: &DrawingArea<DB, Shift>,
@@ -222,17 +298,28 @@ fn draw_line_chart<DB: DrawingBackend>(
         .y_label_area_size(80)
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(plot_err)?;
+    let (x_span, y_span) = (x1 - x0, y1 - y0);
     ctx.configure_mesh()
         .x_desc(&chart.x_label)
         .y_desc(&chart.y_label)
+        .x_label_formatter(&|v| tick_label(*v, x_span))
+        .y_label_formatter(&|v| tick_label(*v, y_span))
         .label_style(("sans-serif", 15))
         .axis_desc_style(("sans-serif", 17))
         .light_line_style(RGBColor(235, 235, 235))
         .draw()
         .map_err(plot_err)?;
+    let scale = (
+        f64::from(area.dim_in_pixel().0) / x_span.abs().max(f64::MIN_POSITIVE),
+        f64::from(area.dim_in_pixel().1) / y_span.abs().max(f64::MIN_POSITIVE),
+    );
+    let mut labelled: Vec<(String, LineStyle, RGBColor)> = Vec::new();
     for (i, s) in chart.series.iter().enumerate() {
         let c = color(s.color.unwrap_or(i));
-        let pts = finite(s);
+        let pts = match s.style {
+            LineStyle::Markers => finite(s),
+            LineStyle::Solid | LineStyle::Dashed => simplify(&finite(s), scale, LINE_TOLERANCE_PX),
+        };
         let anno = match s.style {
             LineStyle::Solid => ctx
                 .draw_series(LineSeries::new(pts, c.stroke_width(2)))
@@ -244,13 +331,31 @@ fn draw_line_chart<DB: DrawingBackend>(
                 .draw_series(pts.into_iter().map(|p| Circle::new(p, 3, c.filled())))
                 .map_err(plot_err)?,
         };
-        if !s.label.is_empty() {
-            let style = s.style;
-            anno.label(s.label.clone())
-                .legend(move |(x, y)| match style {
-                    LineStyle::Markers => Circle::new((x + 10, y), 4, c.filled()).into_dyn(),
-                    _ => PathElement::new(vec![(x, y), (x + 22, y)], c.stroke_width(2)).into_dyn(),
-                });
+        // One legend entry per series: a repeated label of the same look (the two corridor
+        // lines, say) is not listed again.
+        let label = s.label.trim().to_owned();
+        let key = (label.clone(), s.style, c);
+        if !label.is_empty() && !labelled.contains(&key) {
+            labelled.push(key);
+            let anno = anno.label(label);
+            match s.style {
+                LineStyle::Markers => {
+                    anno.legend(move |(x, y)| Circle::new((x + 10, y), 4, c.filled()));
+                }
+                // A dashed series gets a dashed mark: two dashes with a gap.
+                LineStyle::Dashed => {
+                    anno.legend(move |(x, y)| {
+                        EmptyElement::at((x, y))
+                            + PathElement::new(vec![(0, 0), (8, 0)], c.stroke_width(2))
+                            + PathElement::new(vec![(13, 0), (22, 0)], c.stroke_width(2))
+                    });
+                }
+                LineStyle::Solid => {
+                    anno.legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 22, y)], c.stroke_width(2))
+                    });
+                }
+            }
         }
     }
     if chart.series.iter().any(|s| !s.label.is_empty()) {
@@ -333,6 +438,7 @@ fn draw_bar_chart<DB: DrawingBackend>(
         .y_desc(&chart.y_label)
         .label_style(("sans-serif", 15))
         .axis_desc_style(("sans-serif", 17))
+        .y_label_formatter(&|v| tick_label(*v, top - bottom))
         .x_label_formatter(&|x| {
             let i = x.round();
             if (x - i).abs() < 1e-6 && i >= 0.0 {
@@ -369,4 +475,84 @@ fn draw_bar_chart<DB: DrawingBackend>(
         .draw()
         .map_err(plot_err)?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tick_labels_never_read_minus_zero() {
+        // A tick a rounding error below zero is zero.
+        assert_eq!(tick_label(-1e-17, 2.0), "0");
+        assert_eq!(tick_label(-0.0, 100.0), "0");
+        // Decimals follow the span: steps of 0.2 over 2, whole numbers over 100.
+        assert_eq!(tick_label(-0.4, 2.2), "-0.4");
+        assert_eq!(tick_label(250.0, 700.0), "250");
+        assert_eq!(tick_label(0.05, 0.3), "0.05");
+    }
+
+    #[test]
+    fn simplification_keeps_the_picture_with_far_fewer_points() {
+        // 100,000 samples of a smooth curve with one narrow spike: the simplified line stays
+        // within the tolerance of every sample and keeps the spike's top.
+        let pts: Vec<(f64, f64)> = (0..100_000)
+            .map(|i| {
+                let x = f64::from(i) * 1e-4;
+                let spike = if i == 40_000 { 5.0 } else { 0.0 };
+                (x, x.sin() + spike)
+            })
+            .collect();
+        let scale = (900.0 / 10.0, 560.0 / 7.0);
+        let kept = simplify(&pts, scale, LINE_TOLERANCE_PX);
+        assert!(kept.len() < 400, "{} points", kept.len());
+        assert!(kept.contains(&pts[40_000]));
+        assert_eq!(kept.first(), pts.first());
+        assert_eq!(kept.last(), pts.last());
+        // Every sample lies within the tolerance of the polyline through the kept points.
+        let mut k = 0;
+        for &(x, y) in &pts {
+            while kept[k + 1].0 < x {
+                k += 1;
+            }
+            // Perpendicular distance, in pixels, to the kept segment around x.
+            let (a, b) = (kept[k], kept[k + 1]);
+            let (ax, ay, bx, by) = (a.0 * scale.0, a.1 * scale.1, b.0 * scale.0, b.1 * scale.1);
+            let (px, py) = (x * scale.0, y * scale.1);
+            let (dx, dy) = (bx - ax, by - ay);
+            let t = (((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy)).clamp(0.0, 1.0);
+            let d = (px - ax - t * dx).hypot(py - ay - t * dy);
+            assert!(d <= LINE_TOLERANCE_PX + 1e-9, "x = {x}: {d} px");
+        }
+    }
+
+    #[test]
+    fn a_repeated_label_is_listed_once_and_dashed_series_get_dashed_marks() {
+        let chart = LineChart::new("t", "x [m]", "y [m]")
+            .with(Series::line("run", vec![(0.0, 0.0), (1.0, 1.0)]))
+            .with(Series::dashed("corridor", vec![(0.0, 1.0), (1.0, 1.0)]).with_color(6))
+            .with(Series::dashed("corridor ", vec![(0.0, -1.0), (1.0, -1.0)]).with_color(6));
+        let svg = chart.to_svg().unwrap();
+        let texts: Vec<&str> = svg.lines().map(str::trim).collect();
+        assert_eq!(
+            texts.iter().filter(|l| **l == "corridor").count(),
+            1,
+            "{svg}"
+        );
+        assert_eq!(texts.iter().filter(|l| **l == "run").count(), 1);
+        // The legend's dashed mark: two short black segments (8 and 9 px) side by side.
+        let short_black_paths = svg
+            .lines()
+            .filter(|l| l.contains("<polyline") && l.contains("#000000"))
+            .filter(|l| {
+                let pts = l.split("points=\"").nth(1).unwrap_or("");
+                let xs: Vec<f64> = pts
+                    .split_whitespace()
+                    .filter_map(|p| p.split(',').next()?.parse().ok())
+                    .collect();
+                xs.len() == 2 && (xs[1] - xs[0]).abs() <= 9.0
+            })
+            .count();
+        assert!(short_black_paths >= 2, "{svg}");
+    }
 }

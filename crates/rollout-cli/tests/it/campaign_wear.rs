@@ -10,6 +10,8 @@ fn wear_campaign_writes_the_table_and_the_figures() {
     assert!(out.status.success(), "{}", stderr(&out));
     crate::common::assert_progress_done(&stderr(&out), "wear");
     assert_eq!(crate::common::check_csv_files(&dir), 1);
+    // The campaign with the longest histories: its figures stay under the size bound.
+    assert_eq!(crate::common::check_svg_files(&dir), 9);
     assert!(stdout(&out).contains("C5"), "{}", stdout(&out));
     let wear = dir.join("wear");
     let csv = std::fs::read_to_string(wear.join("wear.csv")).expect("wear.csv");

@@ -160,3 +160,41 @@ pub fn check_csv_files(dir: &std::path::Path) -> usize {
     assert!(problems.is_empty(), "{problems:#?}");
     files.len()
 }
+
+/// Largest SVG file the CLI may write, bytes (plots are simplified to the picture).
+pub const MAX_SVG_BYTES: u64 = 200 * 1024;
+
+/// Checks every SVG under `dir`: at most [`MAX_SVG_BYTES`], and no tick label reading `-0`
+/// (`-0`, `-0.0`, `-0.00`, ...). Returns how many files it checked.
+pub fn check_svg_files(dir: &std::path::Path) -> usize {
+    let mut files = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for entry in std::fs::read_dir(&d).expect("output folder").flatten() {
+            let path = entry.path();
+            if path.is_dir() {
+                stack.push(path);
+            } else if path.extension().is_some_and(|e| e == "svg") {
+                files.push(path);
+            }
+        }
+    }
+    let mut problems = Vec::new();
+    for path in &files {
+        let bytes = std::fs::metadata(path).expect("SVG").len();
+        if bytes > MAX_SVG_BYTES {
+            problems.push(format!("{}: {bytes} bytes", path.display()));
+        }
+        let text = std::fs::read_to_string(path).expect("SVG reads");
+        let negative_zero = text.lines().map(str::trim).any(|l| {
+            l.strip_prefix("-0").is_some_and(|rest| {
+                rest.is_empty() || (rest.starts_with('.') && rest[1..].chars().all(|c| c == '0'))
+            })
+        });
+        if negative_zero {
+            problems.push(format!("{}: a `-0` tick label", path.display()));
+        }
+    }
+    assert!(problems.is_empty(), "{problems:#?}");
+    files.len()
+}

@@ -15,6 +15,8 @@ fn default_run_writes_every_output_and_prints_the_metrics() {
     let dir = temp_dir("run-default");
     let out_dir = dir.join("run");
     let v = json_run(&["run", "--json", "--out", out_dir.to_str().unwrap()]);
+    // The default run's plots stay small (simplified to the picture) and read cleanly.
+    assert!(crate::common::check_svg_files(&out_dir) >= 10);
     for key in [
         "max_yaw_deg",
         "max_lateral_m",
