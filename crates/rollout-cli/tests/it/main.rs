@@ -1,12 +1,14 @@
 //! End-to-end tests of the `rollout` binary (one integration-test binary).
 
 mod common;
+mod csv;
 
 mod brakes;
 mod campaign;
 mod campaign_wear;
 mod gear;
 mod life;
+mod provenance;
 mod readme;
 mod run;
 mod scenario;
