@@ -5,7 +5,7 @@
 //! RK4: the states implement `Add` and `Mul<f64>`), a projection applied after each step (the
 //! limits), and a convenience discrete update ([`step_steering`], [`step_rudder`]) that does both.
 //!
-//! Steering (MODEL.md §8 \[S\]\[E\]), for the command `u` clamped to the travel `[δmin, δmax]`:
+//! Steering (docs/model.md §8 \[S\]\[E\]), for the command `u` clamped to the travel `[δmin, δmax]`:
 //!
 //! ```text
 //! δ̇ = sat(ω, ±ω̇max)                      (rate limit 30°/s)
@@ -24,7 +24,7 @@
 //!   vehicle model (`caster_angle_rad`, clamped to the caster travel) through a fast first-order
 //!   lag `δ̇ = (δcaster − δ)/τc`; the rate limit does not apply.
 //!
-//! Rudder (MODEL.md §8 \[E\]): `δ̇r = (sat(u) − δr)/τr`, τr = 0.05 s, |δr| ≤ 10° \[T\].
+//! Rudder (docs/model.md §8 \[E\]): `δ̇r = (sat(u) − δr)/τr`, τr = 0.05 s, |δr| ≤ 10° \[T\].
 
 use core::ops::{Add, Mul};
 
@@ -55,7 +55,7 @@ pub(crate) fn finite_or(x: f64, fallback: f64) -> f64 {
     }
 }
 
-/// Parameters of the nose-wheel steering electromechanical actuator (MODEL.md §8).
+/// Parameters of the nose-wheel steering electromechanical actuator (docs/model.md §8).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SteeringActuatorParams {
@@ -79,7 +79,7 @@ pub struct SteeringActuatorParams {
 }
 
 impl SteeringActuatorParams {
-    /// The reference steering actuator: ωn = 2π·6 rad/s, ζ = 0.7, 30°/s, ±10° (MODEL.md §8),
+    /// The reference steering actuator: ωn = 2π·6 rad/s, ζ = 0.7, 30°/s, ±10° (docs/model.md §8),
     /// caster lag 0.02 s and caster travel ±45° \[E\].
     ///
     /// ```
@@ -103,12 +103,9 @@ impl SteeringActuatorParams {
 
     /// Checks every field: positive finite dynamics, ordered limits that contain 0.
     pub fn validate(&self) -> Result<(), ControlError> {
-        error::positive(
-            "steering_actuator.natural_frequency_rad_s",
-            self.natural_frequency_rad_s,
-        )?;
-        error::positive("steering_actuator.damping_ratio", self.damping_ratio)?;
-        error::positive("steering_actuator.rate_limit_rad_s", self.rate_limit_rad_s)?;
+        crate::limits::STEERING_NATURAL_FREQUENCY_RAD_S.check(self.natural_frequency_rad_s)?;
+        crate::limits::STEERING_DAMPING_RATIO.check(self.damping_ratio)?;
+        crate::limits::STEERING_RATE_LIMIT_RAD_S.check(self.rate_limit_rad_s)?;
         error::ordered_about_zero(
             "steering_actuator.min_angle_rad/max_angle_rad",
             "steering_actuator.min_angle_rad",
@@ -116,17 +113,18 @@ impl SteeringActuatorParams {
             "steering_actuator.max_angle_rad",
             self.max_angle_rad,
         )?;
-        error::positive(
-            "steering_actuator.caster_time_constant_s",
-            self.caster_time_constant_s,
-        )?;
+        crate::limits::STEERING_MIN_ANGLE_RAD.check(self.min_angle_rad)?;
+        crate::limits::STEERING_MAX_ANGLE_RAD.check(self.max_angle_rad)?;
+        crate::limits::STEERING_CASTER_TIME_CONSTANT_S.check(self.caster_time_constant_s)?;
         error::ordered_about_zero(
             "steering_actuator.caster_min_angle_rad/caster_max_angle_rad",
             "steering_actuator.caster_min_angle_rad",
             self.caster_min_angle_rad,
             "steering_actuator.caster_max_angle_rad",
             self.caster_max_angle_rad,
-        )
+        )?;
+        crate::limits::STEERING_CASTER_MIN_ANGLE_RAD.check(self.caster_min_angle_rad)?;
+        crate::limits::STEERING_CASTER_MAX_ANGLE_RAD.check(self.caster_max_angle_rad)
     }
 
     /// The travel `(min, max)` in rad that applies in `mode` (caster travel when castering).
@@ -381,7 +379,7 @@ pub fn step_steering(
     s
 }
 
-/// Parameters of the rudder actuator (MODEL.md §8, §5).
+/// Parameters of the rudder actuator (docs/model.md §8, §5).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RudderActuatorParams {
@@ -412,14 +410,16 @@ impl RudderActuatorParams {
 
     /// Checks every field: positive finite time constant, ordered limits that contain 0.
     pub fn validate(&self) -> Result<(), ControlError> {
-        error::positive("rudder_actuator.time_constant_s", self.time_constant_s)?;
+        crate::limits::RUDDER_TIME_CONSTANT_S.check(self.time_constant_s)?;
         error::ordered_about_zero(
             "rudder_actuator.min_angle_rad/max_angle_rad",
             "rudder_actuator.min_angle_rad",
             self.min_angle_rad,
             "rudder_actuator.max_angle_rad",
             self.max_angle_rad,
-        )
+        )?;
+        crate::limits::RUDDER_MIN_ANGLE_RAD.check(self.min_angle_rad)?;
+        crate::limits::RUDDER_MAX_ANGLE_RAD.check(self.max_angle_rad)
     }
 
     /// The command clamped to the rudder travel; a non-finite command maps to 0 (neutral).

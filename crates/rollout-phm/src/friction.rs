@@ -1,13 +1,13 @@
 //! The reduced tire model of the PHM estimator: the thesis's longitudinal Magic-Formula curve.
 //!
-//! μ(λ) = D·sin(C·atan(B·λ − E·(B·λ − atan(B·λ)))), Sh = Sv = 0 (MODEL.md §6.1, thesis
+//! μ(λ) = D·sin(C·atan(B·λ − E·(B·λ − atan(B·λ)))), Sh = Sv = 0 (docs/model.md §6.1, thesis
 //! Table 2.1 \[T\]). It is **re-implemented here** rather than taken from `rollout-tire`, because a
 //! focused crate may not depend on another `rollout-*` crate, and because the on-board model is
 //! deliberately reduced: pure longitudinal slip, no combined slip, no load or speed dependence.
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{check_positive_at_most, check_range, PhmError};
+use crate::error::PhmError;
 use crate::record::RunwayCondition;
 
 /// Largest |coefficient| accepted by [`MagicFormulaCurve::validate`] (a sanity bound, \[E\]).
@@ -41,7 +41,7 @@ impl MagicFormulaCurve {
     ///
     /// ```
     /// let dry = rollout_phm::MagicFormulaCurve::thesis_dry();
-    /// assert!((dry.mu(0.05) - 0.393).abs() < 1e-3); // MODEL.md §6.1 check value [D]
+    /// assert!((dry.mu(0.05) - 0.393).abs() < 1e-3); // docs/model.md §6.1 check value [D]
     /// ```
     pub fn thesis_dry() -> Self {
         Self {
@@ -56,7 +56,7 @@ impl MagicFormulaCurve {
     ///
     /// ```
     /// let wet = rollout_phm::MagicFormulaCurve::thesis_wet();
-    /// assert!((wet.mu(0.05) - 0.274).abs() < 1e-3); // MODEL.md §6.1 check value [D]
+    /// assert!((wet.mu(0.05) - 0.274).abs() < 1e-3); // docs/model.md §6.1 check value [D]
     /// ```
     pub fn thesis_wet() -> Self {
         Self {
@@ -83,9 +83,10 @@ impl MagicFormulaCurve {
 
     /// Checks 0 < B ≤ 100, 0 < C ≤ 2, 0 < D ≤ 2 and −100 ≤ E ≤ 1.
     pub fn validate(&self) -> Result<(), PhmError> {
-        check_positive_at_most("magic_formula.b", self.b, MAX_COEFFICIENT)?;
-        check_positive_at_most("magic_formula.c", self.c, MAX_SHAPE_FACTOR)?;
-        check_positive_at_most("magic_formula.d", self.d, MAX_PEAK_FACTOR)?;
-        check_range("magic_formula.e", self.e, -MAX_COEFFICIENT, 1.0)
+        use crate::limits as l;
+        l::MF_B.check(self.b)?;
+        l::MF_C.check(self.c)?;
+        l::MF_D.check(self.d)?;
+        l::MF_E.check(self.e)
     }
 }

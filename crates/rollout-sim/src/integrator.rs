@@ -1,7 +1,7 @@
 //! Time integration, kept apart from the models so another mode can be added beside the
 //! reference without touching it.
 //!
-//! The reference is the classical fixed-step 4th-order Runge–Kutta method (MODEL.md §3,
+//! The reference is the classical fixed-step 4th-order Runge–Kutta method (docs/model.md §3,
 //! h = 1e-4 s \[T\]): k1 = f(t, y), k2 = f(t + h/2, y + h/2·k1), k3 = f(t + h/2, y + h/2·k2),
 //! k4 = f(t + h, y + h·k3), y' = y + h/6·(k1 + 2·k2 + 2·k3 + k4). The operations are always
 //! done in this order, so a run is bit-for-bit reproducible. Any `Copy` state with
@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 /// Reference integration step, s \[T\].
 pub const REFERENCE_STEP_S: f64 = 1e-4;
-/// Default controller sampling rate, Hz \[T\]\[E\] (MODEL.md §8: 1 kHz).
+/// Default controller sampling rate, Hz \[T\]\[E\] (docs/model.md §8: 1 kHz).
 pub const CONTROLLER_RATE_HZ: f64 = 1000.0;
 
 /// A state an integrator can advance: `state + derivative·h`.
@@ -132,6 +132,38 @@ pub fn rk4_step<S: OdeState, O>(
     let (k2, _) = f(t + half, &(y + k1 * half));
     let (k3, _) = f(t + half, &(y + k2 * half));
     let (k4, _) = f(t + h, &(y + k3 * h));
+    let next = y + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+    (next, out)
+}
+
+/// [`rk4_step`] with the first stage and the three others evaluated by different closures:
+/// `first` gives the derivative and the model's output at (t, y), `rest` the derivative alone
+/// at the other stages, so a model whose outputs cost more than its derivative (recorded
+/// quantities, energy terms) pays for them once per step. The same operations in the same
+/// order as [`rk4_step`]: the same state, bit for bit, when `rest` returns `first`'s
+/// derivative.
+///
+/// ```
+/// use rollout_sim::{rk4_step, rk4_step_split};
+/// let f = |_: f64, y: &f64| -*y;
+/// let (a, _) = rk4_step(0.0, 1.0_f64, 0.1, |t, y: &f64| (f(t, y), ()));
+/// let (b, out) = rk4_step_split(0.0, 1.0_f64, 0.1, |t, y: &f64| (f(t, y), "first stage"), f);
+/// assert_eq!(a.to_bits(), b.to_bits());
+/// assert_eq!(out, "first stage");
+/// ```
+#[inline]
+pub fn rk4_step_split<S: OdeState, O>(
+    t: f64,
+    y: S,
+    h: f64,
+    first: impl FnOnce(f64, &S) -> (S, O),
+    mut rest: impl FnMut(f64, &S) -> S,
+) -> (S, O) {
+    let half = 0.5 * h;
+    let (k1, out) = first(t, &y);
+    let k2 = rest(t + half, &(y + k1 * half));
+    let k3 = rest(t + half, &(y + k2 * half));
+    let k4 = rest(t + h, &(y + k3 * h));
     let next = y + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
     (next, out)
 }

@@ -27,26 +27,27 @@
 //! - [`Scenario`]: everything that defines one roll-out, RON with `deny_unknown_fields`,
 //!   defaults field by field, [`Scenario::validate`] naming the field path.
 //!
-//! # Model (MODEL.md §2–§5, §9)
+//! # Model (docs/model.md §2–§5, §9)
 //!
 //! State ([`AircraftState`], one typed `Copy` struct per subsystem): rigid airframe (CG
-//! position and velocity in the runway frame, Euler angles 3-2-1, body rates), three gear legs
-//! (unsprung-mass heights and velocities), two main-wheel spins, two brake pressures, rudder
-//! and steering actuators, the distance penetrated into the gust, the integrated work terms
-//! ([`WorkLedger`]) and the three tires' tread heat and wear states ([`Treads`]).
+//! position and velocity in the runway frame, Euler angles 3-2-1, body rates), the gear legs
+//! (unsprung-mass heights and velocities; [`PerLeg`] slots in the layout's order), the braked
+//! wheels' spins, one brake pressure per brake channel ([`PerChannel`]), rudder and steering
+//! actuators, the distance penetrated into the gust, the integrated work terms
+//! ([`WorkLedger`]) and every tire's tread heat and wear state.
 //!
 //! - Airframe ([`rigid_body_derivative`]): M·r̈ = F in the runway frame with M = diag(m, m,
 //!   m − Σm_unsprung) (the unsprung masses ride with the airframe horizontally and on their
 //!   struts vertically); Euler's equations with Ixz in body axes; φ̇ = p + (q sinφ + r cosφ)
 //!   tanθ, θ̇ = q cosφ − r sinφ, ψ̇ = (q sinφ + r cosφ)/cosθ (Etkin; Stengel, *Flight
 //!   Dynamics*, 2nd ed., §4).
-//! - Aerodynamics ([`aero_forces`], MODEL.md §5): relative wind V_a = V − W (gust W in the
+//! - Aerodynamics ([`aero_forces`], docs/model.md §5): relative wind V_a = V − W (gust W in the
 //!   runway y direction), Y = q·S·(CYβ sinβ + CYδr δr), N = q·S·b·(Cnβ sinβ + Cnδr δr + Cnr
 //!   rb/2V), L = q·S·b·(Clβ sinβ + Clδr δr + Clp pb/2V); lift, drag and Cm0 from the flow in the
 //!   plane of symmetry.
-//! - Gust ([`Gust`], MODEL.md §4): 1−cos of the distance s = ∫V dt since onset; bump or
+//! - Gust ([`Gust`], docs/model.md §4): 1−cos of the distance s = ∫V dt since onset; bump or
 //!   constant (held after the half wavelength).
-//! - Thrust ([`thrust_n`], MODEL.md §3): the drag at touchdown until brakes-on, then
+//! - Thrust ([`thrust_n`], docs/model.md §3): the drag at touchdown until brakes-on, then
 //!   T0·exp(−(t − t_b)/0.25 s).
 //! - Gear and tires ([`Vehicle::derivative`]): the legs give the strut force (on the airframe,
 //!   along the runway vertical, at the attachment point) and the tire normal load; the tire
@@ -58,7 +59,7 @@
 //!   +Δλ).
 //! - Controllers: the directional controller and both antiskids are sampled at 1 kHz
 //!   between steps; their outputs are held (zero-order hold) across the RK4 stages.
-//! - Tread heat and wear (`rollout-wear`, MODEL.md §10; docs/wear.md "Coupling"): each tire's
+//! - Tread heat and wear (`rollout-wear`, docs/model.md §10; docs/wear.md "Coupling"): each tire's
 //!   `TreadState` advances inside the RK4 with the rest of the state, its derivative
 //!   `rollout_wear::evaluate` fed by the contact (Fz, deflection, Vx, actual slip velocities
 //!   Vsx = Vx − ωRe and Vsy, Fx, Fy, λ, `tread.ambient_c`); nothing reads it back, so it does
@@ -127,6 +128,7 @@ mod events;
 mod fast;
 mod gust;
 mod integrator;
+mod layout;
 mod metrics;
 mod model;
 mod recorder;
@@ -135,8 +137,10 @@ mod run_state;
 mod scenario;
 mod sim;
 mod state;
+mod statics;
 mod thrust;
 mod tread;
+mod trig;
 mod vec3;
 
 pub use aero::{aero_forces, rudder_authority_nm, AeroOutput};
@@ -151,7 +155,7 @@ pub use gust::{
     Gust, GustParams, GustSide, DERIVED_GUST_VELOCITY_M_S, GUST_LENGTH_M, GUST_ONSET_S,
 };
 pub use integrator::{
-    rk4_step, steps_per_period, IntegrationMethod, IntegratorSettings, OdeState,
+    rk4_step, rk4_step_split, steps_per_period, IntegrationMethod, IntegratorSettings, OdeState,
     CONTROLLER_RATE_HZ, REFERENCE_STEP_S,
 };
 pub use metrics::{Authorities, AxisMoments, AxisRatios, PerWheel, Summary, Work};
@@ -166,10 +170,13 @@ pub use scenario::{
     TIME_CAP_S, TOUCHDOWN_SPEED_M_S,
 };
 pub use sim::{simulate, simulate_observed, simulate_with_tires, static_wheel_loads_n, RunOutput};
-pub use state::{AircraftState, MainPair, WorkLedger};
+pub use state::{
+    AircraftState, PerChannel, PerLeg, Slots, WorkLedger, MAX_BRAKE_CHANNELS, MAX_LEGS,
+};
+pub use statics::{static_leg_loads_n, StaticsError};
 pub use thrust::{thrust_n, ThrustLevel, ThrustSettings, MAX_STATIC_THRUST_N, THRUST_DECAY_TIME_S};
 pub use tread::{
-    PerTire, TireWear, TreadRates, TreadSettings, Treads, AMBIENT_ISA_C, CM3_PER_M3, KELVIN_AT_0_C,
+    PerTire, TireWear, TreadRates, TreadSettings, AMBIENT_ISA_C, CM3_PER_M3, KELVIN_AT_0_C,
 };
 pub use vec3::Vec3;
 
