@@ -21,7 +21,9 @@
 //! 2. **Flight data** ([`FlightDataRecorder`], an [`Observer`](crate::sim::Observer)): a
 //!    [`LandingRecord`](crate::phm::LandingRecord) with only the signals an aircraft records —
 //!    ground speed, main-wheel speeds, brake pressures, a normal-load estimate, the runway
-//!    condition.
+//!    condition, and the directional signals (heading, GNSS ground velocity, yaw rate, lateral
+//!    acceleration, nose-wheel angle) through seeded sensor models ([`SensorModels`]) — and
+//!    the main-gear geometry ([`main_gear_geometry`]).
 //! 3. **One landing** ([`simulate_landing`]): the physical worn volume of each main tire (from
 //!    the simulator's tread model, [`physical_worn_volume_m3`]) and the on-board PHM estimate
 //!    from the record ([`PhmModel::estimate`](crate::phm::PhmModel::estimate)).
@@ -64,15 +66,19 @@ pub use jet::{
     jet_life, simulate_conditions, CheckRow, ConditionSummary, LifeConfig, LifeReport, OperatorRul,
     RulFigures, SequencePoint, DEFAULT_CHECKS_EVERY, DEFAULT_GAUGE_NOISE_M,
     DEFAULT_MONTE_CARLO_SAMPLES, DEFAULT_SEED, DEFAULT_TIRE_LIVES, METRIC_ALPHA, METRIC_LAMBDA,
+    SENSOR_SEED_OFFSET,
 };
-pub use landing::{physical_worn_volume_m3, simulate_landing, LandingOutcome};
-pub use recorder::FlightDataRecorder;
+pub use landing::{
+    main_gear_geometry, physical_worn_volume_m3, simulate_landing, LandingOutcome, LandingSensors,
+};
+pub use recorder::{
+    FlightDataRecorder, MainGearGeometry, SensorModels, SensorSpec, GNSS_VELOCITY_SENSOR,
+    HEADING_SENSOR, LATERAL_ACCELERATION_SENSOR, MAX_SENSOR_RATE_HZ, MIN_SENSOR_RATE_HZ,
+    NOSE_WHEEL_ANGLE_SENSOR, YAW_RATE_SENSOR,
+};
 pub use scenarios::{
     condition_scenario, dispersed_scenarios, Dispersion, DEFAULT_DISPERSED_RUNS,
     FLIGHT_DATA_RATE_HZ, GUST_AMPLITUDE_REL_STD, LIFE_CONDITIONS, STEERING_FAILURE_LATENCY_S,
     TOUCHDOWN_SPEED_STD_M_S,
 };
-pub use verification::{
-    phm_error_bound_pct, verify_phm, PhmVerificationRow, PHM_ERROR_BOUND_PCT,
-    PHM_MAX_OVERPREDICTION_PCT,
-};
+pub use verification::{phm_error_bound_pct, verify_phm, PhmVerificationRow, PHM_ERROR_BOUND_PCT};

@@ -2,13 +2,14 @@
 //! the operator's mix and two climates (simulation and PHM), one landing sequence with tire
 //! replacement, and the particle-filter RUL at successive maintenance checks.
 
-use super::landing::{simulate_landing, LandingOutcome};
+use super::landing::{simulate_landing, LandingOutcome, LandingSensors};
+use super::recorder::SensorModels;
 use super::scenarios::{dispersed_scenarios, Dispersion, LIFE_CONDITIONS};
 use super::LifeError;
 use crate::phm::{
     CheckMeasurement, ConditionWear, FilterParams, InitialWorn, LandingCondition, LandingMix,
-    LifeModel, MonteCarloConfig, ParticleFilter, PhmModel, PrognosticMetrics, RulDistribution,
-    RulPrediction, TreadGauge, WearDistribution, DEFAULT_MAX_LANDINGS,
+    LifeModel, MeanStd, MonteCarloConfig, ParticleFilter, PhmModel, PrognosticMetrics,
+    RulDistribution, RulPrediction, TreadGauge, WearDistribution, DEFAULT_MAX_LANDINGS,
 };
 use crate::sim::IntegrationMethod;
 use crate::wear::TreadParams;
@@ -64,7 +65,14 @@ pub struct LifeConfig {
     /// matches the RK4 reference within 2 % on worn volume per tire, `rollout-sim`'s
     /// `tests/it/fast.rs`, at ≈ 1/20 of the run time).
     pub integrator: IntegrationMethod,
+    /// Directional sensors of the flight-data recorder (default [`SensorModels::reference`]
+    /// \[E\]); landing j of the simulated set draws its noise from seed
+    /// `seed + SENSOR_SEED_OFFSET + j`.
+    pub sensors: SensorModels,
 }
+
+/// Offset of the sensor-noise seeds from the life's seed (landing j uses seed + offset + j).
+pub const SENSOR_SEED_OFFSET: u64 = 10_000;
 
 impl LifeConfig {
     /// The reference life: C7 default mix, a check every 25 landings, seed 1, the reference
@@ -84,6 +92,7 @@ impl LifeConfig {
             gauge_noise_m: DEFAULT_GAUGE_NOISE_M,
             tire_lives: DEFAULT_TIRE_LIVES,
             integrator: IntegrationMethod::Fast,
+            sensors: SensorModels::reference(),
         }
     }
 
@@ -101,6 +110,7 @@ impl LifeConfig {
             });
         }
         self.dispersion.validate()?;
+        self.sensors.validate()?;
         LifeError::check_range("checks_every", self.checks_every as f64, 1.0, 1e6)?;
         LifeError::check_range(
             "monte_carlo_samples",
@@ -135,8 +145,16 @@ pub fn simulate_conditions(
     }
     let phm = PhmModel::reference();
     jobs.par_iter()
-        .map(|(condition, scenario)| {
-            let out = simulate_landing(*condition, scenario, &phm)?;
+        .enumerate()
+        .map(|(j, (condition, scenario))| {
+            let sensors = LandingSensors {
+                models: config.sensors,
+                seed: config
+                    .seed
+                    .wrapping_add(SENSOR_SEED_OFFSET)
+                    .wrapping_add(j as u64),
+            };
+            let out = simulate_landing(*condition, scenario, &phm, &sensors)?;
             progress(&out);
             Ok(out)
         })
@@ -300,13 +318,9 @@ fn class_pairs(landings: &[LandingOutcome], condition: LandingCondition) -> Vec<
         .collect()
 }
 
+/// Mean and sample standard deviation (n − 1; 0 for a single value) of a non-empty list.
 fn mean_std(v: &[f64]) -> (f64, f64) {
-    let n = v.len().max(1) as f64;
-    let m = v.iter().sum::<f64>() / n;
-    (
-        m,
-        (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / n).sqrt(),
-    )
+    MeanStd::of(v).map_or((f64::NAN, f64::NAN), |s| (s.mean, s.std_dev_or_zero()))
 }
 
 fn pct(a: f64, reference: f64) -> f64 {

@@ -1,7 +1,7 @@
 //! One simulated landing: the physical worn volume of each main tire and the on-board PHM
 //! estimate from the same landing's flight data.
 
-use super::recorder::{FlightDataRecorder, LEFT, RIGHT};
+use super::recorder::{FlightDataRecorder, MainGearGeometry, SensorModels, LEFT, RIGHT};
 use super::LifeError;
 use crate::phm::{LandingCondition, PhmModel, TireEstimate};
 use crate::sim::{simulate_observed, PerWheel, RunOutput, Scenario};
@@ -24,6 +24,8 @@ pub struct LandingOutcome {
     pub phm_left: TireEstimate,
     /// On-board PHM estimate of the right main tire.
     pub phm_right: TireEstimate,
+    /// The run ended normally, below the taxi speed (not at the time cap).
+    pub stopped: bool,
     /// Roll-out time to taxi speed, s.
     pub time_s: f64,
     /// Roll-out path, m.
@@ -58,6 +60,28 @@ pub fn physical_worn_volume_m3(run: &RunOutput) -> Result<PerWheel, LifeError> {
     })
 }
 
+/// The sensors of one landing's flight-data recorder and the seed of their noise.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LandingSensors {
+    /// The directional sensor models.
+    pub models: SensorModels,
+    /// Seed of this landing's sensor noise (each landing gets its own).
+    pub seed: u64,
+}
+
+/// The main-gear geometry of a scenario as the PHM model knows it: the documented position of
+/// the main legs (attachment x and the extended half-track, `gear.main`) and the main wheels'
+/// rolling radius — aircraft data, not simulator state.
+pub fn main_gear_geometry(scenario: &Scenario) -> MainGearGeometry {
+    let [x_m, half_track_m, _] = scenario.gear.main.attachment_body_m;
+    MainGearGeometry {
+        x_m,
+        half_track_m,
+        rolling_radius_m: scenario.brakes.main_wheel.rolling_radius_m,
+        air_temperature_c: scenario.tread.ambient_c,
+    }
+}
+
 /// Simulates one landing of `condition` and evaluates both wear models on it.
 ///
 /// The scenario must record at ≥ 1 kHz (the scenarios of
@@ -66,7 +90,9 @@ pub fn simulate_landing(
     condition: LandingCondition,
     scenario: &Scenario,
     phm: &PhmModel,
+    sensors: &LandingSensors,
 ) -> Result<LandingOutcome, LifeError> {
+    sensors.models.validate()?;
     let sim_err = |source| LifeError::Simulation {
         scenario: scenario.name.clone(),
         source,
@@ -83,11 +109,16 @@ pub fn simulate_landing(
         crate::tire::SurfaceCondition::Dry => crate::phm::RunwayCondition::Dry,
         crate::tire::SurfaceCondition::Wet => crate::phm::RunwayCondition::Wet,
     };
-    let mut fdr = FlightDataRecorder::new(runway, 1.0 / scenario.recorder.rate_hz);
+    let mut fdr = FlightDataRecorder::new(
+        runway,
+        1.0 / scenario.recorder.rate_hz,
+        sensors.models,
+        sensors.seed,
+    );
     let (summary, final_state) =
         simulate_observed(scenario, &*main, &*nose, &mut fdr).map_err(sim_err)?;
     let events = fdr.take_events();
-    let record = fdr.into_record(scenario.brakes.main_wheel.rolling_radius_m);
+    let record = fdr.into_record(&main_gear_geometry(scenario));
     let estimate = phm.estimate(&record)?;
     let tire = |name: &'static str| {
         estimate
@@ -115,6 +146,7 @@ pub fn simulate_landing(
         physical_worn_m3,
         phm_left,
         phm_right,
+        stopped: run.summary.stop_reason == crate::sim::StopReason::TaxiSpeed,
         time_s: run.summary.time_s,
         path_m: run.summary.path_m,
     })

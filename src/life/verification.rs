@@ -3,34 +3,25 @@
 
 use super::landing::LandingOutcome;
 use super::recorder::{LEFT, RIGHT};
-use crate::phm::{GustClass, LandingCondition};
+use crate::phm::LandingCondition;
 use serde::Serialize;
 
-/// Documented bound of the PHM error per scenario and main tire where the PHM model's
-/// assumptions hold, % (issue 9 aims for ≤ 15 %; `docs/phm.md`, "Jet life").
+/// Bound of the PHM error per scenario and main tire, % (`docs/phm.md`, "Jet life"): the
+/// on-board model with its lateral-slip channel and reduced thermal model against the physical
+/// simulation, in every scenario that ends normally (stopped below the taxi speed), crosswind
+/// and steering failure included.
 pub const PHM_ERROR_BOUND_PCT: f64 = 15.0;
 
-/// Largest over-prediction the PHM model may show in any scenario, % \[D\]: it omits only
-/// effects that increase the wear (lateral slip, thermal softening of the tread), so it can
-/// over-predict only through the small difference between the CG ground speed it uses and the
-/// wheel-centre speed of the physical model.
-pub const PHM_MAX_OVERPREDICTION_PCT: f64 = 2.0;
-
-/// The error bound of a condition class, % — `None` where the PHM model is outside its
-/// validity: under a constant crosswind the main tires run at slip angles the on-board model
-/// cannot see (it has no lateral channel), so its error there is reported, not bounded.
+/// The error bound of a landing, % — `None` for a landing that did not end normally (a run
+/// stopped by the time cap is not a roll-out the wear statistics use).
 ///
 /// ```
 /// use rollout::life::phm_error_bound_pct;
-/// use rollout::phm::LandingCondition;
-/// assert_eq!(phm_error_bound_pct(LandingCondition::WET_BUMP), Some(15.0));
-/// assert_eq!(phm_error_bound_pct(LandingCondition::DRY_CONSTANT), None);
+/// assert_eq!(phm_error_bound_pct(true), Some(15.0));
+/// assert_eq!(phm_error_bound_pct(false), None);
 /// ```
-pub fn phm_error_bound_pct(condition: LandingCondition) -> Option<f64> {
-    match condition.gust {
-        GustClass::Calm | GustClass::Bump => Some(PHM_ERROR_BOUND_PCT),
-        GustClass::Constant => None,
-    }
+pub fn phm_error_bound_pct(stopped: bool) -> Option<f64> {
+    stopped.then_some(PHM_ERROR_BOUND_PCT)
 }
 
 /// One row of C6.
@@ -42,22 +33,27 @@ pub struct PhmVerificationRow {
     pub scenario: String,
     /// Main tire (`left` or `right`).
     pub tire: &'static str,
+    /// The landing ended normally (below the taxi speed).
+    pub stopped: bool,
     /// Physical worn volume (simulator), m³.
     pub simulated_worn_m3: f64,
     /// PHM estimate, m³.
     pub phm_worn_m3: f64,
     /// PHM friction work estimate, J.
     pub phm_friction_work_j: f64,
+    /// Lateral share of the PHM friction work (lateral slip against the total), −.
+    pub phm_lateral_share: f64,
+    /// Largest |slip angle| the PHM estimated over the landing, rad.
+    pub phm_peak_slip_angle_rad: f64,
     /// (V_PHM − V_sim)/V_sim·100, % (NaN if the simulation wore nothing).
     pub error_pct: f64,
 }
 
 impl PhmVerificationRow {
-    /// Whether the error is within the class's bound ([`phm_error_bound_pct`]; `None` for an
-    /// unbounded class) and the over-prediction within [`PHM_MAX_OVERPREDICTION_PCT`].
+    /// Whether |error| is within [`phm_error_bound_pct`] (`None` for a landing that did not
+    /// end normally).
     pub fn within_bound(&self) -> Option<bool> {
-        phm_error_bound_pct(self.condition)
-            .map(|b| self.error_pct.abs() <= b && self.error_pct <= PHM_MAX_OVERPREDICTION_PCT)
+        phm_error_bound_pct(self.stopped).map(|b| self.error_pct.abs() <= b)
     }
 }
 
@@ -78,9 +74,12 @@ pub fn verify_phm(landings: &[LandingOutcome]) -> Vec<PhmVerificationRow> {
                 condition: l.condition,
                 scenario: l.scenario.clone(),
                 tire,
+                stopped: l.stopped,
                 simulated_worn_m3: sim,
                 phm_worn_m3: est.worn_volume_m3,
                 phm_friction_work_j: est.friction_work_j,
+                phm_lateral_share: est.lateral_share(),
+                phm_peak_slip_angle_rad: est.peak_slip_angle_rad,
                 error_pct,
             });
         }

@@ -7,7 +7,6 @@ use crate::common::{rollout, stderr, stdout, temp_dir};
 use rollout::life::{
     condition_scenario, jet_life, phm_error_bound_pct, simulate_conditions, verify_phm, Dispersion,
     LandingOutcome, LifeConfig, LifeError, FLIGHT_DATA_RATE_HZ, LIFE_CONDITIONS,
-    PHM_MAX_OVERPREDICTION_PCT,
 };
 use rollout::phm::{LandingCondition, LandingMix};
 use rollout::sim::{Failure, Gust, Runway};
@@ -100,24 +99,18 @@ fn phm_estimate_matches_the_physical_simulation_per_c5_scenario() {
             )
         })
         .collect();
+    // Every nominal C5 landing ends normally; all seven must be compared.
+    assert!(rows.iter().all(|r| r.stopped), "{report:#?}");
     for r in &rows {
-        // The PHM model omits only wear-increasing effects (lateral slip, thermal softening):
-        // it may not over-predict beyond the ground-speed/wheel-centre-speed difference.
-        assert!(
-            r.error_pct <= PHM_MAX_OVERPREDICTION_PCT,
-            "{} {} over-predicts:\n{report:#?}",
-            r.scenario,
-            r.tire
-        );
         // A landing wears a few cm³ at most from a main tire (MODEL.md §10): the comparison is
         // between physically sized volumes, not two zeros.
         assert!(
             r.simulated_worn_m3 > 0.1e-6 && r.simulated_worn_m3 < 50e-6,
             "{report:#?}"
         );
-        // Constant crosswind (bound `None`): the main tires run at slip angles the PHM cannot
-        // see, so it under-predicts (checked above) by an amount reported in C6, not bounded.
-        if let Some(bound) = phm_error_bound_pct(r.condition) {
+        // ±15 % in every landing that ends normally: calm, bump gust, constant crosswind and
+        // steering failure alike (the lateral-slip channel sees the crosswind's side slip).
+        if let Some(bound) = phm_error_bound_pct(r.stopped) {
             assert!(
                 r.error_pct.abs() <= bound && r.within_bound() == Some(true),
                 "{} {} outside ±{bound} %:\n{report:#?}",

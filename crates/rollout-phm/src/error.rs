@@ -55,6 +55,23 @@ pub enum PhmError {
         /// Offending value.
         value: f64,
     },
+    /// A sample of a directional signal (heading, GNSS velocity, yaw rate, lateral
+    /// acceleration, nose-wheel angle) is not finite.
+    #[error("directional signal `{signal}` sample {index} = {value}: samples must be finite")]
+    InvalidSignal {
+        /// Signal name.
+        signal: &'static str,
+        /// Sample index.
+        index: usize,
+        /// Offending value.
+        value: f64,
+    },
+    /// A directional signal has no sample.
+    #[error("directional signal `{signal}` has no sample")]
+    EmptySignal {
+        /// Signal name.
+        signal: &'static str,
+    },
     /// A landing record is too short to integrate over.
     #[error("a landing record needs at least {min} samples, got {len}")]
     TooFewSamples {

@@ -67,6 +67,48 @@ impl MagicFormulaCurve {
         }
     }
 
+    /// Thesis Table 2.1 lateral curve (x = α in rad), dry runway \[T\]: B 10.3, C 1.324,
+    /// D 0.457, E −1.347.
+    ///
+    /// ```
+    /// let dry = rollout_phm::MagicFormulaCurve::thesis_lateral_dry();
+    /// // Initial slope B·C·D = 6.23 /rad (MODEL.md §6.1 check value [D]).
+    /// assert!((dry.mu(1e-6) / 1e-6 - 6.23).abs() < 0.01);
+    /// ```
+    pub fn thesis_lateral_dry() -> Self {
+        Self {
+            b: 10.3,
+            c: 1.324,
+            d: 0.457,
+            e: -1.347,
+        }
+    }
+
+    /// Thesis Table 2.1 lateral curve (x = α in rad), wet runway \[T\]: B 12.4, C 1.312,
+    /// D 0.229, E 0.126.
+    ///
+    /// ```
+    /// let wet = rollout_phm::MagicFormulaCurve::thesis_lateral_wet();
+    /// // Asymptote D·sin(π·C/2) = 0.202 (MODEL.md §6.1 [T]).
+    /// assert!((wet.mu(1e6) - 0.202).abs() < 2e-3);
+    /// ```
+    pub fn thesis_lateral_wet() -> Self {
+        Self {
+            b: 12.4,
+            c: 1.312,
+            d: 0.229,
+            e: 0.126,
+        }
+    }
+
+    /// The thesis lateral curve for a runway condition.
+    pub fn thesis_lateral(runway: RunwayCondition) -> Self {
+        match runway {
+            RunwayCondition::Dry => Self::thesis_lateral_dry(),
+            RunwayCondition::Wet => Self::thesis_lateral_wet(),
+        }
+    }
+
     /// The thesis curve for a runway condition.
     pub fn thesis(runway: RunwayCondition) -> Self {
         match runway {

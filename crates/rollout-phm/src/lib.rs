@@ -74,10 +74,10 @@ mod stats;
 pub use condition::{GustClass, LandingCondition};
 pub use error::PhmError;
 pub use estimator::{
-    gent_modulus_pa, LandingEstimate, PhmModel, PhmParams, TireEstimate,
-    DEFAULT_BRAKE_ON_PRESSURE_PA, DEFAULT_LOCKED_SLIP, DEFAULT_MIN_GROUND_SPEED_M_S,
-    DEFAULT_REFERENCE_HARDNESS_PA, DEFAULT_SPIN_UP_END_SLIP, DEFAULT_WEAR_COEFFICIENT,
-    REFERENCE_SHORE_A,
+    gent_modulus_pa, LandingEstimate, PhmModel, PhmParams, ReducedThermal, TireEstimate,
+    DEFAULT_BRAKE_ON_PRESSURE_PA, DEFAULT_LATERAL_FUSION_TIME_S, DEFAULT_LOCKED_SLIP,
+    DEFAULT_MIN_GROUND_SPEED_M_S, DEFAULT_REFERENCE_HARDNESS_PA, DEFAULT_SPIN_UP_END_SLIP,
+    DEFAULT_WEAR_COEFFICIENT, MIN_SHORE_A, REFERENCE_SHORE_A,
 };
 pub use filter::{
     CheckMeasurement, FilterEstimate, FilterParams, ParticleFilter, RulBand, TreadGauge,
@@ -95,4 +95,8 @@ pub use metrics::{
     relative_accuracy, PrognosticMetrics, RulPrediction,
 };
 pub use mix::{ConditionShare, LandingMix, SHARE_SUM_TOLERANCE};
-pub use record::{LandingRecord, RunwayCondition, TireChannel, MIN_RECORD_SAMPLES};
+pub use record::{
+    DirectionalChannels, LandingRecord, RunwayCondition, SampledSignal, TireChannel, TirePosition,
+    MIN_RECORD_SAMPLES, POSITION_LIMIT_M,
+};
+pub use stats::MeanStd;

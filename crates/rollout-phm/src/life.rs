@@ -22,7 +22,7 @@ use serde::{Deserialize, Serialize};
 use crate::condition::LandingCondition;
 use crate::error::{check_range, PhmError};
 use crate::mix::LandingMix;
-use crate::stats::{mean_std, quantile_sorted, stream_rng};
+use crate::stats::{quantile_sorted, stream_rng, MeanStd};
 
 /// Default Monte Carlo landing horizon per sample (a safety stop), landings \[E\].
 pub const DEFAULT_MAX_LANDINGS: u64 = 1_000_000;
@@ -207,7 +207,8 @@ pub struct RulDistribution {
     pub landings: Vec<u64>,
     /// Sample mean, landings.
     pub mean: f64,
-    /// Sample standard deviation (divisor n), landings.
+    /// Sample standard deviation (divisor n − 1, [`MeanStd`]; 0 for one sample, NaN for
+    /// none), landings.
     pub std_dev: f64,
     /// 5 % quantile (linear interpolation between order statistics), landings.
     pub p05: f64,
@@ -221,7 +222,8 @@ impl RulDistribution {
     /// Summary statistics of a set of landing counts.
     pub fn from_landings(landings: Vec<u64>) -> Self {
         let mut values: Vec<f64> = landings.iter().map(|&n| n as f64).collect();
-        let (mean, std_dev) = mean_std(&values);
+        let (mean, std_dev) =
+            MeanStd::of(&values).map_or((f64::NAN, f64::NAN), |s| (s.mean, s.std_dev_or_zero()));
         values.sort_by(f64::total_cmp);
         Self {
             mean,

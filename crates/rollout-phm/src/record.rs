@@ -2,8 +2,11 @@
 //!
 //! A record is what an aircraft's data recorder could deliver for one landing: ground speed,
 //! and per tire its wheel speed, brake pressure and normal-load estimate, all sampled at one
-//! fixed interval, plus the runway condition reported for the landing. It is a plain serde type
-//! so it can be filled from real flight data as well as from the simulator.
+//! fixed interval, plus the runway condition reported for the landing; optionally the
+//! directional signals (heading, GNSS ground velocity, yaw rate, lateral acceleration,
+//! nose-wheel angle), each at its own rate ([`DirectionalChannels`]), and each tire's position
+//! on the airframe ([`TirePosition`]), from which the PHM model estimates the slip angles. It is
+//! a plain serde type so it can be filled from real flight data as well as from the simulator.
 
 use serde::{Deserialize, Serialize};
 
@@ -49,6 +52,111 @@ pub struct LandingRecord {
     pub ground_speed_m_s: Vec<f64>,
     /// One channel set per tire; at least one.
     pub tires: Vec<TireChannel>,
+    /// Directional signals for the lateral-slip channel (`None`: no lateral slip is estimated,
+    /// the tires are taken as rolling straight).
+    #[serde(default)]
+    pub directional: Option<DirectionalChannels>,
+    /// Outside air temperature of the landing (air data computer), °C, −60–60 (`None`: the
+    /// thermal model's default, ISA 15 °C).
+    #[serde(default)]
+    pub outside_air_temperature_c: Option<f64>,
+}
+
+/// A signal sampled at its own fixed interval from the record's t = 0 (sample `i` at
+/// `i · interval_s`). Read between samples by linear interpolation, held constant beyond its
+/// first and last sample.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SampledSignal {
+    /// Sample interval, s (> 0).
+    pub interval_s: f64,
+    /// The samples (at least one, finite).
+    pub values: Vec<f64>,
+}
+
+impl SampledSignal {
+    /// The signal at time `t_s`: linear interpolation between samples, held at the ends
+    /// (the PHM model processes a landing after it, so it may interpolate).
+    ///
+    /// ```
+    /// let s = rollout_phm::SampledSignal { interval_s: 0.1, values: vec![0.0, 1.0] };
+    /// assert!((s.at(0.025) - 0.25).abs() < 1e-12);
+    /// assert_eq!(s.at(5.0), 1.0);
+    /// ```
+    pub fn at(&self, t_s: f64) -> f64 {
+        let n = self.values.len();
+        if n == 0 {
+            return f64::NAN;
+        }
+        let h = (t_s / self.interval_s).max(0.0);
+        let i = h.floor() as usize;
+        if i + 1 >= n {
+            return self.values[n - 1];
+        }
+        let f = h - i as f64;
+        self.values[i] + f * (self.values[i + 1] - self.values[i])
+    }
+
+    fn validate(&self, signal: &'static str) -> Result<(), PhmError> {
+        crate::error::check_positive("directional.interval_s", self.interval_s)?;
+        if self.values.is_empty() {
+            return Err(PhmError::EmptySignal { signal });
+        }
+        match self.values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            Some((index, value)) => Err(PhmError::InvalidSignal {
+                signal,
+                index,
+                value: *value,
+            }),
+            None => Ok(()),
+        }
+    }
+}
+
+/// The directional signals of a landing, each at its own rate (axes: the runway frame of the
+/// heading reference, x along heading 0, y to the right; body axes x forward, y right; angles
+/// positive nose right).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DirectionalChannels {
+    /// Heading ψ relative to the runway axis (inertial/AHRS heading minus the runway's), rad.
+    pub heading_rad: SampledSignal,
+    /// GNSS ground velocity along the runway axis, m/s.
+    pub gnss_velocity_x_m_s: SampledSignal,
+    /// GNSS ground velocity across the runway axis (right positive), m/s.
+    pub gnss_velocity_y_m_s: SampledSignal,
+    /// Yaw rate r (body z gyro), rad/s.
+    pub yaw_rate_rad_s: SampledSignal,
+    /// Lateral acceleration (body y accelerometer, specific force), m/s².
+    pub lateral_acceleration_m_s2: SampledSignal,
+    /// Nose-wheel steering angle δ (positive turns the nose right), rad.
+    pub nose_wheel_angle_rad: SampledSignal,
+}
+
+impl DirectionalChannels {
+    /// Checks every signal: positive interval, at least one sample, finite samples.
+    pub fn validate(&self) -> Result<(), PhmError> {
+        self.heading_rad.validate("heading_rad")?;
+        self.gnss_velocity_x_m_s.validate("gnss_velocity_x_m_s")?;
+        self.gnss_velocity_y_m_s.validate("gnss_velocity_y_m_s")?;
+        self.yaw_rate_rad_s.validate("yaw_rate_rad_s")?;
+        self.lateral_acceleration_m_s2
+            .validate("lateral_acceleration_m_s2")?;
+        self.nose_wheel_angle_rad.validate("nose_wheel_angle_rad")
+    }
+}
+
+/// Where a tire's wheel centre is on the airframe, body axes from the CG, and whether the
+/// nose-wheel steering turns it — the gear geometry the lateral-slip channel needs.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TirePosition {
+    /// Ahead of the CG, m (main gear of the reference aircraft −0.740 \[D\], nose +4.19 \[T\]).
+    pub x_m: f64,
+    /// To the right of the CG, m (main gear ±1.255 \[T\], nose 0).
+    pub y_m: f64,
+    /// The wheel turns with the nose-wheel angle.
+    pub steered: bool,
 }
 
 /// The signals of one tire: wheel speed, brake pressure and normal-load estimate.
@@ -67,10 +175,17 @@ pub struct TireChannel {
     /// Normal load on the tire (strut-pressure estimate, or the static share gated by
     /// weight-on-wheels), N, ≥ 0.
     pub normal_load_n: Vec<f64>,
+    /// Position of the wheel on the airframe (`None`: no lateral-slip estimate for this tire).
+    #[serde(default)]
+    pub position: Option<TirePosition>,
 }
 
 /// Minimum number of samples of a record (one trapezoidal interval).
 pub const MIN_RECORD_SAMPLES: usize = 2;
+
+/// Largest |coordinate| of a tire position, m \[E\] (a sanity bound: no aircraft whose gear is
+/// further than 100 m from its CG).
+pub const POSITION_LIMIT_M: f64 = 100.0;
 
 /// Name used for the aircraft-level channels in errors.
 const AIRCRAFT: &str = "aircraft";
@@ -152,6 +267,26 @@ impl LandingRecord {
             check_samples(name, "wheel_speed_rad_s", &tire.wheel_speed_rad_s)?;
             check_samples(name, "normal_load_n", &tire.normal_load_n)?;
             check_samples(name, "brake_pressure_pa", &tire.brake_pressure_pa)?;
+            if let Some(p) = tire.position {
+                crate::error::check_range(
+                    "position.x_m",
+                    p.x_m,
+                    -POSITION_LIMIT_M,
+                    POSITION_LIMIT_M,
+                )?;
+                crate::error::check_range(
+                    "position.y_m",
+                    p.y_m,
+                    -POSITION_LIMIT_M,
+                    POSITION_LIMIT_M,
+                )?;
+            }
+        }
+        if let Some(t) = self.outside_air_temperature_c {
+            crate::error::check_range("outside_air_temperature_c", t, -60.0, 60.0)?;
+        }
+        if let Some(d) = &self.directional {
+            d.validate()?;
         }
         Ok(())
     }

@@ -30,7 +30,7 @@ pub fn phm(ctx: &Context) -> Result<(), CliError> {
     let written = dir.commit()?;
     println!(
         "C6: on-board PHM worn volume against the physical simulation (bound ±{PHM_ERROR_BOUND_PCT} % \
-         in calm air and bump gusts)"
+         in every landing that stops)"
     );
     println!("{}", table.to_text());
     println!(
@@ -48,6 +48,8 @@ fn phm_table(rows: &[PhmVerificationRow]) -> Table {
         "simulated worn volume [cm³]",
         "PHM worn volume [cm³]",
         "PHM friction work [kJ]",
+        "lateral share [%]",
+        "peak slip angle [deg]",
         "error [%]",
         "within bound",
     ]);
@@ -58,11 +60,13 @@ fn phm_table(rows: &[PhmVerificationRow]) -> Table {
             format!("{:.3}", r.simulated_worn_m3 * 1e6),
             format!("{:.3}", r.phm_worn_m3 * 1e6),
             format!("{:.1}", r.phm_friction_work_j / 1e3),
+            format!("{:.1}", 100.0 * r.phm_lateral_share),
+            format!("{:.2}", r.phm_peak_slip_angle_rad.to_degrees()),
             format!("{:+.1}", r.error_pct),
             match r.within_bound() {
                 Some(true) => "yes",
                 Some(false) => "no",
-                None => "not bounded (lateral slip)",
+                None => "not bounded (did not stop)",
             }
             .to_owned(),
         ]);

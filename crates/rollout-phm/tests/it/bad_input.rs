@@ -214,7 +214,10 @@ fn good_record() -> LandingRecord {
             wheel_speed_rad_s: vec![190.0; n],
             brake_pressure_pa: vec![1e6; n],
             normal_load_n: vec![18_000.0; n],
+            position: None,
         }],
+        directional: None,
+        outside_air_temperature_c: None,
     }
 }
 

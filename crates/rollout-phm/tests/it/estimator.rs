@@ -44,7 +44,10 @@ fn record(
             wheel_speed_rad_s: omega,
             brake_pressure_pa: pressure,
             normal_load_n: load,
+            position: None,
         }],
+        directional: None,
+        outside_air_temperature_c: None,
     }
 }
 
