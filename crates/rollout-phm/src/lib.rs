@@ -100,3 +100,8 @@ pub use record::{
     MIN_RECORD_SAMPLES, POSITION_LIMIT_M,
 };
 pub use stats::MeanStd;
+
+/// The example of this crate's README.md, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
