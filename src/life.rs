@@ -63,10 +63,10 @@ mod verification;
 
 pub use error::LifeError;
 pub use jet::{
-    jet_life, simulate_conditions, CheckRow, ConditionSummary, LifeConfig, LifeReport, OperatorRul,
-    RulFigures, SequencePoint, DEFAULT_CHECKS_EVERY, DEFAULT_GAUGE_NOISE_M,
-    DEFAULT_MONTE_CARLO_SAMPLES, DEFAULT_SEED, DEFAULT_TIRE_LIVES, METRIC_ALPHA, METRIC_LAMBDA,
-    SENSOR_SEED_OFFSET,
+    jet_life, simulate_conditions, BandCoverage, CheckRow, ConditionSummary, FilterTuning,
+    LifeConfig, LifeReport, OperatorRul, RulFigures, SequencePoint, DEFAULT_CHECKS_EVERY,
+    DEFAULT_COVERAGE_HISTORIES, DEFAULT_GAUGE_NOISE_M, DEFAULT_MONTE_CARLO_SAMPLES, DEFAULT_SEED,
+    DEFAULT_TIRE_LIVES, METRIC_ALPHA, METRIC_LAMBDA, RUL_BAND_LEVEL, SENSOR_SEED_OFFSET,
 };
 pub use landing::{
     main_gear_geometry, physical_worn_volume_m3, simulate_landing, LandingOutcome, LandingSensors,

@@ -7,9 +7,11 @@ use super::recorder::SensorModels;
 use super::scenarios::{dispersed_scenarios, Dispersion, LIFE_CONDITIONS};
 use super::LifeError;
 use crate::phm::{
-    CheckMeasurement, ConditionWear, FilterParams, InitialWorn, LandingCondition, LandingMix,
-    LifeModel, MeanStd, MonteCarloConfig, ParticleFilter, PhmModel, PrognosticMetrics,
-    RulDistribution, RulPrediction, TreadGauge, WearDistribution, DEFAULT_MAX_LANDINGS,
+    tire_coverage, CheckMeasurement, ConditionWear, CoverageConfig, CoverageTally, FilterParams,
+    InitialWorn, LandingCondition, LandingMix, LevelCoverage, LifeModel, MeanStd, MonteCarloConfig,
+    ParticleFilter, PhmModel, PrognosticMetrics, RulDistribution, RulPrediction, TreadGauge,
+    WearDistribution, DEFAULT_BAND_LEVELS, DEFAULT_MAX_LANDINGS, DEFAULT_RATE_DRIFT_REL,
+    DEFAULT_RATE_REL_STD,
 };
 use crate::sim::IntegrationMethod;
 use crate::wear::TreadParams;
@@ -65,10 +67,64 @@ pub struct LifeConfig {
     /// matches the RK4 reference within 2 % on worn volume per tire, `rollout-sim`'s
     /// `tests/it/fast.rs`, at ≈ 1/20 of the run time).
     pub integrator: IntegrationMethod,
+    /// Prior and rate-drift settings of the particle filter (default [`FilterTuning::reference`]).
+    pub filter: FilterTuning,
+    /// Simulated tire histories of the RUL-band coverage study, − (1–10,000; default
+    /// [`DEFAULT_COVERAGE_HISTORIES`]).
+    pub coverage_histories: usize,
     /// Directional sensors of the flight-data recorder (default [`SensorModels::reference`]
     /// \[E\]); landing j of the simulated set draws its noise from seed
     /// `seed + SENSOR_SEED_OFFSET + j`.
     pub sensors: SensorModels,
+}
+
+/// Default number of simulated tire histories of the RUL-band coverage study \[E\] (≥ 100:
+/// ≈ 1,300 checks, binomial spread of a 90 % coverage ≈ 0.8 %).
+pub const DEFAULT_COVERAGE_HISTORIES: usize = 100;
+
+/// ChaCha8 stream of the first coverage history (history i uses this + i).
+const COVERAGE_STREAM: u64 = 2_000;
+
+/// Coverage of the particle filter's RUL bands over simulated tire histories.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct BandCoverage {
+    /// Tire histories simulated (each from a new tire to its removal).
+    pub histories: usize,
+    /// Checks evaluated over all histories.
+    pub checks: usize,
+    /// Fraction of the checks at which the 90 % band contained the true RUL, −.
+    pub rul_band_coverage: f64,
+    /// Mean width of the 90 % band, landings.
+    pub mean_band_width_landings: f64,
+    /// Every evaluated level (50, 80, 90, 95 %).
+    pub levels: Vec<LevelCoverage>,
+}
+
+/// The particle filter's settings that are not measured quantities: the prior spread of the
+/// wear rate and its random-walk drift, both relative to the PHM's mean wear per landing. The
+/// landing-to-landing scatter σ_w and the measurement noise are not here: they come from the
+/// data (the PHM wear table's scatter, n − 1, and the gauge noise model).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct FilterTuning {
+    /// Prior standard deviation of the wear rate / E\[ΔV\], − (0–1).
+    pub rate_rel_std: f64,
+    /// Random-walk standard deviation of the rate per landing / E\[ΔV\], − (0–0.1).
+    pub rate_drift_rel: f64,
+}
+
+impl FilterTuning {
+    /// The reference settings (docs/phm.md, "Coverage of the RUL band").
+    pub fn reference() -> Self {
+        Self {
+            rate_rel_std: DEFAULT_RATE_REL_STD,
+            rate_drift_rel: DEFAULT_RATE_DRIFT_REL,
+        }
+    }
+
+    fn validate(&self) -> Result<(), LifeError> {
+        LifeError::check_range("filter.rate_rel_std", self.rate_rel_std, 0.0, 1.0)?;
+        LifeError::check_range("filter.rate_drift_rel", self.rate_drift_rel, 0.0, 0.1)
+    }
 }
 
 /// Offset of the sensor-noise seeds from the life's seed (landing j uses seed + offset + j).
@@ -93,6 +149,8 @@ impl LifeConfig {
             tire_lives: DEFAULT_TIRE_LIVES,
             integrator: IntegrationMethod::Fast,
             sensors: SensorModels::reference(),
+            coverage_histories: DEFAULT_COVERAGE_HISTORIES,
+            filter: FilterTuning::reference(),
         }
     }
 
@@ -111,6 +169,7 @@ impl LifeConfig {
         }
         self.dispersion.validate()?;
         self.sensors.validate()?;
+        self.filter.validate()?;
         LifeError::check_range("checks_every", self.checks_every as f64, 1.0, 1e6)?;
         LifeError::check_range(
             "monte_carlo_samples",
@@ -119,6 +178,12 @@ impl LifeConfig {
             1e6,
         )?;
         LifeError::check_range("gauge_noise_m", self.gauge_noise_m, 1e-9, 2e-3)?;
+        LifeError::check_range(
+            "coverage_histories",
+            self.coverage_histories as f64,
+            1.0,
+            10_000.0,
+        )?;
         LifeError::check_range("tire_lives", self.tire_lives as f64, 1.0, 10.0)
     }
 
@@ -286,6 +351,9 @@ pub struct LifeReport {
     pub checks: Vec<CheckRow>,
     /// Saxena metrics of the checks' mean RUL against the true RUL (`None` without a check).
     pub check_metrics: Option<PrognosticMetrics>,
+    /// Coverage of the filter's RUL bands over [`LifeConfig::coverage_histories`] simulated
+    /// tire histories.
+    pub coverage: BandCoverage,
     /// Monte Carlo landings to removal of the operator's mix, simulation (for the CDF plot).
     #[serde(skip)]
     pub distribution_simulation: Vec<u64>,
@@ -326,6 +394,82 @@ fn mean_std(v: &[f64]) -> (f64, f64) {
 fn pct(a: f64, reference: f64) -> f64 {
     (a - reference) / reference * 100.0
 }
+
+/// One tire history: landings drawn from the mix (class by its cumulative share, then one of
+/// the class's simulated tire wears), the true worn volume after each, until the critical
+/// volume.
+fn draw_history(
+    rng: &mut ChaCha8Rng,
+    cumulative: &[(f64, &Vec<(f64, f64)>)],
+    critical: f64,
+) -> Result<Vec<f64>, LifeError> {
+    let mut worn = 0.0;
+    let mut out = Vec::new();
+    while worn < critical {
+        if out.len() as u64 >= DEFAULT_MAX_LANDINGS {
+            return Err(LifeError::OutOfRange {
+                name: "landings per tire life",
+                value: out.len() as f64,
+                min: 1.0,
+                max: DEFAULT_MAX_LANDINGS as f64,
+            });
+        }
+        let u: f64 = rng.random();
+        let i = cumulative
+            .iter()
+            .position(|(c, _)| u < *c)
+            .unwrap_or(cumulative.len() - 1);
+        let class = cumulative[i].1;
+        worn += class[rng.random_range(0..class.len())].0;
+        out.push(worn);
+    }
+    Ok(out)
+}
+
+/// The coverage study: `coverage_histories` tire histories drawn as the tracked sequence is
+/// (simulated wear of the classes, the operator's mix), each checked every `checks_every`
+/// landings with the gauge noise and filtered with the same filter settings as the tracked
+/// tire; histories in parallel, each on its own streams.
+fn band_coverage(
+    config: &LifeConfig,
+    cumulative: &[(f64, &Vec<(f64, f64)>)],
+    critical: f64,
+    filter: &FilterParams,
+) -> Result<BandCoverage, LifeError> {
+    let study = CoverageConfig {
+        checks_every: config.checks_every,
+        gauge_std_dev_m: config.gauge_noise_m,
+        levels: DEFAULT_BAND_LEVELS.to_vec(),
+        seed: config.seed.wrapping_add(COVERAGE_STREAM),
+    };
+    let tallies: Vec<CoverageTally> = (0..config.coverage_histories)
+        .into_par_iter()
+        .map(|i| {
+            let mut rng = ChaCha8Rng::seed_from_u64(config.seed);
+            rng.set_stream(COVERAGE_STREAM + i as u64);
+            let history = draw_history(&mut rng, cumulative, critical)?;
+            Ok(tire_coverage(&history, filter, &study, i as u64)?)
+        })
+        .collect::<Result<_, LifeError>>()?;
+    let total = tallies
+        .iter()
+        .fold(CoverageTally::new(&study.levels), |a, t| a.merge(t));
+    let levels = total.levels();
+    let ninety = levels
+        .iter()
+        .find(|l| (l.level - RUL_BAND_LEVEL).abs() < 1e-12)
+        .copied();
+    Ok(BandCoverage {
+        histories: total.tires,
+        checks: total.checks,
+        rul_band_coverage: ninety.map_or(f64::NAN, |l| l.coverage),
+        mean_band_width_landings: ninety.map_or(f64::NAN, |l| l.mean_width_landings),
+        levels,
+    })
+}
+
+/// The band level whose coverage `rollout life` reports, − (90 %, MODEL.md §11).
+pub const RUL_BAND_LEVEL: f64 = 0.9;
 
 /// Builds the jet life from the simulated landings of [`simulate_conditions`].
 pub fn jet_life(config: &LifeConfig, landings: &[LandingOutcome]) -> Result<LifeReport, LifeError> {
@@ -467,7 +611,10 @@ pub fn jet_life(config: &LifeConfig, landings: &[LandingOutcome]) -> Result<Life
     // Maintenance checks of the first life: tread-depth gauge → particle filter.
     let first_life = removals[0];
     let phm_mix = LifeModel::new(critical, config.mix.clone(), wear_phm.clone())?;
-    let mut filter = ParticleFilter::new(FilterParams::for_life(&phm_mix, 0.0, 0.0)?, config.seed)?;
+    let mut filter_params = FilterParams::for_life(&phm_mix, 0.0, 0.0)?;
+    filter_params.rate_std_dev_m3 = config.filter.rate_rel_std * filter_params.rate_mean_m3;
+    filter_params.rate_drift_std_dev_m3 = config.filter.rate_drift_rel * filter_params.rate_mean_m3;
+    let mut filter = ParticleFilter::new(filter_params, config.seed)?;
     let gauge = TreadGauge::reference_main();
     let mut noise = ChaCha8Rng::seed_from_u64(config.seed);
     noise.set_stream(GAUGE_STREAM);
@@ -519,6 +666,9 @@ pub fn jet_life(config: &LifeConfig, landings: &[LandingOutcome]) -> Result<Life
         )?)
     };
 
+    // Coverage of the filter's RUL bands over many simulated tire histories.
+    let coverage = band_coverage(config, &cumulative, critical, &filter_params)?;
+
     Ok(LifeReport {
         config: config.clone(),
         critical_volume_m3: critical,
@@ -528,6 +678,7 @@ pub fn jet_life(config: &LifeConfig, landings: &[LandingOutcome]) -> Result<Life
         removals,
         checks,
         check_metrics,
+        coverage,
         distribution_simulation: distributions.0,
         distribution_phm: distributions.1,
     })

@@ -37,6 +37,10 @@ pub const DEFAULT_RUL_HORIZON_LANDINGS: u64 = 100_000;
 /// Default Liu–West kernel bandwidth after resampling, − \[E\] (Liu & West 2001 use
 /// h² = 1 − ((3δ − 1)/(2δ))² ≈ 0.005–0.02 for discount factors δ = 0.95–0.99).
 pub const DEFAULT_KERNEL_BANDWIDTH: f64 = 0.1;
+/// Particles simulated to their first passage for a RUL band, − \[E\]: picked by systematic
+/// resampling of the weights, so the band's 5 % tail rests on ≈ 25 draws (quantile error
+/// ≈ √(0.05·0.95/500) ≈ 1 % of probability) at a quarter of the cost of simulating 2,000.
+pub const RUL_DRAWS: usize = 500;
 /// Main-tire tread band width w_tread, m \[E\] (MODEL.md §10).
 pub const MAIN_TREAD_WIDTH_M: f64 = 0.11;
 /// Main-tire groove depth when new d_groove, m \[E\] (MODEL.md §10).
@@ -150,7 +154,8 @@ pub const DEFAULT_RATE_DRIFT_REL: f64 = 0.0025;
 
 impl FilterParams {
     /// Filter parameters for a life model: rate prior N(E\[ΔV\], (0.25·E\[ΔV\])²), landing
-    /// dispersion the mix's wear standard deviation, rate drift 0.25 % of E\[ΔV\] per landing,
+    /// dispersion the mix's estimated wear scatter
+    /// ([`LifeModel::wear_scatter_per_landing_m6`], n − 1 within each class), rate drift 0.25 % of E\[ΔV\] per landing,
     /// 2000 particles, main-tire gauge.
     ///
     /// ```
@@ -174,7 +179,7 @@ impl FilterParams {
             initial_worn_std_dev_m3,
             rate_mean_m3: rate,
             rate_std_dev_m3: DEFAULT_RATE_REL_STD * rate,
-            landing_std_dev_m3: life.wear_variance_per_landing_m6()?.sqrt(),
+            landing_std_dev_m3: life.wear_scatter_per_landing_m6()?.sqrt(),
             rate_drift_std_dev_m3: DEFAULT_RATE_DRIFT_REL * rate,
             resample_threshold: DEFAULT_RESAMPLE_THRESHOLD,
             rul_horizon_landings: DEFAULT_RUL_HORIZON_LANDINGS,
@@ -475,30 +480,100 @@ impl ParticleFilter {
     /// RUL band from now: each particle's first passage of the critical volume under the process
     /// model (its own seeded stream), weighted. Does not change the filter.
     pub fn rul(&self, seed: u64) -> RulBand {
+        let d = self.rul_distribution(seed);
+        RulBand {
+            mean: d.mean(),
+            p05: d.quantile(0.05),
+            p50: d.quantile(0.50),
+            p95: d.quantile(0.95),
+        }
+    }
+
+    /// The RUL distribution from now, for bands at any level: [`RUL_DRAWS`] particles picked
+    /// by systematic resampling of the weights (all of them, weighted, when there are fewer),
+    /// each simulated to its first passage of the critical volume under the process model on
+    /// its own stream of `seed` (as [`rul`](Self::rul): same seed → same draws).
+    pub fn rul_distribution(&self, seed: u64) -> RulDistributionWeighted {
         let p = &self.params;
-        let mut pairs: Vec<(f64, f64)> = self
-            .worn_m3
+        let n = self.worn_m3.len();
+        let picks: Vec<(usize, f64)> = if n <= RUL_DRAWS {
+            self.weights.iter().copied().enumerate().collect()
+        } else {
+            let mut rng = stream_rng(seed, u64::MAX);
+            let step = 1.0 / RUL_DRAWS as f64;
+            let mut u = rng.random::<f64>() * step;
+            let (mut i, mut cumulative) = (0, self.weights[0]);
+            (0..RUL_DRAWS)
+                .map(|_| {
+                    while u > cumulative && i + 1 < n {
+                        i += 1;
+                        cumulative += self.weights[i];
+                    }
+                    u += step;
+                    (i, step)
+                })
+                .collect()
+        };
+        let pairs: Vec<(f64, f64)> = picks
             .iter()
-            .zip(&self.rate_m3)
-            .zip(&self.weights)
             .enumerate()
-            .map(|(i, ((&v0, &r0), &w))| {
-                let mut rng = stream_rng(seed, i as u64);
-                let (mut v, mut r, mut n) = (v0, r0, 0_u64);
-                while v < p.critical_volume_m3 && n < p.rul_horizon_landings {
+            .map(|(k, &(i, w))| {
+                let mut rng = stream_rng(seed, k as u64);
+                let (mut v, mut r, mut landings) = (self.worn_m3[i], self.rate_m3[i], 0_u64);
+                while v < p.critical_volume_m3 && landings < p.rul_horizon_landings {
                     v += r + p.landing_std_dev_m3 * normal(&mut rng);
                     r += p.rate_drift_std_dev_m3 * normal(&mut rng);
-                    n += 1;
+                    landings += 1;
                 }
-                (n as f64, w)
+                (landings as f64, w)
             })
             .collect();
-        let mean = pairs.iter().map(|(n, w)| n * w).sum();
-        RulBand {
-            mean,
-            p05: weighted_quantile(&mut pairs, 0.05),
-            p50: weighted_quantile(&mut pairs, 0.50),
-            p95: weighted_quantile(&mut pairs, 0.95),
+        RulDistributionWeighted::new(pairs)
+    }
+}
+
+/// A weighted set of RUL values (landings), sorted, with its cumulative weights.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RulDistributionWeighted {
+    /// (RUL, normalised weight) sorted by RUL.
+    pairs: Vec<(f64, f64)>,
+}
+
+impl RulDistributionWeighted {
+    fn new(mut pairs: Vec<(f64, f64)>) -> Self {
+        pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let total: f64 = pairs.iter().map(|p| p.1).sum();
+        if total > 0.0 {
+            for p in &mut pairs {
+                p.1 /= total;
+            }
         }
+        Self { pairs }
+    }
+
+    /// Weighted mean, landings.
+    pub fn mean(&self) -> f64 {
+        self.pairs.iter().map(|(n, w)| n * w).sum()
+    }
+
+    /// The smallest RUL whose cumulative weight reaches `q ∈ [0, 1]` (the inverse of the
+    /// weighted empirical distribution), landings.
+    pub fn quantile(&self, q: f64) -> f64 {
+        let target = q.clamp(0.0, 1.0);
+        let mut cumulative = 0.0;
+        for &(value, weight) in &self.pairs {
+            cumulative += weight;
+            if cumulative >= target {
+                return value;
+            }
+        }
+        self.pairs.last().map_or(f64::NAN, |p| p.0)
+    }
+
+    /// The central band holding `level` of the weight: the (1 − level)/2 and (1 + level)/2
+    /// quantiles, landings.
+    pub fn central_band(&self, level: f64) -> (f64, f64) {
+        let tail = (1.0 - level.clamp(0.0, 1.0)) / 2.0;
+        (self.quantile(tail), self.quantile(1.0 - tail))
     }
 }

@@ -61,6 +61,7 @@
 //! truncated at 0, first-passage counts as the RUL in landings.
 
 mod condition;
+mod coverage;
 mod error;
 mod estimator;
 mod filter;
@@ -72,6 +73,10 @@ mod record;
 mod stats;
 
 pub use condition::{GustClass, LandingCondition};
+pub use coverage::{
+    rul_band_coverage, tire_coverage, CoverageConfig, CoverageTally, LevelCoverage,
+    DEFAULT_BAND_LEVELS,
+};
 pub use error::PhmError;
 pub use estimator::{
     gent_modulus_pa, LandingEstimate, PhmModel, PhmParams, ReducedThermal, TireEstimate,
@@ -80,10 +85,11 @@ pub use estimator::{
     DEFAULT_WEAR_COEFFICIENT, MIN_SHORE_A, REFERENCE_SHORE_A,
 };
 pub use filter::{
-    CheckMeasurement, FilterEstimate, FilterParams, ParticleFilter, RulBand, TreadGauge,
-    DEFAULT_KERNEL_BANDWIDTH, DEFAULT_PARTICLES, DEFAULT_RATE_DRIFT_REL, DEFAULT_RATE_REL_STD,
-    DEFAULT_RESAMPLE_THRESHOLD, DEFAULT_RUL_HORIZON_LANDINGS, MAIN_GROOVE_DEPTH_M,
-    MAIN_OUTSIDE_RADIUS_M, MAIN_TREAD_WIDTH_M, MAX_KERNEL_BANDWIDTH,
+    CheckMeasurement, FilterEstimate, FilterParams, ParticleFilter, RulBand,
+    RulDistributionWeighted, TreadGauge, DEFAULT_KERNEL_BANDWIDTH, DEFAULT_PARTICLES,
+    DEFAULT_RATE_DRIFT_REL, DEFAULT_RATE_REL_STD, DEFAULT_RESAMPLE_THRESHOLD,
+    DEFAULT_RUL_HORIZON_LANDINGS, MAIN_GROOVE_DEPTH_M, MAIN_OUTSIDE_RADIUS_M, MAIN_TREAD_WIDTH_M,
+    MAX_KERNEL_BANDWIDTH,
 };
 pub use friction::{MagicFormulaCurve, MAX_COEFFICIENT, MAX_PEAK_FACTOR, MAX_SHAPE_FACTOR};
 pub use life::{

@@ -76,6 +76,19 @@ impl WearDistribution {
         }
     }
 
+    /// The landing-to-landing scatter this distribution stands for, as a variance, m⁶: for a
+    /// list of samples the **sample** variance (divisor n − 1, [`MeanStd`]; 0 for one sample),
+    /// the unbiased estimate of the scatter of the landings the samples were drawn from —
+    /// unlike [`variance_m6`](Self::variance_m6), the exact variance of a draw from the list.
+    pub fn scatter_variance_m6(&self) -> f64 {
+        match self {
+            Self::Samples { wear_m3 } => {
+                MeanStd::of(wear_m3).map_or(0.0, |s| s.std_dev_or_zero().powi(2))
+            }
+            other => other.variance_m6(),
+        }
+    }
+
     /// Checks finite, non-negative values and a non-empty sample list.
     pub fn validate(&self, condition: LandingCondition) -> Result<(), PhmError> {
         let bad = |field: &'static str, value: f64| PhmError::InvalidWear {
@@ -362,6 +375,23 @@ impl LifeModel {
             .filter_map(|s| {
                 self.wear_of(s.condition)
                     .map(|w| s.share * (w.variance_m6() + w.mean_m3().powi(2)))
+            })
+            .sum();
+        Ok((second - mean * mean).max(0.0))
+    }
+
+    /// Estimated landing-to-landing scatter of the mix's wear (a mixture), m⁶:
+    /// Σ share·(s_c² + μ_c²) − E\[ΔV\]² with s_c² each class's
+    /// [`scatter_variance_m6`](WearDistribution::scatter_variance_m6) (n − 1).
+    pub fn wear_scatter_per_landing_m6(&self) -> Result<f64, PhmError> {
+        let mean = self.expected_wear_per_landing_m3()?;
+        let second: f64 = self
+            .mix
+            .shares
+            .iter()
+            .filter_map(|s| {
+                self.wear_of(s.condition)
+                    .map(|w| s.share * (w.scatter_variance_m6() + w.mean_m3().powi(2)))
             })
             .sum();
         Ok((second - mean * mean).max(0.0))

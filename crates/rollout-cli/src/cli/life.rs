@@ -123,6 +123,9 @@ pub(crate) fn json_summary(r: &LifeReport) -> serde_json::Value {
         "conditions": r.conditions,
         "checks": r.checks,
         "check_metrics": r.check_metrics,
+        "rul_band_coverage": r.coverage.rul_band_coverage,
+        "rul_band_mean_width_landings": r.coverage.mean_band_width_landings,
+        "coverage": r.coverage,
     })
 }
 

@@ -5,7 +5,10 @@ use approx::assert_relative_eq;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
-use rollout_phm::{CheckMeasurement, FilterParams, ParticleFilter, PhmError, TreadGauge};
+use rollout_phm::{
+    rul_band_coverage, CheckMeasurement, CoverageConfig, FilterParams, ParticleFilter, PhmError,
+    TreadGauge, DEFAULT_BAND_LEVELS,
+};
 
 const CM3: f64 = 1e-6;
 
@@ -242,6 +245,52 @@ fn rate_estimate_converges_and_bands_cover_the_truth() {
         rul_covered as f64 >= 0.85 * n,
         "RUL covered in {rul_covered}/{trials}"
     );
+}
+
+/// The RUL band's coverage over 400 synthetic tires whose truth follows the filter's own
+/// model (prior, landing scatter, gauge noise; written out independently in `truth`): a
+/// calibrated Bayesian band contains the truth in its nominal share of the checks. 400 tires
+/// of ≈ 6 checks each: the binomial spread of a 90 % coverage over ≈ 2,400 checks is ≈ 0.6 %
+/// (more with the correlation of one tire's checks), well inside 85–95 %.
+#[test]
+fn rul_band_covers_the_truth_at_its_level_over_400_tires() {
+    let mut fp = params(500);
+    // A shorter life (≈ 75 landings of 4 cm³) keeps the study lean; no rate drift in the truth.
+    fp.critical_volume_m3 = 330.0 * CM3;
+    fp.rate_drift_std_dev_m3 = 0.0;
+    let histories: Vec<Vec<f64>> = (0..400)
+        .map(|i| {
+            let mut rng = ChaCha8Rng::seed_from_u64(50_000 + i);
+            truth(&fp, &mut rng).worn[1..].to_vec()
+        })
+        .collect();
+    let config = CoverageConfig {
+        checks_every: 10,
+        gauge_std_dev_m: DEPTH_NOISE_M,
+        levels: DEFAULT_BAND_LEVELS.to_vec(),
+        seed: 3,
+    };
+    let tally = rul_band_coverage(&histories, &fp, &config).unwrap();
+    assert_eq!(tally.tires, 400);
+    assert!(tally.checks > 1500, "{} checks", tally.checks);
+    let levels = tally.levels();
+    let at = |l: f64| levels.iter().find(|c| (c.level - l).abs() < 1e-12).unwrap();
+    let c90 = at(0.9).coverage;
+    assert!(
+        (0.85..=0.95).contains(&c90),
+        "90 % band coverage {c90}: {levels:#?}"
+    );
+    let c50 = at(0.5).coverage;
+    assert!(
+        (0.40..=0.60).contains(&c50),
+        "50 % band coverage {c50}: {levels:#?}"
+    );
+    // Wider bands cover more and are wider.
+    for w in levels.windows(2) {
+        assert!(
+            w[1].coverage >= w[0].coverage && w[1].mean_width_landings > w[0].mean_width_landings
+        );
+    }
 }
 
 #[test]
