@@ -158,6 +158,10 @@ pub struct ReducedThermal {
     pub default_air_temperature_c: f64,
 }
 
+/// Ground speed above which the peak slip angle is taken, m/s \[E\]: near the taxi speed a few
+/// cm/s of GNSS noise are degrees of slip angle that wear nothing.
+pub const PEAK_SLIP_ANGLE_MIN_SPEED_M_S: f64 = 10.0;
+
 /// Lowest Shore A hardness the reduced model goes down to, − \[E\] (as the physical model's
 /// `shore_a_min`).
 pub const MIN_SHORE_A: f64 = 10.0;
@@ -404,7 +408,8 @@ pub struct TireEstimate {
     pub braked_friction_work_j: f64,
     /// Sliding distance ∫ √(v_sx² + v_sy²) dt over the loaded samples, m.
     pub sliding_distance_m: f64,
-    /// Largest |slip angle| over the loaded samples, rad (0 without the lateral channel).
+    /// Largest |slip angle| over the loaded samples above
+    /// [`PEAK_SLIP_ANGLE_MIN_SPEED_M_S`], rad (0 without the lateral channel).
     pub peak_slip_angle_rad: f64,
     /// Time with a loaded wheel's slip above the locked threshold after spin-up, s.
     pub locked_time_s: f64,
@@ -619,7 +624,9 @@ impl PhmModel {
             let lateral_power = lateral_curve.mu(alpha.abs()) * load * vsy;
             let power = curve.mu(slip.abs()) * load * vsx + lateral_power;
             let slip_speed = vsx.hypot(vsy);
-            peak_slip_angle = peak_slip_angle.max(alpha.abs());
+            if v >= PEAK_SLIP_ANGLE_MIN_SPEED_M_S {
+                peak_slip_angle = peak_slip_angle.max(alpha.abs());
+            }
             touched_down |= active;
             let in_spin_up = touched_down && !spun_up;
             if in_spin_up && active && slip.abs() <= p.spin_up_end_slip {

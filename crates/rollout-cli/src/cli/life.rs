@@ -15,7 +15,8 @@ use rollout::life::{
     jet_life, simulate_conditions, LifeConfig, LifeError, LifeReport, DEFAULT_CHECKS_EVERY,
     DEFAULT_DISPERSED_RUNS, DEFAULT_SEED,
 };
-use rollout::phm::LandingMix;
+use rollout::phm::{LandingCondition, LandingMix};
+use serde::Serialize;
 use std::path::{Path, PathBuf};
 
 /// Arguments of `rollout life`.
@@ -129,6 +130,176 @@ pub(crate) fn json_summary(r: &LifeReport) -> serde_json::Value {
     })
 }
 
+/// CSV text of serde rows through the `csv` crate: header from the field names, full
+/// precision, empty cells for `None`, enums as in JSON.
+pub(crate) fn csv_string<T: Serialize>(rows: &[T]) -> Result<String, CliError> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    for row in rows {
+        w.serialize(row)
+            .map_err(|e| CliError::failed(format!("CSV row: {e}")))?;
+    }
+    let bytes = w
+        .into_inner()
+        .map_err(|e| CliError::failed(format!("CSV: {e}")))?;
+    String::from_utf8(bytes).map_err(|e| CliError::failed(format!("CSV: {e}")))
+}
+
+/// Cubic centimetres per cubic metre.
+const CM3_PER_M3: f64 = 1e6;
+
+/// `conditions.csv`: per-class wear.
+#[derive(Serialize)]
+struct ConditionCsv {
+    condition: LandingCondition,
+    runs: usize,
+    simulated_mean_cm3: f64,
+    simulated_std_dev_cm3: f64,
+    phm_mean_cm3: f64,
+    phm_error_pct: f64,
+}
+
+/// `rul.csv`: RUL of a new tire per operator and source.
+#[derive(Serialize)]
+struct RulCsv<'a> {
+    operator: &'a str,
+    source: &'static str,
+    expected_landings: f64,
+    mean_landings: f64,
+    std_dev_landings: f64,
+    p05_landings: f64,
+    p50_landings: f64,
+    p95_landings: f64,
+    phm_vs_simulation_pct: Option<f64>,
+}
+
+/// `checks.csv`: the maintenance checks of the tracked tire.
+#[derive(Serialize)]
+struct CheckCsv {
+    check: usize,
+    landing: u64,
+    measured_depth_mm: f64,
+    true_worn_cm3: f64,
+    worn_mean_cm3: f64,
+    rate_mean_cm3_per_landing: f64,
+    rate_p05_cm3_per_landing: f64,
+    rate_p95_cm3_per_landing: f64,
+    rul_mean_landings: f64,
+    rul_p05_landings: f64,
+    rul_p95_landings: f64,
+    true_rul_landings: f64,
+    band_covers_truth: bool,
+}
+
+/// `worn_volume.csv`: the landing sequence.
+#[derive(Serialize)]
+struct SequenceCsv {
+    landing: u64,
+    tire_life: usize,
+    condition: LandingCondition,
+    worn_cm3: f64,
+    worn_pct_of_critical: f64,
+    phm_worn_cm3: f64,
+    phm_worn_pct_of_critical: f64,
+}
+
+/// `coverage.csv`: coverage of the RUL bands per level.
+#[derive(Serialize)]
+struct CoverageCsv {
+    level_pct: f64,
+    histories: usize,
+    checks: usize,
+    covered: usize,
+    coverage: f64,
+    mean_width_landings: f64,
+}
+
+fn life_csvs(r: &LifeReport) -> Result<Vec<(&'static str, String)>, CliError> {
+    let conditions: Vec<ConditionCsv> = r
+        .conditions
+        .iter()
+        .map(|c| ConditionCsv {
+            condition: c.condition,
+            runs: c.runs,
+            simulated_mean_cm3: c.simulated_mean_m3 * CM3_PER_M3,
+            simulated_std_dev_cm3: c.simulated_std_dev_m3 * CM3_PER_M3,
+            phm_mean_cm3: c.phm_mean_m3 * CM3_PER_M3,
+            phm_error_pct: c.phm_error_pct,
+        })
+        .collect();
+    let mut rul = Vec::new();
+    for o in &r.operators {
+        for (source, f, err) in [
+            ("simulation", &o.simulation, None),
+            ("phm", &o.phm, Some(o.phm_error_pct)),
+        ] {
+            rul.push(RulCsv {
+                operator: &o.operator,
+                source,
+                expected_landings: f.expected_landings,
+                mean_landings: f.mean,
+                std_dev_landings: f.std_dev,
+                p05_landings: f.p05,
+                p50_landings: f.p50,
+                p95_landings: f.p95,
+                phm_vs_simulation_pct: err,
+            });
+        }
+    }
+    let checks: Vec<CheckCsv> = r
+        .checks
+        .iter()
+        .map(|c| CheckCsv {
+            check: c.check,
+            landing: c.landing,
+            measured_depth_mm: c.measured_depth_m * 1e3,
+            true_worn_cm3: c.true_worn_m3 * CM3_PER_M3,
+            worn_mean_cm3: c.worn_mean_m3 * CM3_PER_M3,
+            rate_mean_cm3_per_landing: c.rate_mean_m3 * CM3_PER_M3,
+            rate_p05_cm3_per_landing: c.rate_p05_m3 * CM3_PER_M3,
+            rate_p95_cm3_per_landing: c.rate_p95_m3 * CM3_PER_M3,
+            rul_mean_landings: c.rul_mean,
+            rul_p05_landings: c.rul_p05,
+            rul_p95_landings: c.rul_p95,
+            true_rul_landings: c.true_rul,
+            band_covers_truth: c.rul_p05 <= c.true_rul && c.true_rul <= c.rul_p95,
+        })
+        .collect();
+    let pct = |v: f64| 100.0 * v / r.critical_volume_m3;
+    let sequence: Vec<SequenceCsv> = r
+        .sequence
+        .iter()
+        .map(|p| SequenceCsv {
+            landing: p.landing,
+            tire_life: p.tire_life,
+            condition: p.condition,
+            worn_cm3: p.worn_m3 * CM3_PER_M3,
+            worn_pct_of_critical: pct(p.worn_m3),
+            phm_worn_cm3: p.phm_worn_m3 * CM3_PER_M3,
+            phm_worn_pct_of_critical: pct(p.phm_worn_m3),
+        })
+        .collect();
+    let coverage: Vec<CoverageCsv> = r
+        .coverage
+        .levels
+        .iter()
+        .map(|l| CoverageCsv {
+            level_pct: 100.0 * l.level,
+            histories: r.coverage.histories,
+            checks: r.coverage.checks,
+            covered: l.covered,
+            coverage: l.coverage,
+            mean_width_landings: l.mean_width_landings,
+        })
+        .collect();
+    Ok(vec![
+        ("conditions.csv", csv_string(&conditions)?),
+        ("rul.csv", csv_string(&rul)?),
+        ("checks.csv", csv_string(&checks)?),
+        ("worn_volume.csv", csv_string(&sequence)?),
+        ("coverage.csv", csv_string(&coverage)?),
+    ])
+}
+
 fn cm3(v: f64) -> String {
     format!("{:.3}", v * 1e6)
 }
@@ -222,28 +393,51 @@ fn checks_table(r: &LifeReport) -> Table {
     t
 }
 
-fn sequence_csv(r: &LifeReport) -> String {
+fn coverage_table(r: &LifeReport) -> Table {
     let mut t = Table::new([
-        "landing",
-        "tire_life",
-        "condition",
-        "worn_m3",
-        "worn_pct_of_critical",
-        "phm_worn_m3",
-        "phm_worn_pct_of_critical",
+        "band level [%]",
+        "checks",
+        "covered",
+        "coverage [%]",
+        "mean width [landings]",
     ]);
-    for p in &r.sequence {
+    for l in &r.coverage.levels {
         t.push([
-            p.landing.to_string(),
-            p.tire_life.to_string(),
-            p.condition.to_string(),
-            format!("{:e}", p.worn_m3),
-            format!("{:.3}", 100.0 * p.worn_m3 / r.critical_volume_m3),
-            format!("{:e}", p.phm_worn_m3),
-            format!("{:.3}", 100.0 * p.phm_worn_m3 / r.critical_volume_m3),
+            format!("{:.0}", 100.0 * l.level),
+            r.coverage.checks.to_string(),
+            l.covered.to_string(),
+            format!("{:.1}", 100.0 * l.coverage),
+            format!("{:.1}", l.mean_width_landings),
         ]);
     }
-    t.to_csv()
+    t
+}
+
+fn coverage_chart(r: &LifeReport) -> LineChart {
+    let pts: Vec<(f64, f64)> = r
+        .coverage
+        .levels
+        .iter()
+        .map(|l| (100.0 * l.level, 100.0 * l.coverage))
+        .collect();
+    LineChart::new(
+        format!(
+            "Coverage of the particle filter's RUL band ({} tire histories, {} checks)",
+            r.coverage.histories, r.coverage.checks
+        ),
+        "band level [%]",
+        "checks whose band contains the true RUL [%]",
+    )
+    .with(
+        Series::dashed(
+            "ideal (coverage = level)",
+            vec![(40.0, 40.0), (100.0, 100.0)],
+        )
+        .with_color(6),
+    )
+    .with(Series::line("particle filter", pts.clone()).with_color(0))
+    .with(Series::markers("", pts).with_color(0))
+    .y_range(40.0, 100.0)
 }
 
 /// The printed report.
@@ -291,11 +485,14 @@ pub(crate) fn write_life(dir: &mut OutputDir, r: &LifeReport) -> Result<(), CliE
         ("conditions", conditions_table(r)),
         ("rul", rul_table(r)),
         ("checks", checks_table(r)),
+        ("coverage", coverage_table(r)),
     ] {
-        dir.write(&format!("{name}.csv"), t.to_csv())?;
         dir.write(&format!("{name}.md"), t.to_markdown())?;
     }
-    dir.write("worn_volume.csv", sequence_csv(r))?;
+    for (name, text) in life_csvs(r)? {
+        dir.write(name, text)?;
+    }
+    dir.write("rul_band_coverage.svg", coverage_chart(r).to_svg()?)?;
     dir.write("worn_volume.svg", worn_chart(r).to_svg()?)?;
     dir.write("checks.svg", checks_chart(r).to_svg()?)?;
     dir.write("rul_distribution.svg", distribution_chart(r).to_svg()?)?;

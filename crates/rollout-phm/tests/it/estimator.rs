@@ -1,7 +1,10 @@
 //! PHM estimator against analytic friction-work and Archard integrals on synthetic records.
 
 use approx::assert_relative_eq;
-use rollout_phm::{LandingRecord, PhmModel, PhmParams, RunwayCondition, TireChannel};
+use rollout_phm::{
+    DirectionalChannels, LandingRecord, PhmModel, PhmParams, RunwayCondition, SampledSignal,
+    TireChannel, TirePosition,
+};
 
 /// The thesis longitudinal Magic-Formula curve, written out again from MODEL.md §6.1 so the
 /// test does not reuse the crate's implementation.
@@ -99,7 +102,7 @@ fn constant_slip_and_load_give_mu_fz_slip_v_t() {
         );
         // Archard: ΔV = (k/H)·Fz·λ·V·t; sliding distance λ·V·t = 5 m.
         assert_relative_eq!(
-            tire.worn_volume_m3,
+            tire.frozen_hardness_worn_volume_m3,
             wear_factor() * fz * slip * v * t,
             max_relative = 1e-12
         );
@@ -141,7 +144,11 @@ fn exponential_spin_up_matches_the_analytic_friction_work() {
     let tire = &est.tires[0];
     // ≈ 15 kN · 55 m/s · 0.01 s · ∫μ dλ ≈ 6 kJ; trapezoid error O((dt/τ)²) ≈ 1e-4.
     assert_relative_eq!(tire.friction_work_j, work, max_relative = 2e-4);
-    assert_relative_eq!(tire.worn_volume_m3, worn, max_relative = 2e-4);
+    assert_relative_eq!(
+        tire.frozen_hardness_worn_volume_m3,
+        worn,
+        max_relative = 2e-4
+    );
     assert_relative_eq!(
         tire.spin_up_friction_work_j,
         spin_up_work,
@@ -155,7 +162,11 @@ fn one_khz_sampling_resolves_a_10_ms_spin_up_within_one_percent() {
     let (rec, work, worn, _) = spin_up(1e-3);
     let est = PhmModel::reference().estimate(&rec).unwrap();
     assert_relative_eq!(est.tires[0].friction_work_j, work, max_relative = 1e-2);
-    assert_relative_eq!(est.tires[0].worn_volume_m3, worn, max_relative = 1e-2);
+    assert_relative_eq!(
+        est.tires[0].frozen_hardness_worn_volume_m3,
+        worn,
+        max_relative = 1e-2
+    );
 }
 
 #[test]
@@ -187,7 +198,7 @@ fn locked_wheel_after_spin_up_counts_locked_time_and_full_sliding_wear() {
         max_relative = 1e-12
     );
     assert_relative_eq!(
-        tire.worn_volume_m3,
+        tire.frozen_hardness_worn_volume_m3,
         wear_factor() * fz * v * (locked_s - step),
         max_relative = 1e-12
     );
@@ -226,4 +237,168 @@ fn work_is_proportional_to_load_and_independent_of_the_sample_interval_at_consta
     assert_relative_eq!(w(&make(1e-3, 20_000.0)), 2.0 * base, max_relative = 1e-12);
     // 1 s at λ = 0.1, V = 40 m/s: μ(0.1)·Fz·4 m.
     assert_relative_eq!(base, mu_dry(0.1) * 10_000.0 * 4.0, max_relative = 1e-12);
+}
+
+/// A constant signal at `rate_hz` over `duration_s`.
+fn constant(value: f64, rate_hz: f64, duration_s: f64) -> SampledSignal {
+    SampledSignal {
+        interval_s: 1.0 / rate_hz,
+        values: vec![value; (duration_s * rate_hz) as usize + 1],
+    }
+}
+
+/// Steady motion at ground speed `v` along track angle `track` with heading `psi`, yaw rate
+/// `r`, nose-wheel angle `delta`, kinematically consistent lateral acceleration a_y = r·u
+/// (steady turn: v̇ = 0). GNSS at 10 Hz, the rest at 50 Hz, record at 1 kHz.
+fn directional(v: f64, track: f64, psi: f64, r: f64, delta: f64, t: f64) -> DirectionalChannels {
+    let u = v * (track - psi).cos();
+    DirectionalChannels {
+        heading_rad: constant(psi, 50.0, t),
+        gnss_velocity_x_m_s: constant(v * track.cos(), 10.0, t),
+        gnss_velocity_y_m_s: constant(v * track.sin(), 10.0, t),
+        yaw_rate_rad_s: constant(r, 50.0, t),
+        lateral_acceleration_m_s2: constant(r * u, 50.0, t),
+        nose_wheel_angle_rad: constant(delta, 50.0, t),
+    }
+}
+
+/// The frozen-hardness model (no reduced thermal model): Archard with H_ref exactly.
+fn frozen() -> PhmModel {
+    PhmModel::new(PhmParams {
+        thermal: None,
+        ..PhmParams::reference()
+    })
+    .unwrap()
+}
+
+#[test]
+fn side_slip_of_a_free_rolling_tire_wears_by_the_lateral_slip_speed() {
+    // 2 s at V = 40 m/s with a drift angle β = 3° (track 3°, heading 0), no yaw rate; the
+    // wheel rolls freely at the along-heading speed V·cos β. A main tire at x = −0.74 m:
+    // v_sx = 0, v_sy = V·sin β = 2.093 m/s, α = β. Archard: ΔV = (k/H)·Fz·V·sin β·t; lateral
+    // friction work μy(β)·Fz·V·sin β·t with the thesis lateral dry curve (MODEL.md §6.1).
+    let (v, beta, fz, dt, n) = (40.0, 3.0_f64.to_radians(), 18_000.0, 1e-3, 2001);
+    let t = (n - 1) as f64 * dt;
+    let mut rec = record(
+        RunwayCondition::Dry,
+        dt,
+        vec![v; n],
+        vec![v * beta.cos() / RE_M; n],
+        vec![fz; n],
+        vec![],
+    );
+    rec.tires[0].position = Some(TirePosition {
+        x_m: -0.74,
+        y_m: -1.255,
+        steered: false,
+    });
+    rec.directional = Some(directional(v, beta, 0.0, 0.0, 0.0, t));
+    let est = frozen().estimate(&rec).unwrap();
+    let tire = &est.tires[0];
+    let vsy = v * beta.sin();
+    assert_relative_eq!(tire.sliding_distance_m, vsy * t, max_relative = 1e-9);
+    assert_relative_eq!(
+        tire.worn_volume_m3,
+        wear_factor() * fz * vsy * t,
+        max_relative = 1e-9
+    );
+    assert_relative_eq!(tire.peak_slip_angle_rad, beta, max_relative = 1e-9);
+    let mu_y = mf(10.3, 1.324, 0.457, -1.347, beta);
+    assert_relative_eq!(
+        tire.lateral_friction_work_j,
+        mu_y * fz * vsy * t,
+        max_relative = 1e-9
+    );
+    assert_relative_eq!(tire.lateral_share(), 1.0, max_relative = 1e-12);
+    // Without the directional signals the longitudinal-only model sees just the difference
+    // between the ground speed and the wheel speed, V·(1 − cos β): 2.6 % of the side slip.
+    rec.directional = None;
+    let straight = frozen().estimate(&rec).unwrap();
+    assert_relative_eq!(
+        straight.tires[0].worn_volume_m3,
+        wear_factor() * fz * v * (1.0 - beta.cos()) * t,
+        max_relative = 1e-9
+    );
+}
+
+#[test]
+fn yaw_rate_gives_the_gear_arm_lateral_speed_and_steering_turns_the_nose_wheel() {
+    // Straight track along the runway at 30 m/s, heading 0, yaw rate r = 0.05 rad/s. Wheel
+    // centre (x, y): v_y = r·x, v_x = V − r·y (rigid-body kinematics, v = v_cg + ω × r_p).
+    // Main tire at x = −0.74: |v_sy| = 0.037 m/s; a steered nose tire at x = 4.19 turned by
+    // δ = atan(r·x/V) rolls without side slip (the wheel points along its own velocity).
+    let (v, r, fz, dt, n): (f64, f64, f64, f64, usize) = (30.0, 0.05, 10_000.0, 1e-3, 1001);
+    let t = (n - 1) as f64 * dt;
+    let (x_main, y_main, x_nose): (f64, f64, f64) = (-0.74, 1.255, 4.19);
+    let vx_main = v - r * y_main;
+    let delta = (r * x_nose / v).atan();
+    let vx_nose = (v * v + (r * x_nose).powi(2)).sqrt();
+    let mut rec = record(
+        RunwayCondition::Dry,
+        dt,
+        vec![v; n],
+        vec![vx_main / RE_M; n],
+        vec![fz; n],
+        vec![],
+    );
+    rec.tires[0].position = Some(TirePosition {
+        x_m: x_main,
+        y_m: y_main,
+        steered: false,
+    });
+    let mut nose = rec.tires[0].clone();
+    nose.name = "nose".into();
+    nose.wheel_speed_rad_s = vec![vx_nose / RE_M; n];
+    nose.position = Some(TirePosition {
+        x_m: x_nose,
+        y_m: 0.0,
+        steered: true,
+    });
+    rec.tires.push(nose);
+    rec.directional = Some(directional(v, 0.0, 0.0, r, delta, t));
+    let est = frozen().estimate(&rec).unwrap();
+    let main = est.tire("main-left").unwrap();
+    assert_relative_eq!(
+        main.sliding_distance_m,
+        r * x_main.abs() * t,
+        max_relative = 1e-6
+    );
+    let nose = est.tire("nose").unwrap();
+    assert!(
+        nose.sliding_distance_m < 1e-9,
+        "{}",
+        nose.sliding_distance_m
+    );
+}
+
+#[test]
+fn reduced_thermal_layer_heats_like_the_semi_infinite_solid_under_a_constant_flux() {
+    // Constant braked slip λ = 0.05 at 50 m/s under 18 kN on a dry runway for 5 s:
+    // P = μ(0.05)·Fz·λ·V ≈ 17.7 kW, flux into the band q = η·P/A. Without convection and with
+    // a thick tread (conduction loss k/(e/2) ≈ 10 W/m²K, ≈ 1 %), the surface of a semi-infinite
+    // solid under a constant flux rises by ΔT = 2·q·√t/√(π·k·ρ·c) (Carslaw & Jaeger §2.9).
+    let (v, slip, fz, dt, n) = (50.0, 0.05, 18_000.0, 1e-3, 5001);
+    let t = (n - 1) as f64 * dt;
+    let mut params = PhmParams::reference();
+    let mut thermal = params.thermal.unwrap();
+    thermal.convection_w_m2k = 0.0;
+    thermal.tread_thickness_m = 0.05;
+    params.thermal = Some(thermal);
+    let rec = record(
+        RunwayCondition::Dry,
+        dt,
+        vec![v; n],
+        vec![v * (1.0 - slip) / RE_M; n],
+        vec![fz; n],
+        vec![5e6; n],
+    );
+    let est = PhmModel::new(params).unwrap().estimate(&rec).unwrap();
+    let q = 0.30 * mu_dry(slip) * fz * slip * v / (2.0 * std::f64::consts::PI * 0.2795 * 0.11);
+    let effusivity = (0.24_f64 * 1_150.0 * 1_900.0).sqrt();
+    let rise = 2.0 * q * t.sqrt() / (std::f64::consts::PI.sqrt() * effusivity);
+    let peak = est.tires[0].peak_tread_temperature_c;
+    assert_relative_eq!(peak - 15.0, rise, max_relative = 0.03);
+    // A hotter tread is softer (Shore A falls 0.1 per K, Gent's modulus): more wear than the
+    // frozen 23 °C hardness once the layer is well above 23 °C.
+    assert!(est.tires[0].worn_volume_m3 > est.tires[0].frozen_hardness_worn_volume_m3);
 }

@@ -3,7 +3,7 @@
 //! thesis Figs 4.28–4.32 and Table 4.6), both computed by [`rollout::life`].
 
 use super::Context;
-use crate::cli::life::{compute, life_error, text_report, write_life};
+use crate::cli::life::{compute, csv_string, life_error, text_report, write_life};
 use crate::cli::output::OutputDir;
 use crate::cli::plot::{bar_panels_svg, BarChart};
 use crate::cli::progress::Progress;
@@ -13,6 +13,8 @@ use rollout::life::{
     simulate_conditions, verify_phm, Dispersion, LifeConfig, PhmVerificationRow,
     PHM_ERROR_BOUND_PCT,
 };
+use rollout::phm::LandingCondition;
+use serde::Serialize;
 
 /// C6: PHM estimate against the physical simulation.
 pub fn phm(ctx: &Context) -> Result<(), CliError> {
@@ -26,7 +28,7 @@ pub fn phm(ctx: &Context) -> Result<(), CliError> {
 
     let table = phm_table(&rows);
     let mut dir = OutputDir::create(&ctx.campaign_dir("phm"))?;
-    dir.write("phm.csv", table.to_csv())?;
+    dir.write("phm.csv", csv_string(&phm_csv_rows(&rows))?)?;
     dir.write("phm.md", table.to_markdown())?;
     dir.write("phm.svg", phm_chart(&rows)?)?;
     let written = dir.commit()?;
@@ -41,6 +43,42 @@ pub fn phm(ctx: &Context) -> Result<(), CliError> {
         ctx.campaign_dir("phm").display()
     );
     Ok(())
+}
+
+/// One row of `phm.csv`.
+#[derive(Serialize)]
+struct PhmCsv<'a> {
+    scenario: &'a str,
+    tire: &'a str,
+    condition: LandingCondition,
+    stopped: bool,
+    simulated_worn_cm3: f64,
+    phm_worn_cm3: f64,
+    error_pct: f64,
+    phm_friction_work_kj: f64,
+    phm_lateral_friction_work_kj: f64,
+    lateral_share_pct: f64,
+    phm_peak_slip_angle_deg: f64,
+    within_bound: Option<bool>,
+}
+
+fn phm_csv_rows(rows: &[PhmVerificationRow]) -> Vec<PhmCsv<'_>> {
+    rows.iter()
+        .map(|r| PhmCsv {
+            scenario: &r.scenario,
+            tire: r.tire,
+            condition: r.condition,
+            stopped: r.stopped,
+            simulated_worn_cm3: r.simulated_worn_m3 * 1e6,
+            phm_worn_cm3: r.phm_worn_m3 * 1e6,
+            error_pct: r.error_pct,
+            phm_friction_work_kj: r.phm_friction_work_j / 1e3,
+            phm_lateral_friction_work_kj: r.phm_lateral_share * r.phm_friction_work_j / 1e3,
+            lateral_share_pct: 100.0 * r.phm_lateral_share,
+            phm_peak_slip_angle_deg: r.phm_peak_slip_angle_rad.to_degrees(),
+            within_bound: r.within_bound(),
+        })
+        .collect()
 }
 
 fn phm_table(rows: &[PhmVerificationRow]) -> Table {
