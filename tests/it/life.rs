@@ -122,7 +122,12 @@ fn phm_estimate_matches_the_physical_simulation_per_c5_scenario() {
 #[test]
 fn jet_life_follows_renewal_theory_and_is_reproducible() {
     let landings = nominal_landings();
-    let config = LifeConfig::reference();
+    // The RUL-band coverage study is checked by its own tests; 10 histories keep this one lean
+    // while still covering its reproducibility.
+    let config = LifeConfig {
+        coverage_histories: 10,
+        ..LifeConfig::reference()
+    };
     let a = jet_life(&config, landings).expect("life");
     let b = jet_life(&config, landings).expect("life");
     assert_eq!(a, b, "identical seeds must give identical lives");
@@ -222,4 +227,74 @@ fn condition_simulations_do_not_depend_on_the_thread_count() {
         .install(|| simulate_conditions(&config, &|_| {}))
         .expect("serial run");
     assert_eq!(serial.as_slice(), nominal_landings());
+}
+
+/// The on-board model sees only the recorder's channels: a landing's record built from samples
+/// with every simulator-internal field withheld (slip ratios and angles, tire forces, tread
+/// temperatures and wear, sideslip, gust, commands — zeroed) gives the identical record and
+/// estimate, bit for bit, as one built from the full samples. Run on the constant-crosswind
+/// landing, where the lateral-slip channel carries a large share of the wear.
+#[test]
+fn phm_result_is_unchanged_when_the_simulator_internals_are_withheld() {
+    use rollout::life::{main_gear_geometry, FlightDataRecorder, SensorModels};
+    use rollout::phm::{PhmModel, RunwayCondition};
+    use rollout::sim::{simulate_observed, HistoryRecorder, Observer, Sample};
+
+    let scenario = condition_scenario(LandingCondition::DRY_CONSTANT);
+    let main = scenario.tires.main.main_gear_preset();
+    let nose = scenario.tires.nose.nose_gear_preset();
+    let mut history = HistoryRecorder::default();
+    simulate_observed(&scenario, &*main, &*nose, &mut history).expect("landing");
+    // What an aircraft measures: time, position (GNSS), ground speed, heading, yaw rate,
+    // attitude, nose-wheel angle, main-wheel speeds, brake pressures, normal-load estimate.
+    let withheld = |s: &Sample| Sample {
+        time_s: s.time_s,
+        x_m: s.x_m,
+        y_m: s.y_m,
+        ground_speed_m_s: s.ground_speed_m_s,
+        yaw_deg: s.yaw_deg,
+        yaw_rate_deg_s: s.yaw_rate_deg_s,
+        roll_deg: s.roll_deg,
+        pitch_deg: s.pitch_deg,
+        steering_deg: s.steering_deg,
+        wheel_speed_left_rad_s: s.wheel_speed_left_rad_s,
+        wheel_speed_right_rad_s: s.wheel_speed_right_rad_s,
+        pressure_left_pa: s.pressure_left_pa,
+        pressure_right_pa: s.pressure_right_pa,
+        load_left_n: s.load_left_n,
+        load_right_n: s.load_right_n,
+        ..Sample::default()
+    };
+    let record = |mask: bool| {
+        let mut fdr = FlightDataRecorder::new(
+            RunwayCondition::Dry,
+            1.0 / scenario.recorder.rate_hz,
+            SensorModels::reference(),
+            7,
+        );
+        for s in &history.samples {
+            if mask {
+                fdr.sample(&withheld(s));
+            } else {
+                fdr.sample(s);
+            }
+        }
+        fdr.into_record(&main_gear_geometry(&scenario))
+    };
+    let (full, masked) = (record(false), record(true));
+    // The withheld fields carried information (the test would see a leak): the slip angles
+    // and lateral forces of this landing are far from zero.
+    assert!(history
+        .samples
+        .iter()
+        .any(|s| s.slip_angle_right_deg.abs() > 1.0 && s.fy_right_n.abs() > 1e3));
+    assert_eq!(full, masked);
+    let phm = PhmModel::reference();
+    let (a, b) = (phm.estimate(&full).unwrap(), phm.estimate(&masked).unwrap());
+    assert_eq!(a, b);
+    // And the estimate does see the crosswind's side slip.
+    assert!(
+        a.tires.iter().any(|t| t.lateral_friction_work_j > 1e3),
+        "{a:#?}"
+    );
 }

@@ -17,10 +17,15 @@
 //! re-implemented in [`MagicFormulaCurve`] because this crate may not depend on `rollout-tire`):
 //!
 //! - friction work W = ∫ μ(|λ|)·Fz·|λ|·V dt (includes the touchdown spin-up, where λ starts at 1);
-//! - worn volume ΔV = (k_w / H_ref)·∫ Fz·|v_s| dt (Archard, MODEL.md §10, with the hardness
-//!   frozen at its room-temperature value H_ref; the physical model's H falls with temperature,
-//!   so this reduced model under-predicts hot-tread wear — its error is measured against the
-//!   simulation in campaign C6).
+//! - worn volume ΔV = k_w·∫ Fz·|v_s|/H(T) dt (Archard, MODEL.md §10), the hardness from a
+//!   reduced tread-temperature model ([`ReducedThermal`]: one heated layer over the tread band,
+//!   heated by the estimated friction power) — or frozen at H_ref without it; its error is
+//!   measured against the simulation in campaign C6;
+//! - with directional signals ([`DirectionalChannels`]) and tire positions, each wheel centre's
+//!   velocity (GNSS velocity and heading, a complementary filter with the lateral acceleration
+//!   and yaw rate, the gear arm, the nose-wheel angle), hence its slip angle α, its lateral slip
+//!   speed v_sy and its lateral friction work μy(α)·Fz·|v_sy|; the wear then uses the combined
+//!   slip speed √(v_sx² + v_sy²).
 //!
 //! Integrals use the trapezoidal rule at the record's fixed sample interval, which must be
 //! ≈ 1 ms around touchdown to resolve the spin-up (see [`LandingRecord`]).
@@ -55,10 +60,12 @@
 //!
 //! # Design notes (where the spec is silent)
 //!
-//! See `docs/phm.md` for the full list; in short: no lateral-slip channel (a crosswind side
-//! force of ≈ 0.06·Fz adds ≈ 2 % to the sliding speed of a braked main tire), samples below
-//! 1 m/s skipped, an empty brake-pressure channel means an unbraked wheel, negative wear draws
-//! truncated at 0, first-passage counts as the RUL in landings.
+//! See `docs/phm.md` for the full list; in short: a lateral-slip channel from the directional
+//! signals and the gear geometry (wheel-centre velocity, slip angle, combined slip speed), a
+//! reduced one-layer tread-temperature model for the hardness, samples below 1 m/s skipped, an
+//! empty brake-pressure channel means an unbraked wheel, negative wear draws truncated at 0,
+//! first-passage counts as the RUL in landings, RUL bands from [`RUL_DRAWS`] resampled
+//! particles, and their coverage over many histories ([`rul_band_coverage`]).
 
 mod condition;
 mod coverage;

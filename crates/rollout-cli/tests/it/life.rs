@@ -159,7 +159,17 @@ fn campaign_phm_writes_the_c6_table_of_every_c5_scenario() {
     assert_eq!(csv.lines().count(), 1 + 2 * LIFE_CONDITIONS.len(), "{csv}");
     assert!(csv
         .lines()
-        .any(|l| l.starts_with("dry-symmetric-braking,left,")));
+        .any(|l| l.starts_with("dry-symmetric-braking,left,dry-calm,")));
+    // name_unit headers, with the per-tire error and the lateral share of the friction work.
+    let header = csv.lines().next().unwrap();
+    for column in [
+        "error_pct",
+        "lateral_share_pct",
+        "simulated_worn_cm3",
+        "phm_worn_cm3",
+    ] {
+        assert!(header.split(',').any(|h| h == column), "{header}");
+    }
     for f in ["phm.md", "phm.svg"] {
         assert!(dir.join("phm").join(f).is_file(), "{f} missing");
     }
@@ -180,7 +190,19 @@ fn campaign_life_writes_the_c7_figures() {
         life["rul_landings_p95"].as_f64().unwrap(),
     );
     assert!(p05 <= mean && mean <= p95, "{p05} {mean} {p95}");
+    // The default life (campaign C7 = `rollout life` defaults): the 90 % RUL band of the
+    // particle filter contains the true RUL in about 90 % of the checks of ≥ 100 simulated tire
+    // histories (MODEL.md §11); accepted 0.8–0.97.
+    let coverage = life["rul_band_coverage"]
+        .as_f64()
+        .expect("rul_band_coverage");
+    assert!((0.8..=0.97).contains(&coverage), "coverage {coverage}");
+    assert!(life["coverage"]["histories"].as_u64().unwrap() >= 100);
+    let width = life["rul_band_mean_width_landings"].as_f64().unwrap();
+    assert!(width > 0.0 && width < 400.0, "mean band width {width}");
     for f in [
+        "rul_band_coverage.svg",
+        "coverage.csv",
         "worn_volume.svg",
         "checks.svg",
         "rul_distribution.svg",
