@@ -274,6 +274,7 @@ fn rul_band_covers_the_truth_at_its_level_over_400_tires() {
     assert_eq!(tally.tires, 400);
     assert!(tally.checks > 1500, "{} checks", tally.checks);
     let levels = tally.levels();
+    eprintln!("{} checks: {levels:?}", tally.checks);
     let at = |l: f64| levels.iter().find(|c| (c.level - l).abs() < 1e-12).unwrap();
     let c90 = at(0.9).coverage;
     assert!(
