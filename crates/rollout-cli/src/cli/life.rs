@@ -471,6 +471,11 @@ pub(crate) fn text_report(r: &LifeReport) -> String {
         r.config.checks_every
     );
     s += &checks_table(r).to_text();
+    s += &format!(
+        "\nCoverage of the filter's RUL band over {} simulated tire histories ({} checks)\n",
+        r.coverage.histories, r.coverage.checks
+    );
+    s += &coverage_table(r).to_text();
     if let Some(m) = &r.check_metrics {
         s += &format!(
             "Prognostic metrics (α = {}, λ = {}): horizon {}, α–λ {}, RA {:.3}, CRA {:.3}, \
