@@ -468,7 +468,7 @@ fn band_coverage(
     })
 }
 
-/// The band level whose coverage `rollout life` reports, − (90 %, MODEL.md §11).
+/// The band level whose coverage `rollout life` reports, − (90 %, docs/model.md §11).
 pub const RUL_BAND_LEVEL: f64 = 0.9;
 
 /// Builds the jet life from the simulated landings of [`simulate_conditions`].

@@ -44,7 +44,7 @@ pub(crate) const LEFT: &str = "left";
 /// Right main tire name.
 pub(crate) const RIGHT: &str = "right";
 
-/// Standard gravity, m/s² \[S\] (MODEL.md §2), for the accelerometer's gravity component.
+/// Standard gravity, m/s² \[S\] (docs/model.md §2), for the accelerometer's gravity component.
 const GRAVITY_M_S2: f64 = 9.80665;
 
 /// Largest sensor rate accepted, Hz \[E\] (the flight-data rate of the life simulations).

@@ -1,6 +1,6 @@
 //! Hydraulic brake actuation (pressure lag, rate limit, saturation) and brake torque.
 //!
-//! First-order valve (default, MODEL.md §7.3):
+//! First-order valve (default, docs/model.md §7.3):
 //!
 //! ```text
 //! P_c = clamp(P_cmd, 0, P_max)
@@ -14,7 +14,7 @@
 //! Ṗ = clamp(Q, −R, +R)                   (0 while P ≥ P_max and Q > 0, or P ≤ 0 and Q < 0)
 //! ```
 //!
-//! Brake torque capacity: `T_b = K_b·max(0, P − P_ret)` (MODEL.md §7.3).
+//! Brake torque capacity: `T_b = K_b·max(0, P − P_ret)` (docs/model.md §7.3).
 //!
 //! Saturation. The first-order law never carries `P` outside `[0, P_max]` when started inside
 //! it (the target `P_c` is inside and a fixed-step RK4 of a stable first-order lag with
@@ -22,18 +22,18 @@
 //! bounds, and [`project_brake_state`] clamps the state exactly after each step, as
 //! [`crate::project_wheel_speed`] does for the wheel.
 
-use crate::error::{positive, BrakeError};
+use crate::error::BrakeError;
 use serde::{Deserialize, Serialize};
 
-/// Pressure lag time constant τ_p, s (0.03 s, MODEL.md §7.3 \[S\]\[E\]).
+/// Pressure lag time constant τ_p, s (0.03 s, docs/model.md §7.3 \[S\]\[E\]).
 pub const REFERENCE_TIME_CONSTANT_S: f64 = 0.03;
-/// Pressure rate limit, Pa/s (60 MPa/s, MODEL.md §7.3 \[S\]\[E\]).
+/// Pressure rate limit, Pa/s (60 MPa/s, docs/model.md §7.3 \[S\]\[E\]).
 pub const REFERENCE_RATE_LIMIT_PA_S: f64 = 60.0e6;
-/// Maximum (system) pressure P_max, Pa (20.7 MPa = 3,000 psi, MODEL.md §7.3 \[S\]).
+/// Maximum (system) pressure P_max, Pa (20.7 MPa = 3,000 psi, docs/model.md §7.3 \[S\]).
 pub const REFERENCE_MAX_PRESSURE_PA: f64 = 20.7e6;
-/// Return-spring (retraction) pressure P_ret, Pa (0.3 MPa, MODEL.md §7.3 \[E\]).
+/// Return-spring (retraction) pressure P_ret, Pa (0.3 MPa, docs/model.md §7.3 \[E\]).
 pub const REFERENCE_RETURN_PRESSURE_PA: f64 = 0.3e6;
-/// Torque gain K_b = n_f·μ_b·A_p·r_eff, N·m/Pa (2.9e-4, ≈ 6 kN·m at P_max, MODEL.md §7.3 \[E\]).
+/// Torque gain K_b = n_f·μ_b·A_p·r_eff, N·m/Pa (2.9e-4, ≈ 6 kN·m at P_max, docs/model.md §7.3 \[E\]).
 pub const REFERENCE_TORQUE_GAIN_NM_PER_PA: f64 = 2.9e-4;
 /// Natural frequency of the optional second-order valve, rad/s (2π·8 Hz \[E\]: a servo valve
 /// with a bandwidth comparable to the first-order lag's 1/τ_p ≈ 5.3 Hz).
@@ -45,10 +45,10 @@ pub const REFERENCE_VALVE_DAMPING_RATIO: f64 = 0.7;
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case", deny_unknown_fields)]
 pub enum ValveModel {
-    /// First-order lag with time constant `time_constant_s` (default, MODEL.md §7.3).
+    /// First-order lag with time constant `time_constant_s` (default, docs/model.md §7.3).
     FirstOrder,
     /// Second-order valve `ω_v²/(s² + 2ζ_v ω_v s + ω_v²)` with the same rate limit and bounds
-    /// (option, MODEL.md §7.3). `time_constant_s` is not used by it.
+    /// (option, docs/model.md §7.3). `time_constant_s` is not used by it.
     SecondOrder {
         /// Natural frequency ω_v, rad/s (default [`REFERENCE_VALVE_NATURAL_FREQUENCY_RAD_S`] \[E\]).
         natural_frequency_rad_s: f64,
@@ -87,7 +87,7 @@ pub struct BrakeParams {
 }
 
 impl BrakeParams {
-    /// The main-gear brake of the reference aircraft (MODEL.md §7.3).
+    /// The main-gear brake of the reference aircraft (docs/model.md §7.3).
     ///
     /// ```
     /// use rollout_brakes::{brake_torque_nm, BrakeParams};
@@ -109,25 +109,26 @@ impl BrakeParams {
 
     /// Checks every field; the first offending one is returned.
     pub fn validate(&self) -> Result<(), BrakeError> {
-        positive("time_constant_s", self.time_constant_s)?;
-        positive("rate_limit_pa_s", self.rate_limit_pa_s)?;
-        positive("max_pressure_pa", self.max_pressure_pa)?;
-        positive("torque_gain_nm_per_pa", self.torque_gain_nm_per_pa)?;
+        crate::limits::TIME_CONSTANT_S.check(self.time_constant_s)?;
+        crate::limits::RATE_LIMIT_PA_S.check(self.rate_limit_pa_s)?;
+        crate::limits::MAX_PRESSURE_PA.check(self.max_pressure_pa)?;
+        crate::limits::TORQUE_GAIN_NM_PER_PA.check(self.torque_gain_nm_per_pa)?;
         if !(self.return_pressure_pa >= 0.0 && self.return_pressure_pa < self.max_pressure_pa) {
             return Err(BrakeError::OutOfRange {
-                name: "return_pressure_pa",
+                name: crate::limits::RETURN_PRESSURE_PA.field,
                 value: self.return_pressure_pa,
                 min: 0.0,
                 max: self.max_pressure_pa,
             });
         }
+        crate::limits::RETURN_PRESSURE_PA.check(self.return_pressure_pa)?;
         if let ValveModel::SecondOrder {
             natural_frequency_rad_s,
             damping_ratio,
         } = self.valve
         {
-            positive("valve.natural_frequency_rad_s", natural_frequency_rad_s)?;
-            positive("valve.damping_ratio", damping_ratio)?;
+            crate::limits::VALVE_NATURAL_FREQUENCY_RAD_S.check(natural_frequency_rad_s)?;
+            crate::limits::VALVE_DAMPING_RATIO.check(damping_ratio)?;
         }
         Ok(())
     }
@@ -155,6 +156,7 @@ pub struct BrakeState {
 
 impl core::ops::Add for BrakeState {
     type Output = Self;
+    #[inline]
     fn add(self, rhs: Self) -> Self {
         Self {
             pressure_pa: self.pressure_pa + rhs.pressure_pa,
@@ -165,6 +167,7 @@ impl core::ops::Add for BrakeState {
 
 impl core::ops::Mul<f64> for BrakeState {
     type Output = Self;
+    #[inline]
     fn mul(self, h: f64) -> Self {
         Self {
             pressure_pa: self.pressure_pa * h,

@@ -1,7 +1,7 @@
 //! Coverage of the particle filter's RUL bands over many tire histories: how often the band at
 //! a given level contains the true RUL, and how wide it is.
 //!
-//! A band is only worth what its coverage is (MODEL.md §11): a 90 % band must contain the true
+//! A band is only worth what its coverage is (docs/model.md §11): a 90 % band must contain the true
 //! RUL in about 90 % of the checks of many tire histories. For each history (the true worn
 //! volume after every landing, until the tire reaches the critical volume) a fresh
 //! [`ParticleFilter`] is fed a tread-depth reading d = d_new − V/A_band + σ_g·z (z ~ N(0, 1),

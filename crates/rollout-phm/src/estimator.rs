@@ -2,10 +2,10 @@
 //!
 //! Per sample, with ground speed V, wheel speed ω, rolling radius Re and normal load Fz:
 //!
-//! - slip velocity v_s = V − ω·Re, slip ratio λ = v_s / V (MODEL.md §1 sign convention);
+//! - slip velocity v_s = V − ω·Re, slip ratio λ = v_s / V (docs/model.md §1 sign convention);
 //! - friction power P_f = μ(|λ|)·Fz·|v_s| = μ(|λ|)·Fz·|λ|·V, with μ the reduced Magic-Formula
 //!   curve of the runway condition ([`MagicFormulaCurve`]);
-//! - Archard wear rate q = (k_w / H_ref)·Fz·|v_s| (MODEL.md §10 with the hardness frozen at its
+//! - Archard wear rate q = (k_w / H_ref)·Fz·|v_s| (docs/model.md §10 with the hardness frozen at its
 //!   room-temperature value H_ref).
 //!
 //! Friction work W = ∫ P_f dt and worn volume ΔV = ∫ q dt are integrated with the trapezoidal
@@ -25,7 +25,7 @@
 //!   ground speed);
 //! - wheel centre: v_x,c = u − r·y_p, v_y,c = v̂ + r·x_p, turned by the nose-wheel angle δ for a
 //!   steered wheel (v_x = cos δ·v_x,c + sin δ·v_y,c, v_y = −sin δ·v_x,c + cos δ·v_y,c);
-//! - slip angle α = atan2(v_y, |v_x|), lateral slip velocity v_sy = v_y (= v_x·tan α, MODEL.md
+//! - slip angle α = atan2(v_y, |v_x|), lateral slip velocity v_sy = v_y (= v_x·tan α, docs/model.md
 //!   §10), longitudinal v_sx = v_x − ω·Re.
 //!
 //! The friction power becomes μx(|λ|)·Fz·|v_sx| + μy(|α|)·Fz·|v_sy| (the thesis's pure-slip
@@ -35,7 +35,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{check_positive, check_positive_at_most, check_range, PhmError};
+use crate::error::PhmError;
 use crate::friction::MagicFormulaCurve;
 use crate::record::{DirectionalChannels, LandingRecord, RunwayCondition, TireChannel};
 
@@ -61,7 +61,7 @@ pub const DEFAULT_MIN_GROUND_SPEED_M_S: f64 = 1.0;
 pub const DEFAULT_SPIN_UP_END_SLIP: f64 = 0.02;
 
 /// Brake pressure above which a sample counts as braked, Pa \[E\] (the brake retraction pressure
-/// P_ret = 0.3 MPa of MODEL.md §7.3).
+/// P_ret = 0.3 MPa of docs/model.md §7.3).
 pub const DEFAULT_BRAKE_ON_PRESSURE_PA: f64 = 0.3e6;
 
 /// Slip ratio above which a wheel counts as locked (after spin-up), − \[E\].
@@ -74,7 +74,7 @@ pub const DEFAULT_LOCKED_SLIP: f64 = 0.9;
 pub const DEFAULT_LATERAL_FUSION_TIME_S: f64 = 0.5;
 
 /// Gent's relation E(S) = 0.0981·(56 + 7.62336·S)/(0.137505·(254 − 2.54·S)) MPa, returned in Pa
-/// (MODEL.md §10 \[S\]); valid for 0 ≤ S < 100 Shore A.
+/// (docs/model.md §10 \[S\]); valid for 0 ≤ S < 100 Shore A.
 ///
 /// ```
 /// let h = rollout_phm::gent_modulus_pa(62.0);
@@ -127,7 +127,7 @@ pub struct PhmParams {
 ///
 /// dE/dt = η·P_f − (h + k/((d + e)/2))·A·θ,  θ = E/(ρc·A·d),  T = T_air + θ,
 ///
-/// and the hardness H(T) = Gent(S₂₃ − s·(T − 23 °C)) (MODEL.md §10). Unlike the physical model
+/// and the hardness H(T) = Gent(S₂₃ − s·(T − 23 °C)) (docs/model.md §10). Unlike the physical model
 /// it has no bulk node (the tread stays at the air temperature), no slip-dependent heated area
 /// (the spin-up heats the contact patch only, which this model spreads over the band) and a
 /// constant partition.
@@ -143,7 +143,7 @@ pub struct ReducedThermal {
     /// Share η of the friction power that enters the tire, − (0.30, Blok partition on concrete
     /// at equal contact times \[S\]; 0–1).
     pub heat_partition: f64,
-    /// Convection coefficient h to the air, W/(m²·K) (150 \[S\], MODEL.md §10 100–200; 0–1000).
+    /// Convection coefficient h to the air, W/(m²·K) (150 \[S\], docs/model.md §10 100–200; 0–1000).
     pub convection_w_m2k: f64,
     /// Tread thickness e (conduction path into the tread), m (9 mm \[E\]; 1e-3–0.05).
     pub tread_thickness_m: f64,
@@ -170,7 +170,7 @@ pub const MIN_SHORE_A: f64 = 10.0;
 const SHORE_REFERENCE_C: f64 = 23.0;
 
 impl ReducedThermal {
-    /// The main tire of MODEL.md §10 (the physical model's material and geometry).
+    /// The main tire of docs/model.md §10 (the physical model's material and geometry).
     ///
     /// ```
     /// let t = rollout_phm::ReducedThermal::reference_main();
@@ -337,17 +337,14 @@ impl PhmParams {
             MIN_FUSION_TIME_S,
             MAX_FUSION_TIME_S,
         )?;
-        check_positive_at_most("wear_coefficient", self.wear_coefficient, 1.0)?;
-        check_positive("reference_hardness_pa", self.reference_hardness_pa)?;
-        check_positive("min_ground_speed_m_s", self.min_ground_speed_m_s)?;
-        check_positive_at_most("spin_up_end_slip", self.spin_up_end_slip, 1.0)?;
-        check_range(
-            "brake_on_pressure_pa",
-            self.brake_on_pressure_pa,
-            0.0,
-            f64::MAX,
-        )?;
-        check_positive_at_most("locked_slip", self.locked_slip, 1.0)?;
+        use crate::limits as l;
+        l::WEAR_COEFFICIENT.check(self.wear_coefficient)?;
+        l::REFERENCE_HARDNESS_PA.check(self.reference_hardness_pa)?;
+        l::MIN_GROUND_SPEED_M_S.check(self.min_ground_speed_m_s)?;
+        l::SPIN_UP_END_SLIP.check(self.spin_up_end_slip)?;
+        l::BRAKE_ON_PRESSURE_PA.check(self.brake_on_pressure_pa)?;
+        crate::error::check_positive(l::LOCKED_SLIP.field, self.locked_slip)?;
+        l::LOCKED_SLIP.check(self.locked_slip)?;
         match &self.thermal {
             Some(t) => t.validate(),
             None => Ok(()),

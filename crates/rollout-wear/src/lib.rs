@@ -9,7 +9,7 @@
 //! pure function [`rates`]`(params, state, sample) → d(state)/dt`; integration is the caller's
 //! (the simulator's RK4), with [`TreadModel`] / [`rk4_step`] as a convenience for standalone use.
 //!
-//! # Equations (MODEL.md §10; calibration and choices in `docs/wear.md`)
+//! # Equations (docs/model.md §10; calibration and choices in `docs/wear.md`)
 //!
 //! * **Footprint** \[S\]: A = 2.3·sqrt(w·d)·δ, l = 1.7·sqrt(d·δ − δ²); check A ≈ Fz/p
 //!   ([`ContactPatch`]).
@@ -51,12 +51,14 @@
 //!
 //! # Cost
 //!
-//! [`rates`] is a handful of square roots and one `powf` per call, no allocation, no branches
+//! [`rates`] is a handful of square roots per call (one `powf` for a heated-area exponent other
+//! than 1/4, 1/2 or 1), no allocation, no branches
 //! beyond clamps; the fastest decay mode allows explicit steps of a few ms
 //! ([`TreadParams::stable_step_s`]), far above the simulator's h = 1e-4 s.
 
 mod error;
 mod health;
+pub mod limits;
 mod model;
 mod params;
 mod patch;
@@ -64,7 +66,7 @@ mod sample;
 mod state;
 mod stepper;
 
-pub use error::WearError;
+pub use error::{Readable, WearError};
 pub use health::{PeakTracker, RemovalReason, TireHealth};
 pub use model::{
     archard_wear_rate_m3_s, evaluate, heat_partition, heated_area_m2, heated_depth_m,

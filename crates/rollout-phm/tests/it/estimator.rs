@@ -6,7 +6,7 @@ use rollout_phm::{
     TireChannel, TirePosition,
 };
 
-/// The thesis longitudinal Magic-Formula curve, written out again from MODEL.md §6.1 so the
+/// The thesis longitudinal Magic-Formula curve, written out again from docs/model.md §6.1 so the
 /// test does not reuse the crate's implementation.
 fn mf(b: f64, c: f64, d: f64, e: f64, x: f64) -> f64 {
     d * (c * (b * x - e * (b * x - (b * x).atan())).atan()).sin()
@@ -61,7 +61,7 @@ fn wear_factor() -> f64 {
 
 #[test]
 fn spec_check_values_of_the_reduced_curve() {
-    // MODEL.md §6.1 [D]: dry μ(0.05) = 0.393, μ(1) = 0.757; wet μ(0.05) = 0.274.
+    // docs/model.md §6.1 [D]: dry μ(0.05) = 0.393, μ(1) = 0.757; wet μ(0.05) = 0.274.
     let p = PhmParams::reference();
     assert_relative_eq!(p.dry_curve.mu(0.05), 0.393, epsilon = 5e-4);
     assert_relative_eq!(p.dry_curve.mu(1.0), 0.757, epsilon = 5e-4);
@@ -191,7 +191,7 @@ fn locked_wheel_after_spin_up_counts_locked_time_and_full_sliding_wear() {
     // The lock starts with a one-sample step: the trapezoid puts half an interval on each side.
     let step = 0.5 * dt;
     assert_relative_eq!(tire.locked_time_s, locked_s - step, max_relative = 1e-12);
-    // Locked: λ = 1, μ(1) = 0.757 (MODEL.md §6.1), sliding speed V.
+    // Locked: λ = 1, μ(1) = 0.757 (docs/model.md §6.1), sliding speed V.
     assert_relative_eq!(
         tire.friction_work_j,
         mu_dry(1.0) * fz * v * (locked_s - step),
@@ -276,7 +276,7 @@ fn side_slip_of_a_free_rolling_tire_wears_by_the_lateral_slip_speed() {
     // 2 s at V = 40 m/s with a drift angle β = 3° (track 3°, heading 0), no yaw rate; the
     // wheel rolls freely at the along-heading speed V·cos β. A main tire at x = −0.74 m:
     // v_sx = 0, v_sy = V·sin β = 2.093 m/s, α = β. Archard: ΔV = (k/H)·Fz·V·sin β·t; lateral
-    // friction work μy(β)·Fz·V·sin β·t with the thesis lateral dry curve (MODEL.md §6.1).
+    // friction work μy(β)·Fz·V·sin β·t with the thesis lateral dry curve (docs/model.md §6.1).
     let (v, beta, fz, dt, n) = (40.0, 3.0_f64.to_radians(), 18_000.0, 1e-3, 2001);
     let t = (n - 1) as f64 * dt;
     let mut rec = record(

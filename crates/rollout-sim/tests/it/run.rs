@@ -17,7 +17,7 @@ fn event_time(out: &rollout_sim::RunOutput, pred: impl Fn(&EventKind) -> bool) -
 
 #[test]
 fn events_happen_at_the_scenario_times() {
-    // MODEL.md §3 and §8.1: brakes on 2.5 s, gust 3.0 s, jam 5.0 s, stand-by 250 ms later.
+    // docs/model.md §3 and §8.1: brakes on 2.5 s, gust 3.0 s, jam 5.0 s, stand-by 250 ms later.
     let out = simulate(&short_default(6.0)).unwrap();
     let close = |t: Option<f64>, expected: f64| t.is_some_and(|t| (t - expected).abs() < 1e-9);
     assert!(close(
@@ -40,7 +40,7 @@ fn events_happen_at_the_scenario_times() {
         event_time(&out, |k| matches!(k, EventKind::StandbyActivated)),
         5.25
     ));
-    // Spin-up: a main wheel reaches V/Re in well under 0.1 s of loaded contact (MODEL.md §10);
+    // Spin-up: a main wheel reaches V/Re in well under 0.1 s of loaded contact (docs/model.md §10);
     // the tires load up as the aircraft settles onto its struts, so allow a few tenths.
     let spin = event_time(&out, |k| matches!(k, EventKind::SpinUp { .. })).unwrap();
     assert!(spin > 0.0 && spin < 0.5, "spin-up at {spin} s");
@@ -150,4 +150,58 @@ fn runs_are_send_and_can_go_in_parallel() {
         .map(|h| h.join().unwrap().unwrap())
         .collect();
     assert_eq!(paths[0].to_bits(), paths[1].to_bits());
+}
+
+/// Standing in static equilibrium, the first sample's tire loads are the statics of the gear
+/// geometry, computed here by hand: W = m·g; the lever rule between the nose leg (x_n ahead
+/// of the CG) and the main legs (x_m behind it) puts W·(−x_m)/(x_n − x_m) on the nose and half
+/// of W·x_n/(x_n − x_m) on each main leg.
+#[test]
+fn static_start_carries_the_hand_computed_leg_loads() {
+    use rollout_sim::InitialGear;
+    let mut s = short_default(0.01);
+    s.initial.gear = InitialGear::Static;
+    let w = 4536.0 * 9.80665; // reference mass and standard gravity
+    let (x_nose, x_main) = (4.19, -0.740); // attachment x of the reference nose and main legs
+    let same = |a: f64, b: f64| (a - b).abs() < 1e-12;
+    assert!(same(s.aircraft.mass_kg, 4536.0));
+    assert!(same(s.gear.nose.attachment_body_m[0], x_nose));
+    assert!(same(s.gear.main.attachment_body_m[0], x_main));
+    let nose = w * -x_main / (x_nose - x_main); // ≈ 6,677 N
+    let main = 0.5 * w * x_nose / (x_nose - x_main); // ≈ 18,903 N
+    let out = simulate(&s).unwrap();
+    let first = &out.history[0];
+    let within = |got: f64, hand: f64| (got - hand).abs() <= 0.01 * hand;
+    assert!(
+        within(first.load_nose_n, nose),
+        "{} vs {nose}",
+        first.load_nose_n
+    );
+    assert!(
+        within(first.load_left_n, main),
+        "{} vs {main}",
+        first.load_left_n
+    );
+    assert!(
+        within(first.load_right_n, main),
+        "{} vs {main}",
+        first.load_right_n
+    );
+}
+
+/// The CG behind the main legs: the nose leg would have to pull the airframe down (the lever
+/// rule gives it W·(−0.5)/(4.19 − 0.5) < 0), so the run is refused, naming the nose gear.
+#[test]
+fn cg_behind_the_main_gear_is_refused_naming_the_leg() {
+    let mut s = short_default(0.01);
+    s.gear.main.attachment_body_m[0] = 0.5;
+    let r = simulate(&s);
+    assert!(
+        matches!(
+            &r,
+            Err(SimError::Scenario(rollout_sim::ScenarioError::Invalid { path, .. }))
+                if path == "gear.nose"
+        ),
+        "{r:?}"
+    );
 }
