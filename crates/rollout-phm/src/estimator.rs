@@ -35,7 +35,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::PhmError;
+use crate::error::{check_range, PhmError};
 use crate::friction::MagicFormulaCurve;
 use crate::record::{DirectionalChannels, LandingRecord, RunwayCondition, TireChannel};
 
