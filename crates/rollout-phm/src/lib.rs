@@ -17,10 +17,15 @@
 //! re-implemented in [`MagicFormulaCurve`] because this crate may not depend on `rollout-tire`):
 //!
 //! - friction work W = ∫ μ(|λ|)·Fz·|λ|·V dt (includes the touchdown spin-up, where λ starts at 1);
-//! - worn volume ΔV = (k_w / H_ref)·∫ Fz·|v_s| dt (Archard, docs/model.md §10, with the hardness
-//!   frozen at its room-temperature value H_ref; the physical model's H falls with temperature,
-//!   so this reduced model under-predicts hot-tread wear — its error is measured against the
-//!   simulation in campaign C6).
+//! - worn volume ΔV = k_w·∫ Fz·|v_s|/H(T) dt (Archard, docs/model.md §10), the hardness from a
+//!   reduced tread-temperature model ([`ReducedThermal`]: one heated layer over the tread band,
+//!   heated by the estimated friction power) — or frozen at H_ref without it; its error is
+//!   measured against the simulation in campaign C6;
+//! - with directional signals ([`DirectionalChannels`]) and tire positions, each wheel centre's
+//!   velocity (GNSS velocity and heading, a complementary filter with the lateral acceleration
+//!   and yaw rate, the gear arm, the nose-wheel angle), hence its slip angle α, its lateral slip
+//!   speed v_sy and its lateral friction work μy(α)·Fz·|v_sy|; the wear then uses the combined
+//!   slip speed √(v_sx² + v_sy²).
 //!
 //! Integrals use the trapezoidal rule at the record's fixed sample interval, which must be
 //! ≈ 1 ms around touchdown to resolve the spin-up (see [`LandingRecord`]).
@@ -55,12 +60,15 @@
 //!
 //! # Design notes (where the spec is silent)
 //!
-//! See `docs/phm.md` for the full list; in short: no lateral-slip channel (a crosswind side
-//! force of ≈ 0.06·Fz adds ≈ 2 % to the sliding speed of a braked main tire), samples below
-//! 1 m/s skipped, an empty brake-pressure channel means an unbraked wheel, negative wear draws
-//! truncated at 0, first-passage counts as the RUL in landings.
+//! See `docs/phm.md` for the full list; in short: a lateral-slip channel from the directional
+//! signals and the gear geometry (wheel-centre velocity, slip angle, combined slip speed), a
+//! reduced one-layer tread-temperature model for the hardness, samples below 1 m/s skipped, an
+//! empty brake-pressure channel means an unbraked wheel, negative wear draws truncated at 0,
+//! first-passage counts as the RUL in landings, RUL bands from [`RUL_DRAWS`] resampled
+//! particles, and their coverage over many histories ([`rul_band_coverage`]).
 
 mod condition;
+mod coverage;
 mod error;
 mod estimator;
 mod filter;
@@ -73,18 +81,23 @@ mod record;
 mod stats;
 
 pub use condition::{GustClass, LandingCondition};
+pub use coverage::{
+    rul_band_coverage, tire_coverage, CoverageConfig, CoverageTally, LevelCoverage,
+    DEFAULT_BAND_LEVELS,
+};
 pub use error::{PhmError, Readable};
 pub use estimator::{
-    gent_modulus_pa, LandingEstimate, PhmModel, PhmParams, TireEstimate,
-    DEFAULT_BRAKE_ON_PRESSURE_PA, DEFAULT_LOCKED_SLIP, DEFAULT_MIN_GROUND_SPEED_M_S,
-    DEFAULT_REFERENCE_HARDNESS_PA, DEFAULT_SPIN_UP_END_SLIP, DEFAULT_WEAR_COEFFICIENT,
-    REFERENCE_SHORE_A,
+    gent_modulus_pa, LandingEstimate, PhmModel, PhmParams, ReducedThermal, TireEstimate,
+    DEFAULT_BRAKE_ON_PRESSURE_PA, DEFAULT_LATERAL_FUSION_TIME_S, DEFAULT_LOCKED_SLIP,
+    DEFAULT_MIN_GROUND_SPEED_M_S, DEFAULT_REFERENCE_HARDNESS_PA, DEFAULT_SPIN_UP_END_SLIP,
+    DEFAULT_WEAR_COEFFICIENT, MIN_SHORE_A, PEAK_SLIP_ANGLE_MIN_SPEED_M_S, REFERENCE_SHORE_A,
 };
 pub use filter::{
-    CheckMeasurement, FilterEstimate, FilterParams, ParticleFilter, RulBand, TreadGauge,
-    DEFAULT_KERNEL_BANDWIDTH, DEFAULT_PARTICLES, DEFAULT_RATE_DRIFT_REL, DEFAULT_RATE_REL_STD,
-    DEFAULT_RESAMPLE_THRESHOLD, DEFAULT_RUL_HORIZON_LANDINGS, MAIN_GROOVE_DEPTH_M,
-    MAIN_OUTSIDE_RADIUS_M, MAIN_TREAD_WIDTH_M, MAX_KERNEL_BANDWIDTH,
+    CheckMeasurement, FilterEstimate, FilterParams, ParticleFilter, RulBand,
+    RulDistributionWeighted, TreadGauge, DEFAULT_KERNEL_BANDWIDTH, DEFAULT_PARTICLES,
+    DEFAULT_RATE_DRIFT_REL, DEFAULT_RATE_REL_STD, DEFAULT_RESAMPLE_THRESHOLD,
+    DEFAULT_RUL_HORIZON_LANDINGS, MAIN_GROOVE_DEPTH_M, MAIN_OUTSIDE_RADIUS_M, MAIN_TREAD_WIDTH_M,
+    MAX_KERNEL_BANDWIDTH, RUL_DRAWS,
 };
 pub use friction::{MagicFormulaCurve, MAX_COEFFICIENT, MAX_PEAK_FACTOR, MAX_SHAPE_FACTOR};
 pub use life::{
@@ -96,7 +109,11 @@ pub use metrics::{
     relative_accuracy, PrognosticMetrics, RulPrediction,
 };
 pub use mix::{ConditionShare, LandingMix, SHARE_SUM_TOLERANCE};
-pub use record::{LandingRecord, RunwayCondition, TireChannel, MIN_RECORD_SAMPLES};
+pub use record::{
+    DirectionalChannels, LandingRecord, RunwayCondition, SampledSignal, TireChannel, TirePosition,
+    MIN_RECORD_SAMPLES, POSITION_LIMIT_M,
+};
+pub use stats::MeanStd;
 
 /// The example of this crate's README.md, compiled and run as a doctest.
 #[cfg(doctest)]

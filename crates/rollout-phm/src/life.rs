@@ -22,7 +22,7 @@ use serde::{Deserialize, Serialize};
 use crate::condition::LandingCondition;
 use crate::error::{check_range, PhmError};
 use crate::mix::LandingMix;
-use crate::stats::{mean_std, quantile_sorted, stream_rng};
+use crate::stats::{quantile_sorted, stream_rng, MeanStd};
 
 /// Default Monte Carlo landing horizon per sample (a safety stop), landings \[E\].
 pub const DEFAULT_MAX_LANDINGS: u64 = 1_000_000;
@@ -73,6 +73,19 @@ impl WearDistribution {
                 let mean = self.mean_m3();
                 wear_m3.iter().map(|w| (w - mean).powi(2)).sum::<f64>() / wear_m3.len() as f64
             }
+        }
+    }
+
+    /// The landing-to-landing scatter this distribution stands for, as a variance, m⁶: for a
+    /// list of samples the **sample** variance (divisor n − 1, [`MeanStd`]; 0 for one sample),
+    /// the unbiased estimate of the scatter of the landings the samples were drawn from —
+    /// unlike [`variance_m6`](Self::variance_m6), the exact variance of a draw from the list.
+    pub fn scatter_variance_m6(&self) -> f64 {
+        match self {
+            Self::Samples { wear_m3 } => {
+                MeanStd::of(wear_m3).map_or(0.0, |s| s.std_dev_or_zero().powi(2))
+            }
+            other => other.variance_m6(),
         }
     }
 
@@ -207,7 +220,8 @@ pub struct RulDistribution {
     pub landings: Vec<u64>,
     /// Sample mean, landings.
     pub mean: f64,
-    /// Sample standard deviation (divisor n), landings.
+    /// Sample standard deviation (divisor n − 1, [`MeanStd`]; 0 for one sample, NaN for
+    /// none), landings.
     pub std_dev: f64,
     /// 5 % quantile (linear interpolation between order statistics), landings.
     pub p05: f64,
@@ -221,7 +235,8 @@ impl RulDistribution {
     /// Summary statistics of a set of landing counts.
     pub fn from_landings(landings: Vec<u64>) -> Self {
         let mut values: Vec<f64> = landings.iter().map(|&n| n as f64).collect();
-        let (mean, std_dev) = mean_std(&values);
+        let (mean, std_dev) =
+            MeanStd::of(&values).map_or((f64::NAN, f64::NAN), |s| (s.mean, s.std_dev_or_zero()));
         values.sort_by(f64::total_cmp);
         Self {
             mean,
@@ -360,6 +375,23 @@ impl LifeModel {
             .filter_map(|s| {
                 self.wear_of(s.condition)
                     .map(|w| s.share * (w.variance_m6() + w.mean_m3().powi(2)))
+            })
+            .sum();
+        Ok((second - mean * mean).max(0.0))
+    }
+
+    /// Estimated landing-to-landing scatter of the mix's wear (a mixture), m⁶:
+    /// Σ share·(s_c² + μ_c²) − E\[ΔV\]² with s_c² each class's
+    /// [`scatter_variance_m6`](WearDistribution::scatter_variance_m6) (n − 1).
+    pub fn wear_scatter_per_landing_m6(&self) -> Result<f64, PhmError> {
+        let mean = self.expected_wear_per_landing_m3()?;
+        let second: f64 = self
+            .mix
+            .shares
+            .iter()
+            .filter_map(|s| {
+                self.wear_of(s.condition)
+                    .map(|w| s.share * (w.scatter_variance_m6() + w.mean_m3().powi(2)))
             })
             .sum();
         Ok((second - mean * mean).max(0.0))
