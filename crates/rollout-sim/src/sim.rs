@@ -300,7 +300,7 @@ pub(crate) fn initial_thrust_n(sc: &Scenario, state: &AircraftState) -> f64 {
     }
 }
 
-/// The yaw-moment authorities of the scenario (MODEL.md §8): μ·Σ Fz,static·x over the
+/// The yaw-moment authorities of the scenario (docs/model.md §8): μ·Σ Fz,static·x over the
 /// steered legs; μ·Σ Fz,static·half-track at full stroke over the legs braked by the
 /// right-hand channels (one side's full braking).
 pub(crate) fn authorities(sc: &Scenario, layout: &GearLayout, loads: &[f64]) -> Authorities {

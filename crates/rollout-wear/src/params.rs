@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{check_range, WearError};
 
-/// Parameters of one tire's tread model (MODEL.md §7.2 and §10).
+/// Parameters of one tire's tread model (docs/model.md §7.2 and §10).
 ///
 /// Every field gives unit, meaning, default of [`TreadParams::reference_main`] and source tag:
 /// \[S\] public source, \[D\] derived, \[E\] engineering estimate, \[T\] thesis. The fields marked
@@ -23,9 +23,9 @@ pub struct TreadParams {
     /// Rated load \[N\]; sets the reference footprint Fz/p that is heated by a locked skid.
     /// Default 19,350 \[S\].
     pub rated_load_n: f64,
-    /// Tread (ribbed band) width w_tread \[m\]. Default 0.11 \[E\] (MODEL.md §10).
+    /// Tread (ribbed band) width w_tread \[m\]. Default 0.11 \[E\] (docs/model.md §10).
     pub tread_width_m: f64,
-    /// Groove depth of a new tread d_groove \[m\]. Default 6.5e-3 \[E\] (MODEL.md §10).
+    /// Groove depth of a new tread d_groove \[m\]. Default 6.5e-3 \[E\] (docs/model.md §10).
     pub groove_depth_m: f64,
     /// Rubber thickness of the bulk tread node (grooves + under-tread) \[m\]. Default 9.0e-3 \[E\].
     pub tread_thickness_m: f64,
@@ -57,7 +57,7 @@ pub struct TreadParams {
     /// 50 m/s (l ≈ 0.19 m).
     pub initial_heated_depth_m: f64,
     /// Convective heat-transfer coefficient of the tread surface h \[W/(m²·K)\].
-    /// Default 150 \[S\] (MODEL.md §10: 100–200).
+    /// Default 150 \[S\] (docs/model.md §10: 100–200).
     pub convection_coefficient_w_m2k: f64,
     /// Tread hardness at 23 °C \[Shore A\]. Default 62 \[E\] (aircraft tread compounds 60–65).
     pub shore_a_at_23c: f64,
@@ -73,18 +73,18 @@ pub struct TreadParams {
     /// heat), and the hardness never falls below H(T_dec), the hottest admissible hardness.
     /// Default 673.15 (400 °C) \[S\]\[E\]: thermogravimetry of tire rubber puts the main
     /// mass-loss peaks at ≈ 380 °C (NR) and 440–460 °C (SBR/BR) (Williams & Besler, Fuel 74,
-    /// 1995), above the reversion (140 °C) and degradation (200 °C) onsets of MODEL.md §10,
+    /// 1995), above the reversion (140 °C) and degradation (200 °C) onsets of docs/model.md §10,
     /// which take minutes rather than the milliseconds of a skid. Scenario files written
     /// before this field existed get the default.
     #[serde(default = "default_decomposition_temp_k")]
     pub decomposition_temp_k: f64,
     /// Archard wear coefficient k_w \[-\] in dV/dt = k_w·Fn·|V_slip|/H(T).
     /// Default 2.4e-5 \[E\], *calibrated* in the coupled simulator (docs/wear.md §5): the C7
-    /// default landing mix then gives a mean tread life of ≈ 325 landings (MODEL.md §10:
+    /// default landing mix then gives a mean tread life of ≈ 325 landings (docs/model.md §10:
     /// 250–400) and a dry calm landing wears 2.1 cm³ per main tire.
     pub wear_coefficient: f64,
     /// Slip ratio above which the wheel counts as locked and its wear is a flat spot \[-\].
-    /// Default 0.9 \[T\] (CAMPAIGNS.md locked-wheel time, λ > 0.9).
+    /// Default 0.9 \[T\] (docs/campaigns.md locked-wheel time, λ > 0.9).
     pub lock_slip_ratio: f64,
     /// Width of the smooth (smoothstep) blend around `lock_slip_ratio` \[-\]. Default 0.05 \[E\].
     pub lock_blend_width: f64,
@@ -103,7 +103,7 @@ fn default_decomposition_temp_k() -> f64 {
     DECOMPOSITION_TEMP_K
 }
 
-/// Gent's relation constants, E = A·(B + C·S)/(D·(F − G·S)) MPa (MODEL.md §10) \[S\].
+/// Gent's relation constants, E = A·(B + C·S)/(D·(F − G·S)) MPa (docs/model.md §10) \[S\].
 mod gent {
     /// Leading factor \[MPa\].
     pub const A_MPA: f64 = 0.0981;
@@ -131,13 +131,13 @@ pub const SHORE_REFERENCE_K: f64 = 296.15;
 pub const SHORE_A_MAX: f64 = 95.0;
 
 impl TreadParams {
-    /// Reference main tire, 22x5.75-12 class (MODEL.md §7.2, §10).
+    /// Reference main tire, 22x5.75-12 class (docs/model.md §7.2, §10).
     ///
     /// ```
     /// use rollout_wear::TreadParams;
     /// let p = TreadParams::reference_main();
     /// p.validate().unwrap();
-    /// // Critical volume 2π·R·w_tread·d_groove ≈ 1,256 cm³ (MODEL.md §10).
+    /// // Critical volume 2π·R·w_tread·d_groove ≈ 1,256 cm³ (docs/model.md §10).
     /// assert!((p.critical_volume_m3() * 1e6 - 1255.6).abs() < 1.0);
     /// ```
     pub fn reference_main() -> Self {
@@ -170,7 +170,7 @@ impl TreadParams {
         }
     }
 
-    /// Reference nose tire, 16x4.4 class (MODEL.md §7.2): 0.406 m, 0.112 m section width \[E\],
+    /// Reference nose tire, 16x4.4 class (docs/model.md §7.2): 0.406 m, 0.112 m section width \[E\],
     /// 0.59 MPa, rated 7.56 kN; tread width 0.085 m, groove depth 5.5 mm, bulk rubber 8 mm \[E\].
     /// Material, partition and wear law as the main tire.
     ///
@@ -331,7 +331,7 @@ impl TreadParams {
         self.rubber_volumetric_heat_j_m3k() * self.band_area_m2() * self.tread_thickness_m
     }
 
-    /// Critical worn volume 2π·R·w_tread·d_groove \[m³\] (MODEL.md §10): the tread down to the
+    /// Critical worn volume 2π·R·w_tread·d_groove \[m³\] (docs/model.md §10): the tread down to the
     /// bottom of the grooves; the tire is removed when it is worn (≈ 1,256 cm³ for the main tire).
     #[inline]
     pub fn critical_volume_m3(&self) -> f64 {
@@ -339,7 +339,7 @@ impl TreadParams {
     }
 
     /// Shore A hardness at temperature `temperature_k`:
-    /// S(T) = S23 − slope·(T − 23 °C), floored at `shore_a_min` (MODEL.md §10) \[S, weak\].
+    /// S(T) = S23 − slope·(T − 23 °C), floored at `shore_a_min` (docs/model.md §10) \[S, weak\].
     #[inline]
     pub fn shore_a(&self, temperature_k: f64) -> f64 {
         (self.shore_a_at_23c - self.shore_a_slope_per_k * (temperature_k - SHORE_REFERENCE_K))
