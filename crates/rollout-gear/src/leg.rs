@@ -279,11 +279,13 @@ impl GearLegParams {
     }
 
     /// Half-track at a stroke, m (see [`TrackGeometry::half_track_m`]).
+    #[inline]
     pub fn half_track_m(&self, stroke_m: f64) -> f64 {
         self.track.half_track_m(stroke_m, self.strut.max_stroke_m)
     }
 
     /// Stroke from the attachment and axle heights: s = L_ext − (h_att − h_axle), m.
+    #[inline]
     pub fn stroke_m(&self, attachment_height_m: f64, axle_height_m: f64) -> f64 {
         self.extended_length_m - (attachment_height_m - axle_height_m)
     }

@@ -184,6 +184,7 @@ impl StrutParams {
     }
 
     /// Gas volume ratio V0/(V0 − A_a·s) of the polytropic law at a stroke within [s(<0), s_max].
+    #[inline]
     fn volume_ratio(&self, stroke_m: f64) -> f64 {
         self.gas_volume_m3 / (self.gas_volume_m3 - self.air_area_m2 * stroke_m)
     }
@@ -193,6 +194,7 @@ impl StrutParams {
     /// Beyond s_max (only reached by the small penetration of the compression stop) the
     /// curve is continued along its tangent, so it stays finite for any stroke; the stored
     /// energy [`air_energy_j`](Self::air_energy_j) follows the same continuation.
+    #[inline]
     pub fn air_force_n(&self, stroke_m: f64) -> f64 {
         let p0a = self.precharge_pressure_pa * self.air_area_m2;
         let n = self.polytropic_index;
@@ -248,6 +250,7 @@ impl StrutParams {
 
     /// Orifice coefficient K = ρ·A_h³/(2·(Cd·A_n)²), N·s²/m², with the compression orifice
     /// for ṡ ≥ 0 and the rebound orifice (if any) for ṡ < 0. F_oil = K·ṡ·|ṡ|.
+    #[inline]
     pub fn orifice_coefficient(&self, stroke_rate_m_s: f64) -> f64 {
         let area = match self.rebound_orifice_area_m2 {
             Some(a) if stroke_rate_m_s < 0.0 => a,
@@ -259,6 +262,7 @@ impl StrutParams {
 
     /// End-stop penetration: negative past full extension (s < 0), positive past full
     /// compression (s > s_max), zero between, m.
+    #[inline]
     pub fn stop_penetration_m(&self, stroke_m: f64) -> f64 {
         if stroke_m < 0.0 {
             stroke_m
@@ -282,6 +286,7 @@ impl StrutParams {
     /// - F_oil = ρ·A_h³/(2·(Cd·A_n)²)·ṡ·|ṡ|
     /// - F_friction = μ_seal·|F_air|·tanh(ṡ/ṡ_ε)
     /// - F_stop = min(0, k·s + c·ṡ) for s < 0, max(0, k·(s − s_max) + c·ṡ) for s > s_max
+    #[inline]
     pub fn forces(&self, stroke_m: f64, stroke_rate_m_s: f64) -> StrutForces {
         let air = self.air_force_n(stroke_m);
         let orifice =

@@ -75,6 +75,7 @@ impl TireSpringParams {
 
     /// The normal load F_t = max(0, k_t·δ + c_t·δ̇) for δ > 0, 0 for δ ≤ 0 (no tension), and
     /// the damping dissipation. δ is the deflection (m), δ̇ its rate (m/s, compressing +).
+    #[inline]
     pub fn force(&self, deflection_m: f64, deflection_rate_m_s: f64) -> TireVerticalForce {
         if deflection_m <= 0.0 {
             return TireVerticalForce::default();

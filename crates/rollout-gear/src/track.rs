@@ -61,6 +61,7 @@ impl TrackGeometry {
 
     /// The half-track at a stroke, for a strut of maximum stroke `max_stroke_m`, m.
     /// The stroke is clamped to [0, s_max] (end-stop penetration does not move the wheel).
+    #[inline]
     pub fn half_track_m(&self, stroke_m: f64, max_stroke_m: f64) -> f64 {
         match *self {
             Self::Fixed { half_track_m } => half_track_m,
