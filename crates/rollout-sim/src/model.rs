@@ -46,8 +46,8 @@ use rollout_control::{
     rudder_derivative, steering_derivative, ActuatorMode, RudderActuatorParams,
     SteeringActuatorParams,
 };
-use rollout_gear::{leg_derivative, GearLegOutput, GearLegParams, GearLegState, LegKinematics};
-use rollout_tire::{ContactInput, Surface, TireModel};
+use rollout_gear::{leg_dynamics, GearLegOutput, GearLegParams, GearLegState, LegKinematics};
+use rollout_tire::{velocity_angle_rad, ContactInput, Surface, TireModel};
 use rollout_wear::TreadState;
 
 /// Commands held (zero-order hold) between controller samples, across the RK4 stages.
@@ -124,10 +124,6 @@ pub struct ModelOutputs {
     pub brake_yaw_moment_nm: f64,
     /// Caster angle the free steered wheel would trail to, rad.
     pub caster_angle_rad: f64,
-    /// Mechanical energy of the aircraft: airframe kinetic and potential energy, unsprung
-    /// masses' kinetic and potential energy, elastic energy stored in the legs, braked
-    /// wheels' spin energy, J.
-    pub mechanical_energy_j: f64,
     /// Tread heat and wear rates per tire, per leg (zero when the tread model is off).
     pub tread: PerLeg<TreadRates>,
 }
@@ -223,13 +219,13 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
         v_centre_body.x += out.walk_velocity_m_s;
         let v_heading = att.runway_to_heading(att.body_to_runway(v_centre_body));
         let (sin_d, cos_d) = if leg.steered {
-            steer_rad.sin_cos()
+            crate::trig::sin_cos(steer_rad)
         } else {
             (0.0, 1.0)
         };
         let vx = cos_d * v_heading.x + sin_d * v_heading.y;
         let vy = -sin_d * v_heading.x + cos_d * v_heading.y;
-        let alpha = v_heading.y.atan2(v_heading.x.abs()) - steer_rad;
+        let alpha = velocity_angle_rad(v_heading.y, v_heading.x) - steer_rad;
         let denom = vx.abs().max(self.slip_speed_floor_m_s);
         let load = out.tire_normal_load_n;
         let slip = match wheel {
@@ -334,7 +330,7 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
                 attachment_velocity_m_s: geo[i].up_velocity_m_s,
                 longitudinal_force_n: 0.0,
             };
-            leg_out[i] = leg_derivative(&leg.params, &s.legs[i], &kin, g);
+            leg_out[i] = leg_dynamics(&leg.params, &s.legs[i], &kin, g);
             // Tire.
             let wheel = leg.brake_channel.map(|_| (omega[i], re));
             let steer_i = if leg.steered { steer } else { 0.0 };
@@ -371,7 +367,7 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
                     longitudinal_force_n: contacts[i].force_body_n.x,
                     ..kin
                 };
-                leg_out[i] = leg_derivative(&leg.params, &s.legs[i], &kin, g);
+                leg_out[i] = leg_dynamics(&leg.params, &s.legs[i], &kin, g);
                 contacts[i].force_body_n.x = leg_out[i].longitudinal_force_on_airframe_n;
             }
         }
@@ -441,8 +437,7 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
         }
         let mut force_runway = att.body_to_runway(force_body);
         let mut gear_dissipation = 0.0;
-        let mut leg_energy = 0.0;
-        for (i, leg) in legs.iter().enumerate() {
+        for (i, _) in legs.iter().enumerate() {
             let o = &leg_out[i];
             let strut = Vec3::new(0.0, 0.0, -o.strut_force_n);
             force_runway = force_runway + strut;
@@ -452,9 +447,6 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
                 + o.tire_damping_power_w
                 + o.end_stop_power_w
                 + o.walk_damping_power_w;
-            let m_u = leg.params.unsprung_mass_kg;
-            let v_u = s.legs[i].axle_velocity_m_s;
-            leg_energy += o.spring_energy_j + m_u * (0.5 * v_u * v_u + g * s.legs[i].axle_height_m);
         }
         force_runway.z += self.mass.vertical_mass_kg * g;
         let body_d = rigid_body_derivative(&self.mass, &s.body, &att, force_runway, moment);
@@ -491,13 +483,6 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
             thrust_j: thrust * v_body.x,
         };
 
-        let j = self.main_wheel.inertia_kg_m2;
-        let spin_sq = sum_from_first(braked().map(|(i, _)| omega[i] * omega[i]));
-        let energy = self.mass.kinetic_energy_j(&s.body)
-            - self.mass.vertical_mass_kg * g * s.body.position_runway_m.z
-            + leg_energy
-            + 0.5 * j * spin_sq;
-
         let derivative = AircraftState {
             body: body_d,
             legs: PerLeg::from_fn(|i| leg_out[i].derivative),
@@ -528,10 +513,48 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
             gust_m_s: gust,
             ground_speed_m_s: ground_speed,
             caster_angle_rad: caster,
-            mechanical_energy_j: energy,
             tread: tread_rates,
         };
         (derivative, outputs)
+    }
+
+    /// The derivative alone, for the integrator stages whose outputs are not used: the same
+    /// state derivative as [`Self::derivative`], bit for bit, without building the outputs.
+    #[inline]
+    pub fn rates(&self, t_s: f64, s: &AircraftState, held: &HeldCommands) -> AircraftState {
+        self.derivative(t_s, s, held).0
+    }
+
+    /// Mechanical energy of the aircraft at `s`, J: kinetic and potential energy of the sprung
+    /// mass, each leg's unsprung mass (kinetic and potential) and spring energy (gas spring,
+    /// end stops, tire, gear walk), and the braked wheels' spin. Only the energy audit needs
+    /// it (at the first and the last instant), so the derivative does not compute it.
+    pub fn mechanical_energy_j(&self, s: &AircraftState) -> f64 {
+        let g = self.env.gravity_m_s2;
+        let att = Attitude::new(s.body.euler_rad);
+        let v_body = att.runway_to_body(s.body.velocity_runway_m_s);
+        let legs = self.layout.legs();
+        let mut leg_energy = 0.0;
+        for (i, leg) in legs.iter().enumerate() {
+            let geo = self.leg_geometry(&att, s, v_body, &leg.params);
+            let stroke = leg.params.stroke_m(geo.height_m, s.legs[i].axle_height_m);
+            let m_u = leg.params.unsprung_mass_kg;
+            let v_u = s.legs[i].axle_velocity_m_s;
+            leg_energy += leg.params.spring_energy_j(&s.legs[i], stroke)
+                + m_u * (0.5 * v_u * v_u + g * s.legs[i].axle_height_m);
+        }
+        let omega = &s.wheel_speed_rad_s;
+        let j = self.main_wheel.inertia_kg_m2;
+        let spin_sq = sum_from_first(
+            legs.iter()
+                .enumerate()
+                .filter(|(_, l)| l.brake_channel.is_some())
+                .map(|(i, _)| omega[i] * omega[i]),
+        );
+        self.mass.kinetic_energy_j(&s.body)
+            - self.mass.vertical_mass_kg * g * s.body.position_runway_m.z
+            + leg_energy
+            + 0.5 * j * spin_sq
     }
 }
 

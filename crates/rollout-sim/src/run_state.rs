@@ -7,7 +7,7 @@
 use crate::error::{ScenarioError, SimError};
 use crate::events::{Event, EventKind, MainWheel, StopReason};
 use crate::fast::{aircraft_error_norm, FastStepper};
-use crate::integrator::{rk4_step, steps_per_period, IntegrationMethod};
+use crate::integrator::{rk4_step_split, steps_per_period, IntegrationMethod};
 use crate::layout::{GearLayout, LEFT_MAIN, RIGHT_MAIN};
 use crate::metrics::{Authorities, AxisMoments, AxisRatios, PerWheel, Summary, Work};
 use crate::model::{ContactOutput, HeldCommands, ModelOutputs, Vehicle};
@@ -332,13 +332,22 @@ where
         let (t, h) = (self.time_s(), self.h);
         let vehicle = &self.vehicle;
         let held = &self.ctl.held;
-        let f = |tt: f64, ss: &AircraftState| vehicle.derivative(tt, ss, held);
+        // The outputs are those of the first evaluation: the others compute the derivative only.
+        let first = |tt: f64, ss: &AircraftState| vehicle.derivative(tt, ss, held);
+        let rest = |tt: f64, ss: &AircraftState| vehicle.rates(tt, ss, held);
         match self.method {
-            IntegrationMethod::Rk4 => rk4_step(t, self.state, h, f),
+            IntegrationMethod::Rk4 => rk4_step_split(t, self.state, h, first, rest),
             IntegrationMethod::Fast => {
                 let project = |s| project_state(vehicle, held.steering_mode, s);
-                self.fast
-                    .step(t, self.state, h, f, &aircraft_error_norm, &project)
+                self.fast.step_split(
+                    t,
+                    self.state,
+                    h,
+                    first,
+                    rest,
+                    &aircraft_error_norm,
+                    &project,
+                )
             }
         }
     }
@@ -350,7 +359,9 @@ where
     fn observe(&mut self, out: &ModelOutputs) {
         let db_active = self.ctl.differential_active();
         let m = &mut self.metrics;
-        m.initial_energy.get_or_insert(out.mechanical_energy_j);
+        if m.initial_energy.is_none() {
+            m.initial_energy = Some(self.vehicle.mechanical_energy_j(&self.state));
+        }
         let s = &self.state;
         let y = s.body.position_runway_m.y;
         m.max_yaw = m.max_yaw.max(s.body.euler_rad.z.abs());
@@ -494,12 +505,13 @@ where
             self.record(&out);
         }
         self.event(t_end, EventKind::Stop { reason });
-        let summary = self.summary(reason, &out);
+        let summary = self.summary(reason);
         (summary, self.state)
     }
 
-    fn summary(&self, reason: StopReason, out: &ModelOutputs) -> Summary {
+    fn summary(&self, reason: StopReason) -> Summary {
         let (sc, m, state) = (self.sc, &self.metrics, &self.state);
+        let final_energy = self.vehicle.mechanical_energy_j(state);
         let authority = self.authority;
         let mut ratios = m.ratios;
         ratios.steering = m.peaks.steering_nm / authority.steering_nm;
@@ -538,8 +550,8 @@ where
                 .filter(|_| self.flags.failure),
             standby_activation_time_s: self.ctl.controller.standby_activation_time_s(),
             work: Work::new(
-                m.initial_energy.unwrap_or(out.mechanical_energy_j),
-                out.mechanical_energy_j,
+                m.initial_energy.unwrap_or(final_energy),
+                final_energy,
                 &state.work,
             ),
             tires: sc
