@@ -23,30 +23,6 @@ impl Table {
         self.rows.push(row.into_iter().map(Into::into).collect());
     }
 
-    /// Comma-separated values with a header line (cells containing commas are quoted).
-    pub fn to_csv(&self) -> String {
-        let line = |cells: &[String]| {
-            cells
-                .iter()
-                .map(|c| {
-                    if c.contains(',') || c.contains('"') {
-                        format!("\"{}\"", c.replace('"', "\"\""))
-                    } else {
-                        c.clone()
-                    }
-                })
-                .collect::<Vec<_>>()
-                .join(",")
-        };
-        let mut out = line(&self.header);
-        out.push('\n');
-        for row in &self.rows {
-            out.push_str(&line(row));
-            out.push('\n');
-        }
-        out
-    }
-
     /// A GitHub-flavoured Markdown table.
     pub fn to_markdown(&self) -> String {
         let mut out = format!("| {} |\n", self.header.join(" | "));
