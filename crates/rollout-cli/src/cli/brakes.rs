@@ -114,7 +114,8 @@ impl RigArgs {
         if let Some(dl) = self.differential_slip {
             if !dl.is_finite() || dl.abs() > 1.0 {
                 return Err(CliError::input(format!(
-                    "--differential-slip = {dl} is outside the allowed range [-1, 1]"
+                    "--differential-slip = {} is outside the allowed range [-1, 1]",
+                    rollout::gear::Readable(dl)
                 )));
             }
         }

@@ -42,7 +42,8 @@ pub struct Args {
     /// Output folder; each campaign writes into a subfolder named after it.
     #[arg(long, default_value = "out/campaign")]
     pub out: PathBuf,
-    /// Worker threads (default: all cores). Results are identical for any thread count.
+    /// Worker threads (default: all cores; at most 4 per core). Results are identical for any
+    /// thread count.
     #[arg(long)]
     pub threads: Option<usize>,
     /// Integration mode of every run: the fast mode (default; agrees with the reference within
@@ -76,9 +77,7 @@ impl Context {
 /// Runs `rollout campaign`.
 pub fn run(args: Args) -> Result<(), CliError> {
     if let Some(n) = args.threads {
-        if n == 0 {
-            return Err(CliError::input("--threads must be at least 1 (got 0)"));
-        }
+        super::input::check_threads(n)?;
         rayon::ThreadPoolBuilder::new()
             .num_threads(n)
             .build_global()

@@ -160,7 +160,10 @@ fn finite(name: &str, v: f64) -> Result<f64, CliError> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(CliError::input(format!("{name} = {v} must be finite")))
+        Err(CliError::input(format!(
+            "{name} = {} must be finite",
+            rollout::gear::Readable(v)
+        )))
     }
 }
 
@@ -172,9 +175,13 @@ fn run_static(a: StaticArgs) -> Result<(), CliError> {
     )?;
     if load < 0.0 {
         return Err(CliError::input(format!(
-            "--load-n = {load} must be non-negative (>= 0)"
+            "--load-n = {} must be non-negative (>= 0)",
+            rollout::gear::Readable(load)
         )));
     }
+    params
+        .check_static_load(load)
+        .map_err(|e| CliError::input(format!("--load-n: {e} (beyond it the strut is bottomed)")))?;
     let eq = params.static_equilibrium(load);
     if a.json {
         let doc = serde_json::json!({

@@ -22,8 +22,9 @@ use std::path::{Path, PathBuf};
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// Landing-condition mix (RON), e.g. `(shares: [(condition: "dry-calm", share: 0.7),
-    /// (condition: "wet-calm", share: 0.3)])`; shares ≥ 0 summing to 1, condition names
-    /// `<dry|wet>-<calm|bump|constant>[-steering-failure]`. Default: the CAMPAIGNS.md C7 mix.
+    /// (condition: "wet-calm", share: 0.3)])`; shares ≥ 0 summing to 1, conditions among the
+    /// simulated classes dry-calm, dry-bump, dry-constant, wet-calm, wet-bump, wet-constant and
+    /// dry-constant-steering-failure. Default: the CAMPAIGNS.md C7 mix.
     #[arg(long)]
     pub mix: Option<PathBuf>,
     /// Landings between two tread-depth checks (particle-filter updates).
@@ -49,12 +50,24 @@ pub struct Args {
 
 /// Reads and validates a mix file (exit code 2 on any problem with it).
 pub fn load_mix(path: &Path) -> Result<LandingMix, CliError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| CliError::input(format!("cannot read {}: {e}", path.display())))?;
+    let text = super::input::read_input(path, "mix")?;
     let mix: LandingMix =
         ron::from_str(&text).map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
     mix.validate()
         .map_err(|e| CliError::input(format!("{}: invalid mix: {e}", path.display())))?;
+    if let Some(s) = mix
+        .shares
+        .iter()
+        .find(|s| !rollout::life::LIFE_CONDITIONS.contains(&s.condition))
+    {
+        return Err(CliError::input(format!(
+            "{}: invalid mix: {}",
+            path.display(),
+            LifeError::UnsupportedCondition {
+                condition: s.condition.to_string()
+            }
+        )));
+    }
     Ok(mix)
 }
 

@@ -5,6 +5,8 @@
 
 pub mod args;
 pub mod error;
+pub mod input;
+pub mod interrupt;
 pub mod output;
 pub mod plot;
 pub mod progress;

@@ -29,10 +29,12 @@ impl OutputDir {
             _ => PathBuf::from("."),
         };
         fs::create_dir_all(&parent).map_err(|e| CliError::io(&parent, e))?;
+        super::interrupt::remove_stale(&parent, &name);
         let staging = parent.join(format!(".{name}.partial-{}", std::process::id()));
         if staging.exists() {
             fs::remove_dir_all(&staging).map_err(|e| CliError::io(&staging, e))?;
         }
+        super::interrupt::register(&staging);
         fs::create_dir_all(&staging).map_err(|e| CliError::io(&staging, e))?;
         Ok(Self {
             target: target.to_path_buf(),
@@ -59,6 +61,15 @@ impl OutputDir {
 
     /// Moves every written file into the target folder and returns their final paths.
     pub fn commit(mut self) -> Result<Vec<PathBuf>, CliError> {
+        let written = super::interrupt::uninterrupted(|| self.move_into_place());
+        if self.committed {
+            super::interrupt::unregister(&self.staging);
+        }
+        written
+    }
+
+    /// The body of [`commit`](Self::commit).
+    fn move_into_place(&mut self) -> Result<Vec<PathBuf>, CliError> {
         fs::create_dir_all(&self.target).map_err(|e| CliError::io(&self.target, e))?;
         let mut written = Vec::with_capacity(self.files.len());
         for name in &self.files {
@@ -77,6 +88,7 @@ impl Drop for OutputDir {
     fn drop(&mut self) {
         if !self.committed {
             let _ = fs::remove_dir_all(&self.staging);
+            super::interrupt::unregister(&self.staging);
         }
     }
 }

@@ -50,8 +50,7 @@ impl Integrator {
 
 /// Reads and validates a scenario file (exit code 2 on any problem with it).
 pub fn load_scenario(path: &Path) -> Result<Scenario, CliError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| CliError::input(format!("cannot read {}: {e}", path.display())))?;
+    let text = super::input::read_input(path, "scenario")?;
     Scenario::from_ron(&text).map_err(|e| CliError::input(format!("{}: {e}", path.display())))
 }
 
@@ -65,12 +64,14 @@ pub fn run(args: Args) -> Result<(), CliError> {
         Some(choice) => scenario.with_integrator(choice.method()),
         None => scenario,
     };
+    // The staging folder exists from the start, so an output folder that cannot be created
+    // fails before the simulation; an interrupted or failed run removes it.
+    let mut dir = OutputDir::create(&args.out)?;
     let out = simulate(&scenario).map_err(|e| match e {
         SimError::Scenario(e) => CliError::input(e),
         other => CliError::failed(other),
     })?;
 
-    let mut dir = OutputDir::create(&args.out)?;
     dir.write("time_history.csv", history_csv(&out.history))?;
     dir.write("summary.json", format!("{}\n", pretty_json(&out.summary)?))?;
     dir.write("events.txt", event_log(&out))?;

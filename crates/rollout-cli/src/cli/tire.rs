@@ -126,6 +126,7 @@ fn option_of(name: &str, args: &Args) -> (&'static str, &'static str, &'static s
 
 /// A one-line message naming the option, the value and the allowed range.
 fn input_error(err: TireError, args: &Args) -> CliError {
+    use rollout::tire::Readable;
     match err {
         TireError::OutOfRange {
             name,
@@ -135,15 +136,17 @@ fn input_error(err: TireError, args: &Args) -> CliError {
         } => {
             let (flag, unit, _, typed) = option_of(name, args);
             CliError::input(format!(
-                "{flag} {} is outside the allowed range [{min}, {max}]{unit}",
-                typed.unwrap_or(value)
+                "{flag} {} is outside the allowed range [{}, {}]{unit}",
+                Readable(typed.unwrap_or(value)),
+                Readable(min),
+                Readable(max)
             ))
         }
         TireError::NotFinite { name, value } => {
             let (flag, _, allowed, typed) = option_of(name, args);
             CliError::input(format!(
                 "{flag} {} is not a finite number (allowed: {allowed})",
-                typed.unwrap_or(value)
+                Readable(typed.unwrap_or(value))
             ))
         }
         other => CliError::input(other),

@@ -7,6 +7,7 @@ mod campaign;
 mod campaign_wear;
 mod gear;
 mod life;
+mod resources;
 mod run;
 mod scenario;
 mod tire;
