@@ -138,7 +138,7 @@ pub enum HandOver {
 
 /// Antiskid parameters (one per main wheel; both usually equal).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct AntiskidParams {
     /// Nominal controller sample time, s (default 1e-3 \[E\]); [`Antiskid::update`] takes the
     /// actual `dt`, this is the rate the rig and the simulator call it at.
@@ -465,5 +465,12 @@ impl Antiskid {
             return AntiskidMode::LockedWheelRelease;
         }
         AntiskidMode::Modulating
+    }
+}
+
+/// The reference antiskid, [`AntiskidParams::reference`] (so a scenario file names only the fields it changes).
+impl Default for AntiskidParams {
+    fn default() -> Self {
+        Self::reference()
     }
 }

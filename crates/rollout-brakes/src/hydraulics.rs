@@ -69,7 +69,7 @@ impl ValveModel {
 
 /// Parameters of one hydraulic brake (valve, pressure limits, torque gain).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct BrakeParams {
     /// Pressure lag time constant τ_p, s (default 0.03 \[S\]\[E\]; first-order valve).
     pub time_constant_s: f64,
@@ -237,5 +237,12 @@ pub fn brake_torque_nm(p: &BrakeParams, pressure_pa: f64) -> f64 {
         t
     } else {
         0.0
+    }
+}
+
+/// The reference main-wheel brake, [`BrakeParams::reference_main`] (so a scenario file names only the fields it changes).
+impl Default for BrakeParams {
+    fn default() -> Self {
+        Self::reference_main()
     }
 }

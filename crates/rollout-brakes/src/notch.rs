@@ -25,7 +25,7 @@ pub const REFERENCE_NOTCH_DAMPING_RATIO: f64 = 0.2;
 
 /// Parameters of the gear-walk notch.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct NotchParams {
     /// Notch centre frequency f0, Hz (default 15 \[E\], the gear-walk mode).
     pub frequency_hz: f64,
@@ -123,5 +123,12 @@ impl NotchFilter {
     /// Forgets the history: the next sample restarts the filter at rest on it.
     pub fn reset(&mut self) {
         self.started = false;
+    }
+}
+
+/// The reference notch, [`NotchParams::reference`] (so a scenario file names only the fields it changes).
+impl Default for NotchParams {
+    fn default() -> Self {
+        Self::reference()
     }
 }

@@ -39,7 +39,7 @@ pub const NOSE_WHEEL_ROLLING_RADIUS_M: f64 = 0.185;
 
 /// Spin parameters of one wheel.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct WheelParams {
     /// Spin inertia of wheel, tire and brake rotor J, kg·m² (main 1.2, nose 0.3 \[S\]\[E\]).
     pub inertia_kg_m2: f64,
@@ -135,5 +135,12 @@ pub fn project_wheel_speed(omega_rad_s: f64) -> f64 {
         0.0
     } else {
         omega_rad_s
+    }
+}
+
+/// The reference main wheel, [`WheelParams::reference_main`] (so a scenario file names only the fields it changes).
+impl Default for WheelParams {
+    fn default() -> Self {
+        Self::reference_main()
     }
 }

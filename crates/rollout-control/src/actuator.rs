@@ -57,7 +57,7 @@ pub(crate) fn finite_or(x: f64, fallback: f64) -> f64 {
 
 /// Parameters of the nose-wheel steering electromechanical actuator (MODEL.md §8).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct SteeringActuatorParams {
     /// Natural frequency ωn of the position loop, rad/s. Default 2π·6 = 37.70 rad/s \[S\]\[E\].
     pub natural_frequency_rad_s: f64,
@@ -379,7 +379,7 @@ pub fn step_steering(
 
 /// Parameters of the rudder actuator (MODEL.md §8, §5).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct RudderActuatorParams {
     /// First-order time constant τr, s. Default 0.05 s \[E\].
     pub time_constant_s: f64,
@@ -505,4 +505,18 @@ pub fn step_rudder(
         s = project_rudder(p, s);
     }
     s
+}
+
+/// The reference steering actuator, [`SteeringActuatorParams::reference`] (so a scenario file names only the fields it changes).
+impl Default for SteeringActuatorParams {
+    fn default() -> Self {
+        Self::reference()
+    }
+}
+
+/// The reference rudder actuator, [`RudderActuatorParams::reference`] (so a scenario file names only the fields it changes).
+impl Default for RudderActuatorParams {
+    fn default() -> Self {
+        Self::reference()
+    }
 }

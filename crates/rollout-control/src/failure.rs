@@ -49,7 +49,7 @@ impl SteeringFailureMode {
 
 /// When and how the steering actuator fails.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct FailureSchedule {
     /// Failure time t_f, s (same clock as `Measurements::time_s`). Default 5.0 s \[E\]
     /// (MODEL.md §8.1: the constant gust is at its plateau).
@@ -185,4 +185,11 @@ pub enum ControlMode {
     Switching,
     /// The stand-by differential brakes are active and the steering axis is dropped.
     StandbyActive,
+}
+
+/// The thesis's failure, [`FailureSchedule::reference_jam`] (so a scenario file names only the fields it changes).
+impl Default for FailureSchedule {
+    fn default() -> Self {
+        Self::reference_jam()
+    }
 }

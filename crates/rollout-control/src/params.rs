@@ -53,15 +53,26 @@ pub enum Axis {
 }
 
 /// Which command axes the controller uses. A disabled axis always gets exactly zero command.
+///
+/// Read from a file, a field left out takes the reference configuration's value (steering
+/// only): `(rudder: true)` is the rudder with the nose-wheel steering.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct EnabledAxes {
-    /// Rudder axis enabled.
+    /// Rudder axis enabled (read default: off).
+    #[serde(default)]
     pub rudder: bool,
-    /// Nose-wheel steering axis enabled.
+    /// Nose-wheel steering axis enabled (read default: on).
+    #[serde(default = "steering_by_default")]
     pub steering: bool,
-    /// Differential-brake axis enabled.
+    /// Differential-brake axis enabled (read default: off).
+    #[serde(default)]
     pub differential_brakes: bool,
+}
+
+/// The steering axis is on unless a file says otherwise (the reference configuration).
+fn steering_by_default() -> bool {
+    true
 }
 
 impl EnabledAxes {
@@ -123,7 +134,7 @@ impl EnabledAxes {
 /// Heading-loop gains: `N = sat(kp·(ψcmd − ψ) − kd·ψ̇, ±N_max)` (PD on the heading error, rate
 /// feedback on the measured yaw rate, so the closed loop has no zero).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct HeadingLoopGains {
     /// Proportional gain, N·m/rad. Default Izz·ωn² = 268,342 N·m/rad (ωn = 2 rad/s) \[D\].
     pub kp_nm_per_rad: f64,
@@ -145,7 +156,7 @@ impl HeadingLoopGains {
 /// Ground-path-loop gains: `ψcmd = sat(−(ky·y + kv·ẏ), ±ψ_max)` (a right offset y > 0 demands
 /// a left, negative, heading).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct PathLoopGains {
     /// Lateral-offset gain ky, rad/m. Default 7.119e-3 rad/m \[D\] (pole placement, see
     /// [`LoopDesign`]).
@@ -182,7 +193,7 @@ impl PathLoopGains {
 /// requires ζ > 1/√2. The gains are fixed (designed at `design_speed_m_s`): at lower speeds
 /// the path loop slows down in proportion to V.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct LoopDesign {
     /// Yaw inertia Izz of the plant, kg·m². Default 67,085.5 \[S\].
     pub yaw_inertia_kg_m2: f64,
@@ -301,7 +312,7 @@ pub enum AllocationStrategy {
 /// Nominal effectiveness of each axis, used to turn a yaw-moment share into a command:
 /// `command = share / effectiveness` (the sign convention makes the rudder's negative).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct AllocationParams {
     /// How the demand is split. Default [`AllocationStrategy::EqualShares`] \[E\].
     pub strategy: AllocationStrategy,
@@ -408,7 +419,7 @@ impl AllocationParams {
 /// actuators' travel (the controller commands within it and models the steering actuator for
 /// its mismatch monitor).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct ControllerParams {
     /// Controller sample time, s, > 0. Default 1e-3 s (1 kHz) \[T\].
     pub sample_time_s: f64,
@@ -467,5 +478,40 @@ impl ControllerParams {
         self.allocation.validate()?;
         self.steering_actuator.validate()?;
         self.rudder_actuator.validate()
+    }
+}
+
+/// The reference controller, [`ControllerParams::reference`] (so a scenario file names only the fields it changes).
+impl Default for ControllerParams {
+    fn default() -> Self {
+        Self::reference()
+    }
+}
+
+/// The reference heading gains, from [`LoopDesign::reference`] (so a scenario file names only the fields it changes).
+impl Default for HeadingLoopGains {
+    fn default() -> Self {
+        LoopDesign::reference().gains_unchecked().0
+    }
+}
+
+/// The reference path gains, from [`LoopDesign::reference`] (so a scenario file names only the fields it changes).
+impl Default for PathLoopGains {
+    fn default() -> Self {
+        LoopDesign::reference().gains_unchecked().1
+    }
+}
+
+/// The reference allocation, [`AllocationParams::reference`] (so a scenario file names only the fields it changes).
+impl Default for AllocationParams {
+    fn default() -> Self {
+        Self::reference()
+    }
+}
+
+/// The reference design, [`LoopDesign::reference`] (so a scenario file names only the fields it changes).
+impl Default for LoopDesign {
+    fn default() -> Self {
+        Self::reference()
     }
 }

@@ -4,7 +4,7 @@
 //! the scenario; this module holds what belongs to the rigid airframe: mass, inertia,
 //! reference areas and the ground-roll aerodynamic coefficients.
 
-use crate::error::{check_range, check_range_open_min, ScenarioError};
+use crate::error::{check_range, ScenarioError};
 use serde::{Deserialize, Serialize};
 
 /// Sea-level ISA air density, kg/m³ \[S\].
@@ -38,13 +38,8 @@ impl Environment {
 
     /// Checks the ranges; `path` is the field path prefix (e.g. `environment`).
     pub fn validate(&self, path: &str) -> Result<(), ScenarioError> {
-        check_range(
-            &format!("{path}.air_density_kg_m3"),
-            self.air_density_kg_m3,
-            0.5,
-            1.5,
-        )?;
-        check_range(&format!("{path}.gravity_m_s2"), self.gravity_m_s2, 9.7, 9.9)
+        crate::limits::AIR_DENSITY_KG_M3.check(path, self.air_density_kg_m3)?;
+        crate::limits::GRAVITY_M_S2.check(path, self.gravity_m_s2)
     }
 }
 
@@ -198,36 +193,25 @@ impl AircraftParams {
 
     /// Checks the ranges; `path` is the field path prefix (e.g. `aircraft`).
     pub fn validate(&self, path: &str) -> Result<(), ScenarioError> {
-        check_range(&format!("{path}.mass_kg"), self.mass_kg, 1_000.0, 20_000.0)?;
-        for (name, value) in [
-            ("ixx_kg_m2", self.ixx_kg_m2),
-            ("iyy_kg_m2", self.iyy_kg_m2),
-            ("izz_kg_m2", self.izz_kg_m2),
-        ] {
-            check_range_open_min(&format!("{path}.{name}"), value, 0.0, 1e7)?;
-        }
+        use crate::limits as l;
+        l::MASS_KG.check(path, self.mass_kg)?;
+        l::IXX_KG_M2.check(path, self.ixx_kg_m2)?;
+        l::IYY_KG_M2.check(path, self.iyy_kg_m2)?;
+        l::IZZ_KG_M2.check(path, self.izz_kg_m2)?;
+        // A positive-definite inertia tensor needs Ixz² < Ixx·Izz.
         let bound = (self.ixx_kg_m2 * self.izz_kg_m2).sqrt();
-        if !(self.ixz_kg_m2.is_finite() && self.ixz_kg_m2.abs() < bound) {
+        l::IXZ_KG_M2.check(path, self.ixz_kg_m2)?;
+        if self.ixz_kg_m2.abs() >= bound {
             return Err(ScenarioError::out_of_range(
-                format!("{path}.ixz_kg_m2"),
+                l::IXZ_KG_M2.path(path),
                 self.ixz_kg_m2,
                 -bound,
                 bound,
             ));
         }
-        check_range(
-            &format!("{path}.wing_area_m2"),
-            self.wing_area_m2,
-            5.0,
-            100.0,
-        )?;
-        check_range(&format!("{path}.span_m"), self.span_m, 3.0, 40.0)?;
-        check_range(
-            &format!("{path}.mean_chord_m"),
-            self.mean_chord_m,
-            0.5,
-            10.0,
-        )?;
+        l::WING_AREA_M2.check(path, self.wing_area_m2)?;
+        l::SPAN_M.check(path, self.span_m)?;
+        l::MEAN_CHORD_M.check(path, self.mean_chord_m)?;
         self.aero.validate(&format!("{path}.aero"))
     }
 }

@@ -2,6 +2,65 @@
 
 use thiserror::Error;
 
+pub use rollout_gear::Readable;
+
+/// A component crate's own error, kept typed inside a [`ScenarioError::Component`] so a caller
+/// can still match on it.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum ComponentError {
+    /// A tire model rejected its parameters.
+    #[error(transparent)]
+    Tire(#[from] rollout_tire::TireError),
+    /// A gear leg rejected its parameters.
+    #[error(transparent)]
+    Gear(#[from] rollout_gear::GearError),
+    /// A brake, wheel or antiskid rejected its parameters.
+    #[error(transparent)]
+    Brakes(#[from] rollout_brakes::BrakeError),
+    /// The controller rejected its parameters, failure or stand-by.
+    #[error(transparent)]
+    Control(#[from] rollout_control::ControlError),
+    /// A tread model rejected its parameters.
+    #[error(transparent)]
+    Wear(#[from] rollout_wear::WearError),
+}
+
+impl ComponentError {
+    /// The field of the component's parameters the error is about (its path inside the
+    /// component), where the error names one.
+    pub fn field(&self) -> Option<&'static str> {
+        use rollout_brakes::BrakeError as B;
+        use rollout_control::ControlError as C;
+        use rollout_gear::GearError as G;
+        use rollout_tire::TireError as T;
+        use rollout_wear::WearError as W;
+        match self {
+            Self::Tire(T::OutOfRange { name, .. } | T::NotFinite { name, .. }) => Some(name),
+            Self::Gear(
+                G::OutOfRange { name, .. } | G::NotPositive { name, .. } | G::Negative { name, .. },
+            ) => Some(name),
+            Self::Gear(G::GasVolumeCollapses { .. }) => Some("strut.gas_volume_m3"),
+            Self::Gear(G::LegShorterThanStroke { .. }) => Some("extended_length_m"),
+            Self::Brakes(
+                B::OutOfRange { name, .. }
+                | B::NotPositive { name, .. }
+                | B::OutOfOpenRange { name, .. },
+            ) => Some(name),
+            Self::Control(
+                C::OutOfRange { name, .. }
+                | C::NotPositive { name, .. }
+                | C::NotFinite { name, .. },
+            ) => Some(name),
+            // An unordered pair is named `lower/upper`: the lower limit is the field to fix.
+            Self::Control(C::Unordered { name, .. }) => name.split('/').next(),
+            Self::Control(C::DuplicateAxis { .. }) => Some("allocation.strategy"),
+            Self::Wear(W::OutOfRange { name, .. } | W::NotFinite { name, .. }) => Some(name),
+            _ => None,
+        }
+    }
+}
+
 /// A scenario that cannot be used: a RON syntax or type error, or a value out of range.
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
@@ -18,7 +77,7 @@ pub enum ScenarioError {
         message: String,
     },
     /// A numeric field is outside its allowed range.
-    #[error("{path} = {value} is out of range (allowed {min} to {max})")]
+    #[error("{path} = {} is out of range (allowed {} to {})", Readable(*.value), Readable(*.min), Readable(*.max))]
     OutOfRange {
         /// Field path in the scenario, e.g. `gust.amplitude_m_s`.
         path: String,
@@ -29,13 +88,24 @@ pub enum ScenarioError {
         /// Largest allowed value.
         max: f64,
     },
-    /// A field is inconsistent with another one, or a component crate rejected its parameters.
+    /// A field is inconsistent with another one.
     #[error("{path}: {message}")]
     Invalid {
         /// Field path in the scenario, e.g. `integrator.controller_rate_hz`.
         path: String,
         /// What is wrong.
         message: String,
+    },
+    /// A component crate rejected its parameters: `path` is the full field path in the
+    /// scenario (the component's place, then the field inside it), `source` the component's
+    /// own typed error.
+    #[error("{path}: {source}")]
+    Component {
+        /// Field path in the scenario, e.g. `brakes.brake.max_pressure_pa`.
+        path: String,
+        /// The component's error.
+        #[source]
+        source: ComponentError,
     },
 }
 
@@ -58,11 +128,24 @@ impl ScenarioError {
         }
     }
 
+    /// A component's error at its place `prefix` in the scenario (e.g. `brakes.brake`): the
+    /// path becomes `prefix.field` with the field the component names.
+    pub fn component(prefix: &str, source: impl Into<ComponentError>) -> Self {
+        let source = source.into();
+        let path = match source.field() {
+            Some(field) => format!("{prefix}.{field}"),
+            None => prefix.to_owned(),
+        };
+        Self::Component { path, source }
+    }
+
     /// The field path the error is about (`None` for a parse error, whose message names it).
     pub fn path(&self) -> Option<&str> {
         match self {
             Self::Parse { .. } => None,
-            Self::OutOfRange { path, .. } | Self::Invalid { path, .. } => Some(path),
+            Self::OutOfRange { path, .. }
+            | Self::Invalid { path, .. }
+            | Self::Component { path, .. } => Some(path),
         }
     }
 }
@@ -70,20 +153,6 @@ impl ScenarioError {
 /// Checks `min ≤ value ≤ max` (and finiteness), naming the field path on failure.
 pub(crate) fn check_range(path: &str, value: f64, min: f64, max: f64) -> Result<(), ScenarioError> {
     if value.is_finite() && value >= min && value <= max {
-        Ok(())
-    } else {
-        Err(ScenarioError::out_of_range(path, value, min, max))
-    }
-}
-
-/// Checks `min < value ≤ max` (strictly positive style lower bound).
-pub(crate) fn check_range_open_min(
-    path: &str,
-    value: f64,
-    min: f64,
-    max: f64,
-) -> Result<(), ScenarioError> {
-    if value.is_finite() && value > min && value <= max {
         Ok(())
     } else {
         Err(ScenarioError::out_of_range(path, value, min, max))

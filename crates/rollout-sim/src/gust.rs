@@ -8,7 +8,7 @@
 //! around the length, so it is a parameter). A gust "from the left" blows toward +y
 //! (positive, MODEL.md §1): the aircraft weathercocks left (negative yaw) and drifts right.
 
-use crate::error::{check_range, ScenarioError};
+use crate::error::ScenarioError;
 use serde::{Deserialize, Serialize};
 
 /// Derived gust velocity U_de = 50 ft/s, m/s \[T\].
@@ -64,14 +64,9 @@ impl Default for GustParams {
 
 impl GustParams {
     fn validate(&self, path: &str) -> Result<(), ScenarioError> {
-        check_range(
-            &format!("{path}.amplitude_m_s"),
-            self.amplitude_m_s,
-            0.0,
-            40.0,
-        )?;
-        check_range(&format!("{path}.onset_s"), self.onset_s, 0.0, 200.0)?;
-        check_range(&format!("{path}.length_m"), self.length_m, 1.0, 1000.0)
+        crate::limits::GUST_AMPLITUDE_M_S.check(path, self.amplitude_m_s)?;
+        crate::limits::GUST_ONSET_S.check(path, self.onset_s)?;
+        crate::limits::GUST_LENGTH_M.check(path, self.length_m)
     }
 }
 

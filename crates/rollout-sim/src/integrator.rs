@@ -7,7 +7,7 @@
 //! done in this order, so a run is bit-for-bit reproducible. Any `Copy` state with
 //! `Add` and `Mul<f64>` can be integrated ([`OdeState`]).
 
-use crate::error::{check_range, ScenarioError};
+use crate::error::ScenarioError;
 use core::ops::{Add, Mul};
 use serde::{Deserialize, Serialize};
 
@@ -88,19 +88,15 @@ impl IntegratorSettings {
 
     /// Checks the ranges and that the controller period is a whole number of steps.
     pub fn validate(&self, path: &str) -> Result<(), ScenarioError> {
-        check_range(&format!("{path}.step_s"), self.step_s, 1e-6, 1e-3)?;
-        check_range(
-            &format!("{path}.controller_rate_hz"),
-            self.controller_rate_hz,
-            10.0,
-            100_000.0,
-        )?;
+        crate::limits::INTEGRATOR_STEP_S.check(path, self.step_s)?;
+        crate::limits::CONTROLLER_RATE_HZ.check(path, self.controller_rate_hz)?;
         if steps_per_period(self.step_s, self.controller_rate_hz).is_none() {
             return Err(ScenarioError::invalid(
                 format!("{path}.controller_rate_hz"),
                 format!(
                     "the controller period 1/{} s must be a whole number of integration steps of {} s",
-                    self.controller_rate_hz, self.step_s
+                    crate::error::Readable(self.controller_rate_hz),
+                    crate::error::Readable(self.step_s)
                 ),
             ));
         }

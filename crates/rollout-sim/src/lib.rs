@@ -127,6 +127,7 @@ mod events;
 mod fast;
 mod gust;
 mod integrator;
+pub mod limits;
 mod metrics;
 mod model;
 mod recorder;
@@ -143,7 +144,7 @@ pub use aircraft::{
     AeroCoefficients, AircraftParams, Environment, SEA_LEVEL_DENSITY_KG_M3, STANDARD_GRAVITY_M_S2,
 };
 pub use calibration::Calibration;
-pub use error::{ScenarioError, SimError};
+pub use error::{ComponentError, Readable, ScenarioError, SimError};
 pub use events::{Event, EventKind, MainWheel, StopReason};
 pub use fast::{heun_euler_step, FastStats, FastStepper, FAST_COARSEN_BELOW, FAST_MAX_LEVEL};
 pub use gust::{

@@ -8,7 +8,7 @@
 //! rejection names the scenario path of the struct and the crate's message names the field.
 
 use crate::aircraft::{AircraftParams, Environment};
-use crate::error::{check_range, ScenarioError};
+use crate::error::{Readable, ScenarioError};
 use crate::gust::Gust;
 use crate::integrator::{steps_per_period, IntegrationMethod, IntegratorSettings};
 use crate::thrust::ThrustSettings;
@@ -396,8 +396,8 @@ impl Default for Scenario {
     }
 }
 
-fn component(path: &str, e: impl core::fmt::Display) -> ScenarioError {
-    ScenarioError::invalid(path, e.to_string())
+fn component(path: &str, e: impl Into<crate::error::ComponentError>) -> ScenarioError {
+    ScenarioError::component(path, e)
 }
 
 impl Scenario {
@@ -466,7 +466,16 @@ impl Scenario {
     }
 
     /// Checks every field; the first offending one is returned with its path.
+    ///
+    /// This is the one validation of a scenario: [`crate::simulate`] runs it first, and
+    /// `rollout scenario check`, `rollout run` and the campaigns call it. Each section's own
+    /// fields and each component's parameters are checked against their physical ranges
+    /// first (so a bad value is blamed on its own field), then the relations between fields:
+    /// the pedal demand within the brake system's pressure, the controller and antiskid
+    /// periods, the gear geometry and statics (every gear carries a share of the weight, so
+    /// every authority and non-dimensional moment is defined).
     pub fn validate(&self) -> Result<(), ScenarioError> {
+        use crate::limits as l;
         if self.name.is_empty() || self.name.len() > 100 {
             return Err(ScenarioError::invalid(
                 "name",
@@ -476,45 +485,32 @@ impl Scenario {
         self.aircraft.validate("aircraft")?;
         self.environment.validate("environment")?;
         if let Runway::Custom { friction, .. } = self.runway {
-            check_range("runway.friction", friction, 0.05, 1.2)?;
+            l::RUNWAY_FRICTION.check("runway", friction)?;
         }
         self.gust.validate("gust")?;
 
         let i = &self.initial;
-        check_range("initial.speed_m_s", i.speed_m_s, 0.0, 100.0)?;
-        check_range("initial.sink_rate_m_s", i.sink_rate_m_s, 0.0, 3.0)?;
-        check_range("initial.heading_deg", i.heading_deg, -30.0, 30.0)?;
-        check_range("initial.lateral_offset_m", i.lateral_offset_m, -20.0, 20.0)?;
+        l::INITIAL_SPEED_M_S.check("initial", i.speed_m_s)?;
+        l::INITIAL_SINK_RATE_M_S.check("initial", i.sink_rate_m_s)?;
+        l::INITIAL_HEADING_DEG.check("initial", i.heading_deg)?;
+        l::INITIAL_LATERAL_OFFSET_M.check("initial", i.lateral_offset_m)?;
 
         self.thrust.validate("thrust")?;
-        check_range("braking.brakes_on_s", self.braking.brakes_on_s, 0.0, 200.0)?;
-        check_range(
-            "braking.demand_pa",
-            self.braking.demand_pa,
-            0.0,
-            self.brakes.brake.max_pressure_pa,
-        )?;
+        l::BRAKES_ON_S.check("braking", self.braking.brakes_on_s)?;
+        l::DEMAND_PA.check("braking", self.braking.demand_pa)?;
+        l::SLIP_SPEED_FLOOR_M_S.check("tires", self.tires.slip_speed_floor_m_s)?;
+        l::STOP_SPEED_M_S.check("stop", self.stop.speed_m_s)?;
+        l::TIME_CAP_S.check("stop", self.stop.time_cap_s)?;
+        l::RECORDER_RATE_HZ.check("recorder", self.recorder.rate_hz)?;
+        let m = &self.metrics;
+        l::CORRIDOR_HALF_WIDTH_M.check("metrics", m.corridor_half_width_m)?;
+        l::LOCKED_SLIP_RATIO.check("metrics", m.locked_slip_ratio)?;
+        l::LOCKED_WHEEL_MIN_SPEED_M_S.check("metrics", m.locked_wheel_min_speed_m_s)?;
+        l::SPIN_UP_SLIP_RATIO.check("metrics", m.spin_up_slip_ratio)?;
+        self.integrator.validate("integrator")?;
 
-        let c = &self.control;
-        c.controller
-            .validate()
-            .map_err(|e| component("control.controller", e))?;
-        if let Failure::Steering { schedule, standby } = &c.failure {
-            schedule
-                .validate()
-                .map_err(|e| component("control.failure.schedule", e))?;
-            if let Some(r) = standby {
-                r.validate()
-                    .map_err(|e| component("control.failure.standby", e))?;
-            }
-        }
-
-        check_range(
-            "tires.slip_speed_floor_m_s",
-            self.tires.slip_speed_floor_m_s,
-            0.05,
-            5.0,
-        )?;
+        // Components, each against its own crate's ranges.
+        self.validate_control()?;
         self.gear
             .main
             .validate()
@@ -523,23 +519,6 @@ impl Scenario {
             .nose
             .validate()
             .map_err(|e| component("gear.nose", e))?;
-        let unsprung = 2.0 * self.gear.main.unsprung_mass_kg + self.gear.nose.unsprung_mass_kg;
-        if unsprung >= 0.5 * self.aircraft.mass_kg {
-            return Err(ScenarioError::invalid(
-                "aircraft.mass_kg",
-                format!(
-                    "{} kg must exceed twice the unsprung gear mass {unsprung} kg",
-                    self.aircraft.mass_kg
-                ),
-            ));
-        }
-        if self.gear.nose.attachment_body_m[0] <= self.gear.main.attachment_body_m[0] {
-            return Err(ScenarioError::invalid(
-                "gear.nose.attachment_body_m",
-                "the nose gear must be ahead of the main gear",
-            ));
-        }
-
         let b = &self.brakes;
         b.brake
             .validate()
@@ -550,27 +529,34 @@ impl Scenario {
         b.antiskid
             .validate()
             .map_err(|e| component("brakes.antiskid", e))?;
+        self.tread.validate("tread")?;
 
-        self.integrator.validate("integrator")?;
+        // Relations between fields.
+        l::DEMAND_PA.check_within(
+            "braking",
+            self.braking.demand_pa,
+            0.0,
+            b.brake.max_pressure_pa,
+        )?;
         let period = 1.0 / self.integrator.controller_rate_hz;
         for (path, value) in [
             (
                 "control.controller.sample_time_s",
-                c.controller.sample_time_s,
+                self.control.controller.sample_time_s,
             ),
             ("brakes.antiskid.sample_time_s", b.antiskid.sample_time_s),
         ] {
             if (value - period).abs() > 1e-9 * period {
                 return Err(ScenarioError::invalid(
                     path,
-                    format!("{value} s must equal the controller period 1/integrator.controller_rate_hz = {period} s"),
+                    format!(
+                        "{} s must equal the controller period 1/integrator.controller_rate_hz = {} s",
+                        Readable(value),
+                        Readable(period)
+                    ),
                 ));
             }
         }
-
-        check_range("stop.speed_m_s", self.stop.speed_m_s, 0.0, 20.0)?;
-        check_range("stop.time_cap_s", self.stop.time_cap_s, 0.01, 600.0)?;
-        check_range("recorder.rate_hz", self.recorder.rate_hz, 0.0, 10_000.0)?;
         // The fast mode steps by whole controller periods (crate::fast).
         let record_step_s = self.integrator.loop_step_s();
         if self.recorder.rate_hz > 0.0
@@ -580,30 +566,99 @@ impl Scenario {
                 "recorder.rate_hz",
                 format!(
                     "the recording period 1/{} s must be a whole number of integration steps of {} s",
-                    self.recorder.rate_hz, record_step_s
+                    Readable(self.recorder.rate_hz),
+                    Readable(record_step_s)
                 ),
             ));
         }
-        let m = &self.metrics;
-        check_range(
-            "metrics.corridor_half_width_m",
-            m.corridor_half_width_m,
-            0.01,
-            50.0,
-        )?;
-        check_range("metrics.locked_slip_ratio", m.locked_slip_ratio, 0.5, 1.0)?;
-        check_range(
-            "metrics.locked_wheel_min_speed_m_s",
-            m.locked_wheel_min_speed_m_s,
-            0.0,
-            20.0,
-        )?;
-        check_range(
-            "metrics.spin_up_slip_ratio",
-            m.spin_up_slip_ratio,
-            0.01,
-            0.5,
-        )?;
-        self.tread.validate("tread")
+        self.validate_geometry()
+    }
+
+    /// The controller, failure and stand-by through the controller's own checks (the jam
+    /// angle within the steering travel included), with their scenario paths.
+    fn validate_control(&self) -> Result<(), ScenarioError> {
+        let c = &self.control;
+        let (schedule, standby) = match &c.failure {
+            Failure::None => (None, None),
+            Failure::Steering { schedule, standby } => (Some(schedule), standby.as_ref()),
+        };
+        rollout_control::DirectionalController::validate_configuration(
+            &c.controller,
+            schedule,
+            standby,
+        )
+        .map_err(|e| {
+            let source = crate::error::ComponentError::from(e);
+            let field = source.field().unwrap_or("");
+            let path = if let Some(rest) = field.strip_prefix("failure.") {
+                format!("control.failure.schedule.{rest}")
+            } else if let Some(rest) = field.strip_prefix("standby.") {
+                format!("control.failure.standby.{rest}")
+            } else if field.is_empty() {
+                "control".to_owned()
+            } else {
+                format!("control.controller.{field}")
+            };
+            ScenarioError::Component { path, source }
+        })
+    }
+
+    /// Gear geometry and statics: the nose gear ahead of the main gear, the CG between them
+    /// with each gear carrying at least [`MIN_STATIC_LOAD_SHARE`](crate::limits::MIN_STATIC_LOAD_SHARE)
+    /// of the weight, a main track the differential brakes can act on, and an unsprung mass
+    /// well below the aircraft's.
+    fn validate_geometry(&self) -> Result<(), ScenarioError> {
+        use crate::limits as l;
+        let unsprung = 2.0 * self.gear.main.unsprung_mass_kg + self.gear.nose.unsprung_mass_kg;
+        if unsprung >= 0.5 * self.aircraft.mass_kg {
+            return Err(ScenarioError::invalid(
+                "aircraft.mass_kg",
+                format!(
+                    "{} kg must exceed twice the unsprung gear mass {} kg",
+                    Readable(self.aircraft.mass_kg),
+                    Readable(unsprung)
+                ),
+            ));
+        }
+        let xn = self.gear.nose.attachment_body_m[0];
+        let xm = self.gear.main.attachment_body_m[0];
+        if xn <= xm {
+            return Err(ScenarioError::invalid(
+                "gear.nose.attachment_body_m",
+                "the nose gear must be ahead of the main gear",
+            ));
+        }
+        // Static shares of the weight: nose −xm/(xn − xm), mains xn/(xn − xm).
+        let nose_share = -xm / (xn - xm);
+        let share = l::MIN_STATIC_LOAD_SHARE;
+        if nose_share < share {
+            return Err(ScenarioError::out_of_range(
+                "gear.main.attachment_body_m[0]",
+                xm,
+                -50.0,
+                -share * (xn - xm),
+            ));
+        }
+        if nose_share > 1.0 - share {
+            return Err(ScenarioError::out_of_range(
+                "gear.nose.attachment_body_m[0]",
+                xn,
+                share * (xn - xm),
+                50.0,
+            ));
+        }
+        let main = &self.gear.main;
+        let half_track = main.half_track_m(main.strut.max_stroke_m);
+        if half_track < l::MIN_HALF_TRACK_M {
+            return Err(ScenarioError::invalid(
+                "gear.main.track",
+                format!(
+                    "the half-track at full stroke, {} m, must be at least {} m (the differential brakes' arm)",
+                    Readable(half_track),
+                    Readable(l::MIN_HALF_TRACK_M)
+                ),
+            ));
+        }
+        Ok(())
     }
 }

@@ -4,7 +4,7 @@
 //! Thrust acts along the body x axis through the CG (symmetric thrust, MODEL.md §9; the
 //! engines' vertical offset is neglected \[E\]).
 
-use crate::error::{check_range, ScenarioError};
+use crate::error::ScenarioError;
 use serde::{Deserialize, Serialize};
 
 /// Thrust decay time constant τ_T after brakes-on, s \[T\]\[E\].
@@ -48,14 +48,9 @@ impl ThrustSettings {
     /// Checks the ranges; `path` is the field path prefix (e.g. `thrust`).
     pub fn validate(&self, path: &str) -> Result<(), ScenarioError> {
         if let ThrustLevel::Newtons(t) = self.level {
-            check_range(&format!("{path}.level"), t, 0.0, MAX_STATIC_THRUST_N)?;
+            crate::limits::THRUST_LEVEL_N.check(path, t)?;
         }
-        check_range(
-            &format!("{path}.decay_time_s"),
-            self.decay_time_s,
-            0.01,
-            10.0,
-        )
+        crate::limits::THRUST_DECAY_TIME_S.check(path, self.decay_time_s)
     }
 }
 

@@ -17,7 +17,7 @@
 //! its longitudinal slip and its touchdown spin-up are not modelled: the nose tread heats and
 //! wears from lateral slip only (docs/wear.md, "Coupling").
 
-use crate::error::{check_range, ScenarioError};
+use crate::error::ScenarioError;
 use crate::model::ContactOutput;
 use crate::state::MainPair;
 use core::ops::{Add, Mul};
@@ -67,13 +67,13 @@ impl TreadSettings {
 
     /// Checks the ambient range and both tread parameter sets; `path` is the field path.
     pub fn validate(&self, path: &str) -> Result<(), ScenarioError> {
-        check_range(&format!("{path}.ambient_c"), self.ambient_c, -50.0, 50.0)?;
+        crate::limits::AMBIENT_C.check(path, self.ambient_c)?;
         self.main
             .validate()
-            .map_err(|e| ScenarioError::invalid(format!("{path}.main"), e.to_string()))?;
+            .map_err(|e| ScenarioError::component(&format!("{path}.main"), e))?;
         self.nose
             .validate()
-            .map_err(|e| ScenarioError::invalid(format!("{path}.nose"), e.to_string()))
+            .map_err(|e| ScenarioError::component(&format!("{path}.nose"), e))
     }
 }
 

@@ -2,6 +2,7 @@
 
 mod common;
 
+mod bad_scenarios;
 mod brakes;
 mod campaign;
 mod campaign_wear;

@@ -92,6 +92,8 @@ fn a_rig_sample_time_below_its_range_is_blamed_on_the_sample_time() {
         &[
             "brakes",
             "rig",
+            "--surface",
+            "dry",
             "--sample-time",
             "1e-7",
             "--out",

@@ -4,6 +4,7 @@ mod aero;
 mod campaign_wear;
 mod directional;
 mod fast;
+mod fuzz;
 mod gust;
 mod integrator;
 mod physics;

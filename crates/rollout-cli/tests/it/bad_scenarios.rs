@@ -1,0 +1,158 @@
+//! Bad input never becomes a result: each absurd scenario value is refused by `rollout
+//! scenario check` and `rollout run` alike with exit code 2, naming its own field, printing the
+//! value readably; physically meaningful partial files are accepted.
+
+use crate::common::{rollout, stderr, temp_dir};
+
+/// The default scenario as `rollout scenario default` prints it.
+fn default_ron() -> String {
+    let out = rollout(&["scenario", "default"]);
+    assert_eq!(out.status.code(), Some(0));
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// The default scenario with the first `field:` after the text `after` set to `value`.
+fn with(after: &str, field: &str, value: &str) -> String {
+    let text = default_ron();
+    let section = text.find(after).unwrap_or_else(|| panic!("no `{after}`"));
+    let key = format!("{field}: ");
+    let start = section
+        + text[section..]
+            .find(&key)
+            .unwrap_or_else(|| panic!("no {field}"))
+        + key.len();
+    let end = start + text[start..].find([',', '\n']).unwrap();
+    format!("{}{value}{}", &text[..start], &text[end..])
+}
+
+/// Writes `text` to a file and checks that both `scenario check` and `run` exit 2 naming
+/// `path` and showing `shown`, with a short message.
+fn assert_refused(name: &str, text: &str, path: &str, shown: &str) {
+    let dir = temp_dir(&format!("bad-scenario-{name}"));
+    let file = dir.join("s.ron");
+    std::fs::write(&file, text).unwrap();
+    let file = file.to_str().unwrap();
+    let out_dir = dir.join("out");
+    for args in [
+        vec!["scenario", "check", file],
+        vec!["run", file, "--out", out_dir.to_str().unwrap()],
+    ] {
+        let out = rollout(&args);
+        let err = stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{name} {args:?}: {err}");
+        assert!(err.contains(path), "{name} {args:?}: `{path}` not in {err}");
+        assert!(
+            err.contains(shown),
+            "{name} {args:?}: `{shown}` not in {err}"
+        );
+        assert!(err.len() < 400, "{name}: message too long: {err}");
+        assert!(
+            !err.contains("000000000"),
+            "{name}: unreadable number: {err}"
+        );
+    }
+    assert!(!out_dir.exists(), "{name}: output written");
+}
+
+#[test]
+fn absurd_brake_and_wheel_values_are_refused_by_their_own_field() {
+    assert_refused(
+        "torque-gain",
+        &with("brake: (", "torque_gain_nm_per_pa", "1e300"),
+        "brakes.brake.torque_gain_nm_per_pa",
+        "1e300",
+    );
+    assert_refused(
+        "max-pressure-nan",
+        &with("brake: (", "max_pressure_pa", "NaN"),
+        "brakes.brake.max_pressure_pa",
+        "NaN",
+    );
+    assert_refused(
+        "wheel-inertia",
+        &with("main_wheel: (", "inertia_kg_m2", "1e-300"),
+        "brakes.main_wheel.inertia_kg_m2",
+        "1e-300",
+    );
+    assert_refused(
+        "antiskid-radius",
+        &with("antiskid: (", "rolling_radius_m", "1e300"),
+        "brakes.antiskid.rolling_radius_m",
+        "1e300",
+    );
+}
+
+#[test]
+fn absurd_gear_and_airframe_values_are_refused_by_their_own_field() {
+    assert_refused(
+        "tire-stiffness",
+        &with("gear: (", "stiffness_n_m", "1e-300"),
+        "gear.main.tire.stiffness_n_m",
+        "1e-300",
+    );
+    assert_refused(
+        "tire-radius",
+        &with("gear: (", "unloaded_radius_m", "1e-300"),
+        "gear.main.tire.unloaded_radius_m",
+        "1e-300",
+    );
+    assert_refused(
+        "unsprung-mass",
+        &with("gear: (", "unsprung_mass_kg", "1e300"),
+        "gear.main.unsprung_mass_kg",
+        "1e300",
+    );
+    assert_refused(
+        "ixx",
+        &with("aircraft: (", "ixx_kg_m2", "1e-300"),
+        "aircraft.ixx_kg_m2",
+        "1e-300",
+    );
+}
+
+#[test]
+fn gear_geometry_without_authority_is_refused() {
+    // The nose gear at the CG carries the whole weight: no braking authority, no statics.
+    let text = default_ron();
+    let nose = text.find("nose: (\n            strut").unwrap();
+    let at = nose + text[nose..].find("attachment_body_m: (").unwrap();
+    let start = at + text[at..].find('(').unwrap() + 1;
+    let end = start + text[start..].find(',').unwrap();
+    let at_cg = format!("{}0.0{}", &text[..start], &text[end..]);
+    assert_refused(
+        "nose-at-cg",
+        &at_cg,
+        "gear.nose.attachment_body_m[0]",
+        "= 0",
+    );
+}
+
+#[test]
+fn a_jam_angle_beyond_the_steering_travel_is_refused_by_check_as_by_run() {
+    let text = default_ron().replacen("mode: JamInPlace", "mode: JamAt(angle_rad: 1.21)", 1);
+    assert!(text.contains("JamAt"));
+    assert_refused(
+        "jam-angle",
+        &text,
+        "control.failure.schedule.mode.angle_rad",
+        "1.21",
+    );
+}
+
+#[test]
+fn partial_structs_take_their_defaults_field_by_field() {
+    let dir = temp_dir("partial-structs");
+    for (name, text) in [
+        ("axes", "(control: (axes: (rudder: true)))"),
+        ("brake", "(brakes: (brake: (max_pressure_pa: 2.0e7)))"),
+        (
+            "controller",
+            "(control: (controller: (sample_time_s: 0.001)))",
+        ),
+    ] {
+        let file = dir.join(format!("{name}.ron"));
+        std::fs::write(&file, text).unwrap();
+        let out = rollout(&["scenario", "check", file.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(0), "{text}: {}", stderr(&out));
+    }
+}
