@@ -8,6 +8,7 @@ mod campaign;
 mod campaign_wear;
 mod gear;
 mod life;
+mod readme;
 mod resources;
 mod run;
 mod scenario;
