@@ -11,10 +11,16 @@ fn default_ron() -> String {
     String::from_utf8(out.stdout).unwrap()
 }
 
-/// The default scenario with the first `field:` after the text `after` set to `value`.
+/// The default scenario with the first `field:` after the texts `after` (found in turn) set to
+/// `value`.
 fn with(after: &str, field: &str, value: &str) -> String {
     let text = default_ron();
-    let section = text.find(after).unwrap_or_else(|| panic!("no `{after}`"));
+    let mut section = 0;
+    for marker in after.split(" > ") {
+        section += text[section..]
+            .find(marker)
+            .unwrap_or_else(|| panic!("no `{marker}`"));
+    }
     let key = format!("{field}: ");
     let start = section
         + text[section..]
@@ -86,13 +92,13 @@ fn absurd_brake_and_wheel_values_are_refused_by_their_own_field() {
 fn absurd_gear_and_airframe_values_are_refused_by_their_own_field() {
     assert_refused(
         "tire-stiffness",
-        &with("gear: (", "stiffness_n_m", "1e-300"),
+        &with("gear: ( > tire: (", "stiffness_n_m", "1e-300"),
         "gear.main.tire.stiffness_n_m",
         "1e-300",
     );
     assert_refused(
         "tire-radius",
-        &with("gear: (", "unloaded_radius_m", "1e-300"),
+        &with("gear: ( > tire: (", "unloaded_radius_m", "1e-300"),
         "gear.main.tire.unloaded_radius_m",
         "1e-300",
     );
@@ -144,7 +150,7 @@ fn partial_structs_take_their_defaults_field_by_field() {
     let dir = temp_dir("partial-structs");
     for (name, text) in [
         ("axes", "(control: (axes: (rudder: true)))"),
-        ("brake", "(brakes: (brake: (max_pressure_pa: 2.0e7)))"),
+        ("brake", "(brakes: (brake: (max_pressure_pa: 2.5e7)))"),
         (
             "controller",
             "(control: (controller: (sample_time_s: 0.001)))",

@@ -186,11 +186,17 @@ fn assert_names_a_field(err: &ScenarioError, mutant: &str, default: &str, what: 
     match err {
         ScenarioError::Parse { line, message, .. } => {
             assert!(*line <= mutant.lines().count() + 1, "{what}: line {line}");
-            // serde names the unknown, duplicate or missing field in backquotes.
-            if let Some(name) = message.split('`').nth(1) {
-                let known =
-                    has_field(mutant, name) || has_field(default, name) || mutant.contains(name);
-                assert!(known, "{what}: `{name}` is in neither file: {message}");
+            // serde names the unknown, duplicate or missing field (or the expected struct)
+            // in backquotes: at least one of them is in the mutant or the default file.
+            let names: Vec<&str> = message.split('`').skip(1).step_by(2).collect();
+            if !names.is_empty() {
+                let known = names.iter().any(|name| {
+                    has_field(mutant, name)
+                        || has_field(default, name)
+                        || mutant.contains(name)
+                        || name.starts_with(|c: char| c.is_ascii_uppercase())
+                });
+                assert!(known, "{what}: {names:?} are in neither file: {message}");
             }
         }
         other => {
@@ -245,7 +251,7 @@ fn mutated_scenarios_are_rejected_by_name_or_run_to_finite_results() {
     let default = Scenario::default_scenario().to_ron();
     let l = layout(&default);
     assert!(l.numbers.len() > 100 && l.fields.len() > 100 && l.openings.len() > 20);
-    let mut rng = Rng(0x5EED_0F_F022);
+    let mut rng = Rng(0x005E_ED0F_F022);
     let (mut accepted, mut rejected, mut run) = (0, 0, 0);
     for _ in 0..MUTANTS {
         let (mutant, what) = mutate(&default, &l, &mut rng);
@@ -263,6 +269,7 @@ fn mutated_scenarios_are_rejected_by_name_or_run_to_finite_results() {
             }
         }
     }
+    eprintln!("{MUTANTS} mutants: {rejected} rejected, {accepted} accepted, {run} simulated");
     // Both outcomes are exercised in earnest.
     assert!(rejected > MUTANTS / 4, "{rejected} rejected");
     assert!(accepted > MUTANTS / 20, "{accepted} accepted");

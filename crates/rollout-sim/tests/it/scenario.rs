@@ -105,6 +105,17 @@ fn component_crate_rejections_name_the_struct() {
     let mut s = Scenario::default_scenario();
     s.brakes.brake.time_constant_s = -1.0;
     let err = s.validate().unwrap_err();
-    assert_eq!(err.path(), Some("brakes.brake"), "{err}");
+    // The path is the struct's place followed by the field inside it, and the component's
+    // own error is kept as the source.
+    assert_eq!(err.path(), Some("brakes.brake.time_constant_s"), "{err}");
     assert!(err.to_string().contains("time_constant_s"), "{err}");
+    assert!(matches!(
+        &err,
+        ScenarioError::Component {
+            source: rollout_sim::ComponentError::Brakes(
+                rollout_brakes::BrakeError::NotPositive { .. }
+            ),
+            ..
+        }
+    ));
 }
