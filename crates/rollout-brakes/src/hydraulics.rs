@@ -156,6 +156,7 @@ pub struct BrakeState {
 
 impl core::ops::Add for BrakeState {
     type Output = Self;
+    #[inline]
     fn add(self, rhs: Self) -> Self {
         Self {
             pressure_pa: self.pressure_pa + rhs.pressure_pa,
@@ -166,6 +167,7 @@ impl core::ops::Add for BrakeState {
 
 impl core::ops::Mul<f64> for BrakeState {
     type Output = Self;
+    #[inline]
     fn mul(self, h: f64) -> Self {
         Self {
             pressure_pa: self.pressure_pa * h,
