@@ -541,10 +541,16 @@ impl Scenario {
         let period = 1.0 / self.integrator.controller_rate_hz;
         for (path, value) in [
             (
-                "control.controller.sample_time_s",
+                format!(
+                    "control.controller.{}",
+                    rollout_control::limits::SAMPLE_TIME_S.field
+                ),
                 self.control.controller.sample_time_s,
             ),
-            ("brakes.antiskid.sample_time_s", b.antiskid.sample_time_s),
+            (
+                format!("brakes.antiskid.{}", rollout_brakes::limits::SAMPLE_TIME_S.field),
+                b.antiskid.sample_time_s,
+            ),
         ] {
             if (value - period).abs() > 1e-9 * period {
                 return Err(ScenarioError::invalid(
@@ -563,7 +569,7 @@ impl Scenario {
             && steps_per_period(record_step_s, self.recorder.rate_hz).is_none()
         {
             return Err(ScenarioError::invalid(
-                "recorder.rate_hz",
+                l::RECORDER_RATE_HZ.path("recorder"),
                 format!(
                     "the recording period 1/{} s must be a whole number of integration steps of {} s",
                     Readable(self.recorder.rate_hz),
@@ -612,7 +618,7 @@ impl Scenario {
         let unsprung = 2.0 * self.gear.main.unsprung_mass_kg + self.gear.nose.unsprung_mass_kg;
         if unsprung >= 0.5 * self.aircraft.mass_kg {
             return Err(ScenarioError::invalid(
-                "aircraft.mass_kg",
+                l::MASS_KG.path("aircraft"),
                 format!(
                     "{} kg must exceed twice the unsprung gear mass {} kg",
                     Readable(self.aircraft.mass_kg),
@@ -622,9 +628,10 @@ impl Scenario {
         }
         let xn = self.gear.nose.attachment_body_m[0];
         let xm = self.gear.main.attachment_body_m[0];
+        let attachment = rollout_gear::limits::ATTACHMENT_BODY_M.field;
         if xn <= xm {
             return Err(ScenarioError::invalid(
-                "gear.nose.attachment_body_m",
+                format!("gear.nose.{attachment}"),
                 "the nose gear must be ahead of the main gear",
             ));
         }
@@ -633,7 +640,7 @@ impl Scenario {
         let share = l::MIN_STATIC_LOAD_SHARE;
         if nose_share < share {
             return Err(ScenarioError::out_of_range(
-                "gear.main.attachment_body_m[0]",
+                format!("gear.main.{attachment}[0]"),
                 xm,
                 -50.0,
                 -share * (xn - xm),
@@ -641,7 +648,7 @@ impl Scenario {
         }
         if nose_share > 1.0 - share {
             return Err(ScenarioError::out_of_range(
-                "gear.nose.attachment_body_m[0]",
+                format!("gear.nose.{attachment}[0]"),
                 xn,
                 share * (xn - xm),
                 50.0,
