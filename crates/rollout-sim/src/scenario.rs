@@ -548,7 +548,10 @@ impl Scenario {
                 self.control.controller.sample_time_s,
             ),
             (
-                format!("brakes.antiskid.{}", rollout_brakes::limits::SAMPLE_TIME_S.field),
+                format!(
+                    "brakes.antiskid.{}",
+                    rollout_brakes::limits::SAMPLE_TIME_S.field
+                ),
                 b.antiskid.sample_time_s,
             ),
         ] {
