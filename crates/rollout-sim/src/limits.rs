@@ -89,8 +89,9 @@ pub const GRAVITY_M_S2: Limit = Limit::new("gravity_m_s2", 9.7, 9.9);
 /// concrete).
 pub const RUNWAY_FRICTION: Limit = Limit::new("friction", 0.05, 1.2);
 
-/// Touchdown ground speed, m/s: [1, 100] \[E\] (the reference touchdown is 50 m/s).
-pub const INITIAL_SPEED_M_S: Limit = Limit::new("speed_m_s", 1.0, 100.0);
+/// Touchdown ground speed, m/s: [0, 100] \[E\] (the reference touchdown is 50 m/s; 0 is an
+/// aircraft at rest).
+pub const INITIAL_SPEED_M_S: Limit = Limit::new("speed_m_s", 0.0, 100.0);
 /// Touchdown sink rate, m/s: [0, 3] \[E\] (the certification design sink rate is 3.05 m/s).
 pub const INITIAL_SINK_RATE_M_S: Limit = Limit::new("sink_rate_m_s", 0.0, 3.0);
 /// Touchdown heading from the runway axis, °: [−30, 30] \[E\].

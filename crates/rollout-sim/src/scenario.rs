@@ -638,24 +638,22 @@ impl Scenario {
                 "the nose gear must be ahead of the main gear",
             ));
         }
-        // Static shares of the weight: nose −xm/(xn − xm), mains xn/(xn − xm).
-        let nose_share = -xm / (xn - xm);
-        let share = l::MIN_STATIC_LOAD_SHARE;
-        if nose_share < share {
-            return Err(ScenarioError::out_of_range(
-                format!("gear.main.{attachment}[0]"),
-                xm,
-                -50.0,
-                -share * (xn - xm),
-            ));
-        }
-        if nose_share > 1.0 - share {
-            return Err(ScenarioError::out_of_range(
-                format!("gear.nose.{attachment}[0]"),
-                xn,
-                share * (xn - xm),
-                50.0,
-            ));
+        // Every leg carries a share of the weight at rest (the statics the run solves).
+        let layout = crate::layout::GearLayout::tricycle(self);
+        let loads = crate::sim::layout_static_loads_n(self, &layout)?;
+        let weight_n = self.aircraft.mass_kg * self.environment.gravity_m_s2;
+        for (leg, load_n) in layout.legs().iter().zip(&loads) {
+            if *load_n < l::MIN_STATIC_LOAD_SHARE * weight_n {
+                return Err(ScenarioError::invalid(
+                    leg.path,
+                    format!(
+                        "carries {} N at rest, less than {} % of the weight {} N: the CG must lie well inside the gear legs",
+                        Readable(*load_n),
+                        Readable(100.0 * l::MIN_STATIC_LOAD_SHARE),
+                        Readable(weight_n)
+                    ),
+                ));
+            }
         }
         let main = &self.gear.main;
         let half_track = main.half_track_m(main.strut.max_stroke_m);

@@ -125,12 +125,7 @@ fn gear_geometry_without_authority_is_refused() {
     let start = at + text[at..].find('(').unwrap() + 1;
     let end = start + text[start..].find(',').unwrap();
     let at_cg = format!("{}0.0{}", &text[..start], &text[end..]);
-    assert_refused(
-        "nose-at-cg",
-        &at_cg,
-        "gear.nose.attachment_body_m[0]",
-        "= 0",
-    );
+    assert_refused("nose-at-cg", &at_cg, "gear.main", "0 N at rest");
 }
 
 #[test]

@@ -187,8 +187,9 @@ fn tread_settings_are_validated_with_their_path() {
     s.tread.main.rubber_conductivity_w_mk = -1.0;
     assert!(matches!(
         s.validate(),
-        Err(ScenarioError::Invalid { ref path, ref message })
-            if path == "tread.main" && message.contains("rubber_conductivity_w_mk")
+        Err(ScenarioError::Component { ref path, ref source })
+            if path == "tread.main.rubber_conductivity_w_mk"
+                && source.to_string().contains("rubber_conductivity_w_mk")
     ));
     // RON: partial tread settings default field by field; unknown fields are errors.
     let s = Scenario::from_ron("(tread: (ambient_c: 30.0, enabled: false))").unwrap();
