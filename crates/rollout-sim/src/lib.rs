@@ -129,6 +129,7 @@ mod fast;
 mod gust;
 mod integrator;
 mod layout;
+pub mod limits;
 mod metrics;
 mod model;
 mod recorder;
@@ -148,7 +149,7 @@ pub use aircraft::{
     AeroCoefficients, AircraftParams, Environment, SEA_LEVEL_DENSITY_KG_M3, STANDARD_GRAVITY_M_S2,
 };
 pub use calibration::Calibration;
-pub use error::{ScenarioError, SimError};
+pub use error::{ComponentError, Readable, ScenarioError, SimError};
 pub use events::{Event, EventKind, MainWheel, StopReason};
 pub use fast::{heun_euler_step, FastStats, FastStepper, FAST_COARSEN_BELOW, FAST_MAX_LEVEL};
 pub use gust::{

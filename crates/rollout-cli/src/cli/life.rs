@@ -25,9 +25,9 @@ use std::path::{Path, PathBuf};
 pub struct Args {
     /// Landing-condition mix: a RON file, or the RON itself, e.g.
     /// `--mix '(shares: [(condition: "dry-calm", share: 0.7), (condition: "wet-calm", share: 0.3)])'`;
-    /// shares ≥ 0 summing to 1, condition names
-    /// `<dry|wet>-<calm|bump|constant>[-steering-failure]`. Default: the C7 mix of
-    /// docs/campaigns.md.
+    /// shares ≥ 0 summing to 1, conditions among the simulated classes dry-calm, dry-bump,
+    /// dry-constant, wet-calm, wet-bump, wet-constant and dry-constant-steering-failure.
+    /// Default: the C7 mix of docs/campaigns.md.
     #[arg(long, value_name = "FILE|RON")]
     pub mix: Option<String>,
     /// Landings between two tread-depth checks (particle-filter updates).
@@ -58,14 +58,25 @@ pub fn load_mix(arg: &str) -> Result<LandingMix, CliError> {
         (arg.to_owned(), "--mix".to_owned())
     } else {
         let path = Path::new(arg);
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| CliError::input(format!("cannot read {}: {e}", path.display())))?;
+        let text = super::input::read_input(path, "mix")?;
         (text, path.display().to_string())
     };
     let mix: LandingMix =
         ron::from_str(&text).map_err(|e| CliError::input(format!("{origin}: {e}")))?;
     mix.validate()
         .map_err(|e| CliError::input(format!("{origin}: invalid mix: {e}")))?;
+    if let Some(s) = mix
+        .shares
+        .iter()
+        .find(|s| !rollout::life::LIFE_CONDITIONS.contains(&s.condition))
+    {
+        return Err(CliError::input(format!(
+            "{origin}: invalid mix: {}",
+            LifeError::UnsupportedCondition {
+                condition: s.condition.to_string()
+            }
+        )));
+    }
     Ok(mix)
 }
 

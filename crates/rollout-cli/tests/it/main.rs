@@ -3,6 +3,7 @@
 mod common;
 mod csv;
 
+mod bad_scenarios;
 mod brakes;
 mod campaign;
 mod campaign_wear;
@@ -10,6 +11,7 @@ mod gear;
 mod life;
 mod provenance;
 mod readme;
+mod resources;
 mod run;
 mod scenario;
 mod tire;
