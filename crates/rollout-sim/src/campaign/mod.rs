@@ -5,6 +5,7 @@
 //! a campaign's table is identical whatever the number of threads.
 
 pub mod directional;
+pub mod dispersion;
 pub mod wear;
 
 use rayon::prelude::*;

@@ -3,6 +3,7 @@
 mod aero;
 mod campaign_wear;
 mod directional;
+mod dispersion;
 mod fast;
 mod gust;
 mod integrator;
