@@ -1,9 +1,13 @@
 //! `rollout campaign <name>`: runs one of the simulation campaigns of CAMPAIGNS.md (or all of
 //! them), in parallel, with a progress bar on stderr; prints each campaign's table and writes
-//! it (CSV and Markdown) with its SVG figures into `<out>/<campaign>/`.
+//! it (CSV and Markdown) with its SVG figures into `<out>/<campaign>/`. The dispersion
+//! campaign C8 (`dispersion`, `merge`) writes into its run folder (`--out`, default
+//! `<out>/dispersion`).
 
 mod directional;
+mod dispersion;
 mod prognostics;
+mod samples_file;
 mod wear;
 
 use super::run::Integrator;
@@ -29,8 +33,13 @@ pub enum Which {
     Phm,
     /// C7: remaining useful life over a jet life.
     Life,
-    /// Every campaign above, in that order.
+    /// Every campaign above (C1–C7), in that order.
     All,
+    /// C8: the probability of losing the runway over dispersed landings (`--spec`,
+    /// `--samples`, `--seed`, `--shard K/N`, `--print-spec`); resumable.
+    Dispersion,
+    /// Merges dispersion shard folders (`rollout campaign merge DIR... --out DIR`).
+    Merge,
 }
 
 /// Arguments of `rollout campaign`.
@@ -39,9 +48,32 @@ pub struct Args {
     /// Which campaign to run.
     #[arg(value_enum)]
     pub campaign: Which,
-    /// Output folder; each campaign writes into a subfolder named after it.
-    #[arg(long, default_value = "out/campaign")]
-    pub out: PathBuf,
+    /// `merge` only: the shard folders to merge.
+    #[arg(value_name = "DIR")]
+    pub dirs: Vec<PathBuf>,
+    /// Output folder (default `out/campaign`); each campaign writes into a subfolder named
+    /// after it. For `dispersion` and `merge`, the run folder itself (default
+    /// `out/campaign/dispersion`).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// `dispersion`: the spec file (RON; default the embedded study, see `--print-spec`).
+    #[arg(long, value_name = "FILE")]
+    pub spec: Option<PathBuf>,
+    /// `dispersion`: print the embedded default spec and exit.
+    #[arg(long)]
+    pub print_spec: bool,
+    /// `dispersion`: number of samples (overrides the spec).
+    #[arg(long)]
+    pub samples: Option<u64>,
+    /// `dispersion`: seed of the random streams (overrides the spec).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// `dispersion`: run only shard K of N, the samples i with i mod N = K.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<rollout_sim::campaign::dispersion::Shard>,
+    /// `dispersion`: samples per checkpoint (each written atomically; a rerun resumes).
+    #[arg(long, default_value_t = dispersion::CHECKPOINT_EVERY)]
+    pub checkpoint_every: u64,
     /// Worker threads (default: all cores). Results are identical for any thread count.
     #[arg(long)]
     pub threads: Option<usize>,
@@ -75,6 +107,30 @@ impl Context {
 
 /// Runs `rollout campaign`.
 pub fn run(args: Args) -> Result<(), CliError> {
+    if args.print_spec {
+        if args.campaign != Which::Dispersion {
+            return Err(CliError::input(
+                "--print-spec goes with `campaign dispersion`",
+            ));
+        }
+        dispersion::print_spec();
+        return Ok(());
+    }
+    let dispersion_only = args.spec.is_some()
+        || args.samples.is_some()
+        || args.seed.is_some()
+        || args.shard.is_some();
+    if dispersion_only && args.campaign != Which::Dispersion {
+        return Err(CliError::input(
+            "--spec, --samples, --seed and --shard go with `campaign dispersion`",
+        ));
+    }
+    if !args.dirs.is_empty() && args.campaign != Which::Merge {
+        return Err(CliError::input(format!(
+            "unexpected argument {}: only `campaign merge` takes folders",
+            args.dirs[0].display()
+        )));
+    }
     if let Some(n) = args.threads {
         if n == 0 {
             return Err(CliError::input("--threads must be at least 1 (got 0)"));
@@ -84,8 +140,31 @@ pub fn run(args: Args) -> Result<(), CliError> {
             .build_global()
             .map_err(|e| CliError::failed(format!("cannot start {n} worker threads: {e}")))?;
     }
+    let root = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out/campaign"));
+    match args.campaign {
+        Which::Dispersion => {
+            return dispersion::run(&dispersion::DispersionArgs {
+                spec: args.spec,
+                samples: args.samples,
+                seed: args.seed,
+                shard: args.shard,
+                checkpoint_every: args.checkpoint_every,
+                out: args.out.unwrap_or_else(|| root.join("dispersion")),
+            });
+        }
+        Which::Merge => {
+            let out = args
+                .out
+                .ok_or_else(|| CliError::input("merge needs --out DIR for the merged study"))?;
+            return dispersion::merge(&args.dirs, &out);
+        }
+        _ => {}
+    }
     let ctx = Context {
-        out: args.out,
+        out: root,
         integrator: args.integrator.method(),
     };
     let order: &[Which] = match args.campaign {
@@ -106,7 +185,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
             Which::Wear => &Which::Wear,
             Which::Phm => &Which::Phm,
             Which::Life => &Which::Life,
-            Which::All => unreachable!("handled above"),
+            Which::All | Which::Dispersion | Which::Merge => unreachable!("handled above"),
         }),
     };
     for which in order {
@@ -118,7 +197,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
             Which::Wear => wear::wear(&ctx)?,
             Which::Phm => prognostics::phm(&ctx)?,
             Which::Life => prognostics::life(&ctx)?,
-            Which::All => {}
+            Which::All | Which::Dispersion | Which::Merge => {}
         }
     }
     Ok(())

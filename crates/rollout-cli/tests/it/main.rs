@@ -5,6 +5,7 @@ mod common;
 mod brakes;
 mod campaign;
 mod campaign_wear;
+mod dispersion;
 mod gear;
 mod life;
 mod run;

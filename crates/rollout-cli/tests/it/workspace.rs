@@ -16,10 +16,27 @@ const SIMULATOR: &str = "rollout-sim";
 /// The facade library at the root of the workspace.
 const FACADE: &str = "rollout";
 /// Crates only the command-line package may depend on, directly or through another crate.
-const CLI_ONLY: [&str; 3] = ["clap", "indicatif", "plotters"];
+const CLI_ONLY: [&str; 7] = [
+    "clap",
+    "indicatif",
+    "plotters",
+    "csv",
+    "parquet",
+    "arrow-array",
+    "arrow-schema",
+];
 /// Crates no library may pull in, directly or transitively (a library user must not compile
-/// them): the CLI stack and the JSON writer.
-const NOT_IN_LIBRARIES: [&str; 4] = ["clap", "indicatif", "plotters", "serde_json"];
+/// them): the CLI stack, the JSON and CSV writers and the Arrow/Parquet stack.
+const NOT_IN_LIBRARIES: [&str; 8] = [
+    "clap",
+    "indicatif",
+    "plotters",
+    "serde_json",
+    "csv",
+    "parquet",
+    "arrow-array",
+    "arrow-schema",
+];
 
 /// The platform this test runs on (`rustc -vV`'s host line).
 fn host_triple() -> String {

@@ -182,6 +182,17 @@ pub enum SweptParameter {
 }
 
 impl SweptParameter {
+    /// The parameter's unit (`m/s`, `deg`, `m`, `s`, `1`).
+    pub fn unit(self) -> &'static str {
+        match self {
+            Self::TouchdownSpeedMS | Self::SinkRateMS | Self::CrosswindMS => "m/s",
+            Self::HeadingDeg => "deg",
+            Self::LateralOffsetM => "m",
+            Self::RunwayFrictionScale => "1",
+            Self::FailureTimeS | Self::StandbyLatencyS => "s",
+        }
+    }
+
     /// The spec name (`standby_latency_s`, ...).
     pub fn name(self) -> &'static str {
         match self {
