@@ -8,6 +8,7 @@ mod campaign_wear;
 mod dispersion;
 mod gear;
 mod life;
+mod readme;
 mod run;
 mod scenario;
 mod tire;
