@@ -18,7 +18,7 @@ if ! command -v slurmctld >/dev/null || ! command -v munged >/dev/null; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq slurm-wlm munge
 fi
 
-work=$(mktemp -d /tmp/rollout-slurm-selftest.XXXXXX)
+work=$(mktemp -d -t rollout-slurm-selftest.XXXXXX)
 pids=()
 cleanup() {
   for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done

@@ -22,7 +22,7 @@
 //!
 //! # Outcomes
 //!
-//! Each run ends in one [`Outcome`] (MODEL.md §9.1, `docs/model.md §9.1`): `stopped`,
+//! Each run ends in one [`Outcome`] (docs/model.md §9.1): `stopped`,
 //! `time-cap`, or a terminal outcome; a run that returns an error (invalid drawn scenario,
 //! numerical blow-up) is `failed`, kept as a row with its message and left out of the
 //! probability denominators (it is counted in `outcome_counts`).
@@ -67,7 +67,7 @@ pub const DEFAULT_STUDY_RON: &str = include_str!("default_study.ron");
 pub const MAX_SAMPLES: u64 = 10_000_000;
 /// Largest number of swept values.
 pub const MAX_SWEEP_VALUES: usize = 100;
-/// Default probability bound of the admissible value (CAMPAIGNS.md C8: P(corridor exit) ≤ 1 %).
+/// Default probability bound of the admissible value (docs/campaigns.md C8: P(corridor exit) ≤ 1 %).
 pub const DEFAULT_TARGET_PROBABILITY: f64 = 0.01;
 /// Log₂ of the words of a sample's stream reserved for each parameter (2³² words: far more
 /// than a rejection sampler uses).
@@ -599,7 +599,7 @@ fn scenarios_of(spec: &DispersionSpec, prepared: &Scenario, draws: &SampleDraws)
         .collect()
 }
 
-/// How a run ended (MODEL.md §9.1), or `failed` for a run that returned an error.
+/// How a run ended (docs/model.md §9.1), or `failed` for a run that returned an error.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Outcome {
