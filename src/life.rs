@@ -61,7 +61,8 @@ mod verification;
 
 pub use error::LifeError;
 pub use jet::{
-    jet_life, simulate_conditions, CheckRow, ConditionSummary, LifeConfig, LifeReport, OperatorRul,
+    incidents, jet_life, simulate_conditions, CheckRow, ConditionIncidents, ConditionSummary,
+    Incident, IncidentReport, IncidentRul, LifeConfig, LifeReport, OperatorRul, OutcomeCount,
     RulFigures, SequencePoint, DEFAULT_CHECKS_EVERY, DEFAULT_GAUGE_NOISE_M,
     DEFAULT_MONTE_CARLO_SAMPLES, DEFAULT_SEED, DEFAULT_TIRE_LIVES, METRIC_ALPHA, METRIC_LAMBDA,
 };

@@ -134,6 +134,8 @@ pub(crate) fn json_summary(r: &LifeReport) -> serde_json::Value {
         "conditions": r.conditions,
         "checks": r.checks,
         "check_metrics": r.check_metrics,
+        "rul_landings_mean_with_incidents": p.with_incidents.mean_landings,
+        "incidents": r.incidents,
     })
 }
 
@@ -266,7 +268,30 @@ pub(crate) fn text_report(r: &LifeReport) -> String {
         p.simulation.p95,
         r.landings_to_removal()
     );
-    s += "Wear per landing and main tire, by condition\n";
+    let inc = &r.incidents;
+    s += &format!(
+        "Incidents (terminal outcomes, not wear samples; they remove the tire): {} of {} \
+         simulated landings; {:.1} per 1,000 landings of the mix; RUL with removals by \
+         incident {:.1} landings (removed by an incident before wear-out: {:.1} %)\n",
+        inc.total,
+        inc.landings,
+        inc.mix_rate_per_1000,
+        p.with_incidents.mean_landings,
+        100.0 * p.with_incidents.removed_by_incident_probability
+    );
+    for c in inc.by_condition.iter().filter(|c| c.incidents > 0) {
+        s += &format!(
+            "  {}: {} of {} landings ({:.0} per 1,000)\n",
+            c.condition, c.incidents, c.landings, c.rate_per_1000
+        );
+    }
+    for i in &inc.list {
+        s += &format!(
+            "  {} {}: {} at {:.2} s ({})\n",
+            i.condition, i.scenario, i.outcome, i.time_s, i.detail
+        );
+    }
+    s += "\nWear per landing and main tire, by condition\n";
     s += &conditions_table(r).to_text();
     s += "\nRUL of a new tire [landings]: simulation and on-board PHM\n";
     s += &rul_table(r).to_text();

@@ -77,22 +77,44 @@ pub fn run(args: Args) -> Result<(), CliError> {
     dir.write("summary.json", format!("{summary_json}\n"))?;
     dir.write("events.txt", event_log(&out))?;
     dir.write("scenario.ron", scenario.to_ron())?;
-    for (name, svg) in plots(&out, scenario.metrics.corridor_half_width_m)? {
+    let edge_m = 0.5 * scenario.outcomes.runway_width_m;
+    for (name, svg) in plots(&out, scenario.metrics.corridor_half_width_m, edge_m)? {
         dir.write(name, svg)?;
     }
     let written = dir.commit()?;
 
+    if out.summary.outcome.is_terminal() {
+        eprintln!("warning: {}", outcome_line(&out));
+    }
     if args.json {
         let line = serde_json::to_string(&out.summary)
             .map_err(|e| CliError::failed(format!("summary: {e}")))?;
         println!("{line}");
     } else {
+        println!("{}\n", outcome_line(&out));
         println!("{}", summary_table(&out).to_text());
         println!("Events");
         print!("{}", event_log(&out));
         println!("\nWrote {} files to {}", written.len(), args.out.display());
     }
     Ok(())
+}
+
+/// The outcome, prominently: a terminal one says that the run stopped being a roll-out.
+fn outcome_line(out: &RunOutput) -> String {
+    let s = &out.summary;
+    if s.outcome.is_terminal() {
+        format!(
+            "OUTCOME: {} at {:.3} s ({}): TERMINAL, the landing stopped being a roll-out; \
+             the metrics below end there",
+            s.outcome, s.outcome_time_s, s.outcome_detail
+        )
+    } else {
+        format!(
+            "OUTCOME: {} at {:.3} s ({})",
+            s.outcome, s.outcome_time_s, s.outcome_detail
+        )
+    }
 }
 
 fn summary_table(out: &RunOutput) -> Table {
@@ -109,6 +131,8 @@ fn summary_table(out: &RunOutput) -> Table {
         ),
         ("path (x at stop)", format!("{:.1}", s.path_m), "m"),
         ("time", format!("{:.2}", s.time_s), "s"),
+        ("outcome", s.outcome.to_string(), ""),
+        ("outcome time", format!("{:.3}", s.outcome_time_s), "s"),
         ("stop reason", format!("{:?}", s.stop_reason), ""),
         (
             "locked-wheel time left / right",
@@ -226,20 +250,58 @@ fn series(
     history.iter().map(|s| (x(s), y(s))).collect()
 }
 
-fn plots(out: &RunOutput, corridor_m: f64) -> Result<Vec<(&'static str, String)>, CliError> {
+fn plots(
+    out: &RunOutput,
+    corridor_m: f64,
+    edge_m: f64,
+) -> Result<Vec<(&'static str, String)>, CliError> {
     let h = &out.history;
     let t = |s: &Sample| s.time_s;
     let x_end = h.last().map_or(1.0, |s| s.x_m.max(1.0));
-    let trajectory = LineChart::new(
-        "Trajectory",
+    let outcome = out.summary.outcome;
+    let mut trajectory = LineChart::new(
+        format!("Trajectory (outcome: {outcome})"),
         "x along the runway [m]",
         "lateral offset y [m]",
     )
     .with(Series::line("CG path", series(h, |s| s.x_m, |s| s.y_m)))
     .with(Series::dashed("corridor", vec![(0.0, corridor_m), (x_end, corridor_m)]).with_color(6))
     .with(Series::dashed("", vec![(0.0, -corridor_m), (x_end, -corridor_m)]).with_color(6));
-    let yaw = LineChart::new("Yaw angle", "time [s]", "ψ [deg]")
-        .with(Series::line("yaw angle ψ", series(h, t, |s| s.yaw_deg)));
+    let mut yaw = LineChart::new(
+        format!("Yaw angle (outcome: {outcome})"),
+        "time [s]",
+        "ψ [deg]",
+    )
+    .with(Series::line("yaw angle ψ", series(h, t, |s| s.yaw_deg)));
+    // A terminal outcome: the runway edges, the main-gear contact tracks and the point where
+    // the run stopped being a roll-out.
+    if outcome.is_terminal() {
+        let at = out.summary.outcome_time_s;
+        if let Some(last) = h
+            .iter()
+            .min_by(|a, b| (a.time_s - at).abs().total_cmp(&(b.time_s - at).abs()))
+        {
+            trajectory = trajectory
+                .with(Series::line(
+                    "left main contact",
+                    series(h, |s| s.x_m, |s| s.contact_y_left_m),
+                ))
+                .with(Series::line(
+                    "right main contact",
+                    series(h, |s| s.x_m, |s| s.contact_y_right_m),
+                ))
+                .with(
+                    Series::dashed("runway edge", vec![(0.0, edge_m), (x_end, edge_m)])
+                        .with_color(7),
+                )
+                .with(Series::dashed("", vec![(0.0, -edge_m), (x_end, -edge_m)]).with_color(7))
+                .with(Series::markers(outcome.name(), vec![(last.x_m, last.y_m)]));
+            yaw = yaw.with(Series::markers(
+                outcome.name(),
+                vec![(last.time_s, last.yaw_deg)],
+            ));
+        }
+    }
     let a = &out.summary.authority;
     let v_max = h
         .iter()

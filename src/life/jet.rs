@@ -10,7 +10,7 @@ use crate::phm::{
     LifeModel, MonteCarloConfig, ParticleFilter, PhmModel, PrognosticMetrics, RulDistribution,
     RulPrediction, TreadGauge, WearDistribution, DEFAULT_MAX_LANDINGS,
 };
-use crate::sim::IntegrationMethod;
+use crate::sim::{IntegrationMethod, Outcome, OutcomeDetail};
 use crate::wear::TreadParams;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -186,6 +186,159 @@ pub struct OperatorRul {
     pub phm: RulFigures,
     /// (mean_PHM − mean_sim)/mean_sim·100, %.
     pub phm_error_pct: f64,
+    /// The simulation's RUL with the removals by incident: the tire leaves at its wear-out or
+    /// at the first incident, whichever comes first.
+    pub with_incidents: IncidentRul,
+}
+
+/// The RUL of a new tire when incidents remove it too (docs/phm.md, "Incidents").
+///
+/// Each landing of class c is an incident with the class's simulated incident probability
+/// p_c, independently of the wear; a landing of the mix is one with q = Σ_c share_c·p_c. For a
+/// wear-out after w landings (a Monte Carlo sample of the wear-only life), the removal comes
+/// at min(w, N_i) with N_i geometric of parameter q, so E\[min(w, N_i)\] = (1 − (1 − q)^w)/q,
+/// averaged over the wear-out samples.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct IncidentRul {
+    /// Incident probability per landing of the mix, per 1,000 landings.
+    pub incident_rate_per_1000: f64,
+    /// Mean landings to removal (wear-out or incident).
+    pub mean_landings: f64,
+    /// Probability that an incident removes the tire before it wears out.
+    pub removed_by_incident_probability: f64,
+}
+
+impl IncidentRul {
+    fn new(q: f64, wear_out_landings: &[u64]) -> Self {
+        let n = wear_out_landings.len().max(1) as f64;
+        let (mut mean, mut p) = (0.0, 0.0);
+        for &w in wear_out_landings {
+            let w = w as f64;
+            let survive = (1.0 - q).powf(w);
+            mean += if q > 0.0 { (1.0 - survive) / q } else { w };
+            p += 1.0 - (1.0 - q).powf((w - 1.0).max(0.0));
+        }
+        Self {
+            incident_rate_per_1000: 1e3 * q,
+            mean_landings: mean / n,
+            removed_by_incident_probability: p / n,
+        }
+    }
+}
+
+/// One incident: a simulated landing that ended in a terminal outcome (docs/model.md §9.1).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Incident {
+    /// Condition class.
+    pub condition: LandingCondition,
+    /// Scenario name.
+    pub scenario: String,
+    /// The terminal outcome.
+    pub outcome: Outcome,
+    /// When, s.
+    pub time_s: f64,
+    /// The value that tripped it.
+    pub detail: OutcomeDetail,
+}
+
+/// Incidents of one condition class.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ConditionIncidents {
+    /// Condition class.
+    pub condition: LandingCondition,
+    /// Simulated landings of the class.
+    pub landings: usize,
+    /// Of which incidents.
+    pub incidents: usize,
+    /// incidents / landings per 1,000 landings.
+    pub rate_per_1000: f64,
+}
+
+/// How many incidents ended with one outcome.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct OutcomeCount {
+    /// The terminal outcome.
+    pub outcome: Outcome,
+    /// Number of simulated landings that ended with it.
+    pub count: usize,
+}
+
+/// The incidents of the simulated landings: counts and rates, by condition and by outcome.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct IncidentReport {
+    /// Simulated landings.
+    pub landings: usize,
+    /// Of which incidents.
+    pub total: usize,
+    /// total / landings per 1,000 landings (over the simulated set, not weighted by the mix).
+    pub rate_per_1000: f64,
+    /// Per 1,000 landings of the operator's mix: Σ_c share_c·(incidents_c/landings_c)·1,000.
+    pub mix_rate_per_1000: f64,
+    /// Per condition class, in [`LIFE_CONDITIONS`] order.
+    pub by_condition: Vec<ConditionIncidents>,
+    /// Per terminal outcome (every one, zero counts included).
+    pub by_outcome: Vec<OutcomeCount>,
+    /// Every incident, in landing order.
+    pub list: Vec<Incident>,
+}
+
+fn per_1000(n: usize, of: usize) -> f64 {
+    if of == 0 {
+        0.0
+    } else {
+        1e3 * n as f64 / of as f64
+    }
+}
+
+/// The incidents of a set of simulated landings, with the mix's rate.
+pub fn incidents(landings: &[LandingOutcome], mix: &LandingMix) -> IncidentReport {
+    let by_condition: Vec<ConditionIncidents> = LIFE_CONDITIONS
+        .iter()
+        .map(|&c| {
+            let of: Vec<&LandingOutcome> = landings.iter().filter(|l| l.condition == c).collect();
+            let n = of.iter().filter(|l| l.is_incident()).count();
+            ConditionIncidents {
+                condition: c,
+                landings: of.len(),
+                incidents: n,
+                rate_per_1000: per_1000(n, of.len()),
+            }
+        })
+        .collect();
+    let list: Vec<Incident> = landings
+        .iter()
+        .filter(|l| l.is_incident())
+        .map(|l| Incident {
+            condition: l.condition,
+            scenario: l.scenario.clone(),
+            outcome: l.outcome,
+            time_s: l.outcome_time_s,
+            detail: l.outcome_detail.clone(),
+        })
+        .collect();
+    IncidentReport {
+        landings: landings.len(),
+        total: list.len(),
+        rate_per_1000: per_1000(list.len(), landings.len()),
+        mix_rate_per_1000: mix_incident_probability(&by_condition, mix) * 1e3,
+        by_outcome: Outcome::TERMINAL
+            .iter()
+            .map(|&o| OutcomeCount {
+                outcome: o,
+                count: list.iter().filter(|i| i.outcome == o).count(),
+            })
+            .collect(),
+        by_condition,
+        list,
+    }
+}
+
+/// q = Σ_c share_c·p_c, the incident probability of one landing of the mix.
+fn mix_incident_probability(by_condition: &[ConditionIncidents], mix: &LandingMix) -> f64 {
+    by_condition
+        .iter()
+        .map(|c| mix.share_of(c.condition) * c.rate_per_1000 / 1e3)
+        .sum()
 }
 
 /// Per-class wear of the simulated landings (both main tires pooled).
@@ -266,6 +419,9 @@ pub struct LifeReport {
     pub removals: Vec<u64>,
     /// The maintenance checks of the first tire life.
     pub checks: Vec<CheckRow>,
+    /// The simulated landings that ended in a terminal outcome: not wear samples, they remove
+    /// the tire ([`OperatorRul::with_incidents`]).
+    pub incidents: IncidentReport,
     /// Saxena metrics of the checks' mean RUL against the true RUL (`None` without a check).
     pub check_metrics: Option<PrognosticMetrics>,
     /// Monte Carlo landings to removal of the operator's mix, simulation (for the CDF plot).
@@ -288,11 +444,12 @@ impl LifeReport {
     }
 }
 
-/// (physical, PHM) wear per landing and tire of one class, both main tires pooled.
+/// (physical, PHM) wear per landing and tire of one class, both main tires pooled: only the
+/// landings that ended `stopped` (an incident's wear is not a roll-out's, docs/phm.md).
 fn class_pairs(landings: &[LandingOutcome], condition: LandingCondition) -> Vec<(f64, f64)> {
     landings
         .iter()
-        .filter(|l| l.condition == condition)
+        .filter(|l| l.condition == condition && l.outcome == Outcome::Stopped)
         .flat_map(|l| {
             let (p, e) = (l.physical_worn_m3, l.phm_worn_m3());
             [(p.left, e.left), (p.right, e.right)]
@@ -355,6 +512,8 @@ pub fn jet_life(config: &LifeConfig, landings: &[LandingOutcome]) -> Result<Life
         pairs.push((c, p));
     }
 
+    let incident_report = incidents(landings, &config.mix);
+
     // RUL distributions per operator and source.
     let mc = MonteCarloConfig::new(config.monte_carlo_samples, config.seed);
     let new_tire = InitialWorn::Known { worn_m3: 0.0 };
@@ -371,6 +530,8 @@ pub fn jet_life(config: &LifeConfig, landings: &[LandingOutcome]) -> Result<Life
         let dp = phm.monte_carlo(new_tire, &mc)?;
         let simulation = RulFigures::new(sim.expected_rul_landings(0.0)?, &ds);
         let phm_fig = RulFigures::new(phm.expected_rul_landings(0.0)?, &dp);
+        let q = mix_incident_probability(&incident_report.by_condition, &mix);
+        let with_incidents = IncidentRul::new(q, &ds.landings);
         if operators.is_empty() {
             distributions = (ds.landings, dp.landings);
         }
@@ -380,6 +541,7 @@ pub fn jet_life(config: &LifeConfig, landings: &[LandingOutcome]) -> Result<Life
             phm_error_pct: pct(phm_fig.mean, simulation.mean),
             simulation,
             phm: phm_fig,
+            with_incidents,
         });
     }
 
@@ -513,6 +675,7 @@ pub fn jet_life(config: &LifeConfig, landings: &[LandingOutcome]) -> Result<Life
         sequence,
         removals,
         checks,
+        incidents: incident_report,
         check_metrics,
         distribution_simulation: distributions.0,
         distribution_phm: distributions.1,

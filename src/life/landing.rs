@@ -4,7 +4,7 @@
 use super::recorder::{FlightDataRecorder, LEFT, RIGHT};
 use super::LifeError;
 use crate::phm::{LandingCondition, PhmModel, TireEstimate};
-use crate::sim::{simulate_observed, PerWheel, RunOutput, Scenario};
+use crate::sim::{simulate_observed, Outcome, OutcomeDetail, PerWheel, RunOutput, Scenario};
 use serde::Serialize;
 
 /// What one simulated landing gives the jet life.
@@ -28,9 +28,21 @@ pub struct LandingOutcome {
     pub time_s: f64,
     /// Roll-out path, m.
     pub path_m: f64,
+    /// How the landing ended (docs/model.md §9.1). Only `stopped` landings are wear samples;
+    /// a terminal outcome is an incident that removes the tire (docs/phm.md, "Incidents").
+    pub outcome: Outcome,
+    /// When the outcome was decided, s.
+    pub outcome_time_s: f64,
+    /// The value that decided it.
+    pub outcome_detail: OutcomeDetail,
 }
 
 impl LandingOutcome {
+    /// Whether the landing is an incident: it ended in a terminal outcome.
+    pub fn is_incident(&self) -> bool {
+        self.outcome.is_terminal()
+    }
+
     /// PHM worn volume per main tire, m³.
     pub fn phm_worn_m3(&self) -> PerWheel {
         PerWheel {
@@ -117,5 +129,8 @@ pub fn simulate_landing(
         phm_right,
         time_s: run.summary.time_s,
         path_m: run.summary.path_m,
+        outcome: run.summary.outcome,
+        outcome_time_s: run.summary.outcome_time_s,
+        outcome_detail: run.summary.outcome_detail,
     })
 }

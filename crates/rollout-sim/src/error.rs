@@ -105,4 +105,43 @@ pub enum SimError {
         /// Which part of the state: `rigid body`, `nose gear leg`, `left main wheel`, ...
         subsystem: &'static str,
     },
+    /// The energy audit did not close: the mechanical energy lost differs from the work
+    /// ledger (dissipations, aerodynamic and thrust work) by more than the allowed fraction
+    /// of the initial energy (docs/model.md §9.1: 1 %). The run is not a result.
+    #[error(
+        "energy audit failed at t = {time_s:.4} s: the energy books do not close, residual {residual_j:.1} J \
+         is {:.2} % of the initial energy {initial_energy_j:.1} J (allowed {:.2} %)",
+        100.0 * residual_j.abs() / initial_energy_j.abs().max(f64::MIN_POSITIVE),
+        100.0 * allowed_fraction
+    )]
+    EnergyAudit {
+        /// Simulated time at which the residual first exceeded the limit, s.
+        time_s: f64,
+        /// Energy-balance residual (see `Work::residual_j`), J.
+        residual_j: f64,
+        /// Mechanical energy at touchdown, J.
+        initial_energy_j: f64,
+        /// The allowed |residual| as a fraction of the initial energy.
+        allowed_fraction: f64,
+    },
+}
+
+impl SimError {
+    /// The subsystem the error is about: the state part for a blow-up, `energy audit` for the
+    /// audit, `scenario` for an invalid scenario.
+    pub fn subsystem(&self) -> &'static str {
+        match self {
+            Self::Scenario(_) => "scenario",
+            Self::NonFinite { subsystem, .. } => subsystem,
+            Self::EnergyAudit { .. } => "energy audit",
+        }
+    }
+
+    /// Simulated time of the failure, s (`None` for an invalid scenario).
+    pub fn time_s(&self) -> Option<f64> {
+        match self {
+            Self::Scenario(_) => None,
+            Self::NonFinite { time_s, .. } | Self::EnergyAudit { time_s, .. } => Some(*time_s),
+        }
+    }
 }

@@ -1,5 +1,6 @@
 //! Discrete events of a roll-out, detected between integration steps, with their times.
 
+use crate::outcome::Outcome;
 use serde::Serialize;
 use std::fmt;
 
@@ -30,6 +31,8 @@ pub enum StopReason {
     TaxiSpeed,
     /// The time cap was reached.
     TimeCap,
+    /// A terminal outcome ended the run (docs/model.md §9.1).
+    TerminalOutcome,
 }
 
 /// What happened.
@@ -68,6 +71,16 @@ pub enum EventKind {
         /// Which wheel.
         wheel: MainWheel,
     },
+    /// A terminal outcome (docs/model.md §9.1): the landing stopped being a roll-out. Only the
+    /// first one is reported.
+    TerminalOutcome {
+        /// Which outcome.
+        outcome: Outcome,
+        /// The value that tripped it (unit of the outcome's detail: m, deg, s or N).
+        value: f64,
+        /// The threshold it crossed.
+        threshold: f64,
+    },
     /// End of the run.
     Stop {
         /// Why.
@@ -101,7 +114,16 @@ impl fmt::Display for Event {
             EventKind::CorridorReentry => write!(f, "back inside the corridor"),
             EventKind::WheelLocked { wheel } => write!(f, "{wheel} main wheel locked"),
             EventKind::WheelUnlocked { wheel } => write!(f, "{wheel} main wheel unlocked"),
+            EventKind::TerminalOutcome {
+                outcome,
+                value,
+                threshold,
+            } => write!(
+                f,
+                "TERMINAL OUTCOME {outcome}: {value:.4} beyond {threshold:.4}"
+            ),
             EventKind::Stop { reason } => match reason {
+                StopReason::TerminalOutcome => write!(f, "stop: terminal outcome"),
                 StopReason::TaxiSpeed => write!(f, "stop: taxi speed reached"),
                 StopReason::TimeCap => write!(f, "stop: time cap reached"),
             },

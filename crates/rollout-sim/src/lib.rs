@@ -129,6 +129,7 @@ mod gust;
 mod integrator;
 mod metrics;
 mod model;
+mod outcome;
 mod recorder;
 mod rigid_body;
 mod scenario;
@@ -155,6 +156,12 @@ pub use integrator::{
 };
 pub use metrics::{Authorities, AxisMoments, AxisRatios, PerWheel, Summary, Work};
 pub use model::{ContactOutput, HeldCommands, ModelOutputs, Vehicle};
+pub use outcome::{
+    ContactSnapshot, Outcome, OutcomeDetail, OutcomeEvent, OutcomeMonitor, OutcomeParams,
+    OutcomeSnapshot, ENERGY_AUDIT_FRACTION, GROUND_LOOP_HEADING_DEG, HALF_SPAN_M, LIFT_OFF_TIME_S,
+    MAIN_GEAR_LIMIT_LOAD_N, NOSE_GEAR_LIMIT_LOAD_N, RUNWAY_WIDTH_M, WINGTIP_BANK_DEG,
+    WINGTIP_CLEARANCE_M,
+};
 pub use recorder::{HistoryRecorder, NoObserver, Observer, Sample};
 pub use rigid_body::{rigid_body_derivative, Attitude, MassProperties, RigidBodyState};
 pub use scenario::{

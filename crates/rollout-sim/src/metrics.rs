@@ -2,6 +2,7 @@
 //! step by step while the run goes, so nothing has to be stored.
 
 use crate::events::StopReason;
+use crate::outcome::{Outcome, OutcomeDetail};
 use crate::state::WorkLedger;
 use crate::tread::{PerTire, TireWear};
 use serde::Serialize;
@@ -78,6 +79,13 @@ pub struct Summary {
     pub time_s: f64,
     /// Why the run ended.
     pub stop_reason: StopReason,
+    /// How the run ended (docs/model.md §9.1): `stopped`, `time-cap` or the first terminal
+    /// outcome (`failed` only in a campaign row whose simulation returned an error).
+    pub outcome: Outcome,
+    /// When the outcome was decided, s.
+    pub outcome_time_s: f64,
+    /// The value that decided it and its threshold.
+    pub outcome_detail: OutcomeDetail,
     /// Ground speed at the end, m/s.
     pub final_speed_m_s: f64,
     /// Lateral offset y at the end, m.
@@ -162,5 +170,67 @@ impl Work {
                 + self.gear_dissipation_j
                 - self.aero_j
                 - self.thrust_j)
+    }
+}
+
+impl Summary {
+    /// Whether the metrics are those of a roll-out that ended normally (`stopped` or
+    /// `time-cap`); a terminal or failed run's metrics must be marked, never averaged with
+    /// them (docs/campaigns.md).
+    pub fn is_normal(&self) -> bool {
+        self.outcome.is_normal()
+    }
+
+    /// The row of a run that could not be completed: outcome `failed`, the error as its
+    /// detail, every metric NaN (so that it cannot enter an average unnoticed).
+    pub fn failed(scenario: &str, error: &crate::error::SimError) -> Self {
+        let nan = f64::NAN;
+        let wheels = PerWheel {
+            left: nan,
+            right: nan,
+        };
+        Self {
+            scenario: scenario.to_owned(),
+            max_yaw_deg: nan,
+            max_lateral_m: nan,
+            path_m: nan,
+            time_s: error.time_s().unwrap_or(nan),
+            stop_reason: StopReason::TerminalOutcome,
+            outcome: Outcome::Failed,
+            outcome_time_s: error.time_s().unwrap_or(nan),
+            outcome_detail: OutcomeDetail {
+                quantity: error.to_string(),
+                value: nan,
+                threshold: nan,
+                unit: "",
+            },
+            final_speed_m_s: nan,
+            final_lateral_m: nan,
+            locked_wheel_time_s: wheels,
+            max_locked_wheel_time_s: nan,
+            corridor_excursion: false,
+            corridor_exit_time_s: None,
+            corridor_half_width_m: nan,
+            peak_yaw_moment: AxisMoments {
+                rudder_nm: nan,
+                steering_nm: nan,
+                differential_brakes_nm: nan,
+                passive_brakes_nm: nan,
+            },
+            peak_nondimensional_yaw_moment: AxisRatios {
+                rudder: nan,
+                steering: nan,
+                differential_brakes: nan,
+                passive_brakes: nan,
+            },
+            authority: Authorities::default(),
+            max_steering_deg: nan,
+            peak_brake_pressure_pa: wheels,
+            mean_braking_slip: wheels,
+            failure_time_s: None,
+            standby_activation_time_s: None,
+            work: Work::default(),
+            tires: None,
+        }
     }
 }

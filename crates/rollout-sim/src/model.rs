@@ -99,6 +99,9 @@ pub struct ContactOutput {
     pub force_body_n: Vec3,
     /// Brake torque actually applied, N·m (main wheels).
     pub brake_torque_nm: f64,
+    /// Contact point on the runway (runway axes, from the runway origin), m: where the strut
+    /// axis meets the runway, at the current half-track on the main legs.
+    pub contact_runway_m: Vec3,
 }
 
 /// Everything the model computes at one evaluation that the recorder and metrics need.
@@ -265,6 +268,7 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
                 fy_n: fy,
                 force_body_n: f_body,
                 brake_torque_nm: 0.0,
+                contact_runway_m: s.body.position_runway_m + att.body_to_runway(contact),
             },
             contact,
             rolling_moment,

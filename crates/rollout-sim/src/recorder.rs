@@ -121,6 +121,12 @@ sample! {
     half_track_left_m,
     /// Right main half-track, m.
     half_track_right_m,
+    /// Nose contact point's lateral position on the runway (runway y), m.
+    contact_y_nose_m,
+    /// Left main contact point's lateral position on the runway (runway y), m.
+    contact_y_left_m,
+    /// Right main contact point's lateral position on the runway (runway y), m.
+    contact_y_right_m,
     /// Thrust, N.
     thrust_n,
     /// Rudder yaw moment (aerodynamic moment from δr), N·m.

@@ -11,6 +11,7 @@ use crate::aircraft::{AircraftParams, Environment};
 use crate::error::{check_range, ScenarioError};
 use crate::gust::Gust;
 use crate::integrator::{steps_per_period, IntegrationMethod, IntegratorSettings};
+use crate::outcome::OutcomeParams;
 use crate::thrust::ThrustSettings;
 use crate::tread::TreadSettings;
 use rollout_brakes::AntiskidParams;
@@ -388,6 +389,9 @@ pub struct Scenario {
     pub metrics: MetricSettings,
     /// Tread heat and wear of the three tires (on by default, ambient 15 °C).
     pub tread: TreadSettings,
+    /// Thresholds of the terminal run outcomes (docs/model.md §9.1): runway width, ground
+    /// loop, wingtip strike, lift-off, gear limit loads.
+    pub outcomes: OutcomeParams,
 }
 
 impl Default for Scenario {
@@ -423,6 +427,7 @@ impl Scenario {
             recorder: RecorderSettings::default(),
             metrics: MetricSettings::default(),
             tread: TreadSettings::default(),
+            outcomes: OutcomeParams::default(),
         }
     }
 
@@ -604,6 +609,7 @@ impl Scenario {
             0.01,
             0.5,
         )?;
-        self.tread.validate("tread")
+        self.tread.validate("tread")?;
+        self.outcomes.validate("outcomes")
     }
 }

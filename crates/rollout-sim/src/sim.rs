@@ -9,7 +9,11 @@ use crate::events::{Event, EventKind, MainWheel, StopReason};
 use crate::fast::{aircraft_error_norm, FastStepper};
 use crate::integrator::{rk4_step, steps_per_period, IntegrationMethod};
 use crate::metrics::{Authorities, AxisMoments, AxisRatios, PerWheel, Summary, Work};
-use crate::model::{HeldCommands, ModelOutputs, Vehicle};
+use crate::model::{ContactOutput, HeldCommands, ModelOutputs, Vehicle};
+use crate::outcome::{
+    ContactSnapshot, Outcome, OutcomeDetail, OutcomeEvent, OutcomeMonitor, OutcomeSnapshot,
+    ENERGY_AUDIT_FRACTION,
+};
 use crate::recorder::{HistoryRecorder, Observer, Sample};
 use crate::rigid_body::{Attitude, MassProperties, RigidBodyState};
 use crate::scenario::{Failure, InitialGear, InitialWheelSpin, NoseWheelMode, Scenario};
@@ -329,6 +333,18 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
     let mut initial_energy: Option<f64> = None;
     let brakes_on_s = sc.braking.brakes_on_s;
     let mut tread_tracker = TreadTracker::new(&state.tread);
+    let mut monitor = OutcomeMonitor::new(&sc.outcomes);
+    let mut terminal: Option<OutcomeEvent> = None;
+    let limits = [
+        (
+            sc.gear.nose.strut.max_stroke_m,
+            sc.outcomes.nose_gear_limit_load_n,
+        ),
+        (
+            right_leg.strut.max_stroke_m,
+            sc.outcomes.main_gear_limit_load_n,
+        ),
+    ];
 
     let mut k: u64 = 0;
     let stop_reason;
@@ -432,7 +448,35 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
             }
         };
         let db_active = commands.is_some_and(|c| c.active_axes.differential_brakes);
-        initial_energy.get_or_insert(out.mechanical_energy_j);
+        let e0 = *initial_energy.get_or_insert(out.mechanical_energy_j);
+
+        // Once per controller period: the energy audit and the run outcome (docs/model.md §9.1).
+        if k.is_multiple_of(ctrl_steps) {
+            audit_energy(t, e0, out.mechanical_energy_j, &state.work)?;
+            if terminal.is_none() {
+                let snapshot = contact_snapshots(&out, limits);
+                if let Some(e) = monitor.update(&OutcomeSnapshot {
+                    time_s: t,
+                    heading_rad: state.body.euler_rad.z,
+                    bank_rad: state.body.euler_rad.x,
+                    contacts: &snapshot,
+                }) {
+                    lp.event(
+                        t,
+                        EventKind::TerminalOutcome {
+                            outcome: e.outcome,
+                            value: e.detail.value,
+                            threshold: e.detail.threshold,
+                        },
+                    );
+                    terminal = Some(e);
+                    if !sc.outcomes.continue_after_terminal {
+                        stop_reason = StopReason::TerminalOutcome;
+                        break;
+                    }
+                }
+            }
+        }
 
         // Metrics at (t, state).
         let y = state.body.position_runway_m.y;
@@ -548,6 +592,30 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
     // Final instant.
     let t_end = k as f64 * h;
     let (_, out) = vehicle.derivative(t_end, &state, &held);
+    let e0 = initial_energy.unwrap_or(out.mechanical_energy_j);
+    audit_energy(t_end, e0, out.mechanical_energy_j, &state.work)?;
+    let outcome = terminal.unwrap_or_else(|| match stop_reason {
+        StopReason::TimeCap => OutcomeEvent {
+            outcome: Outcome::TimeCap,
+            time_s: t_end,
+            detail: OutcomeDetail {
+                quantity: "time".to_owned(),
+                value: t_end,
+                threshold: sc.stop.time_cap_s,
+                unit: "s",
+            },
+        },
+        _ => OutcomeEvent {
+            outcome: Outcome::Stopped,
+            time_s: t_end,
+            detail: OutcomeDetail {
+                quantity: "ground speed".to_owned(),
+                value: state.body.ground_speed_m_s(),
+                threshold: sc.stop.speed_m_s,
+                unit: "m/s",
+            },
+        },
+    });
     let y = state.body.position_runway_m.y;
     max_yaw = max_yaw.max(state.body.euler_rad.z.abs());
     max_lat = max_lat.max(y.abs());
@@ -592,6 +660,9 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
         path_m: state.body.position_runway_m.x,
         time_s: t_end,
         stop_reason,
+        outcome: outcome.outcome,
+        outcome_time_s: outcome.time_s,
+        outcome_detail: outcome.detail,
         final_speed_m_s: state.body.ground_speed_m_s(),
         final_lateral_m: y,
         max_locked_wheel_time_s: locked.max(),
@@ -613,17 +684,49 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
         },
         failure_time_s: schedule.map(|f| f.time_s).filter(|_| failure_seen),
         standby_activation_time_s: controller.standby_activation_time_s(),
-        work: Work::new(
-            initial_energy.unwrap_or(out.mechanical_energy_j),
-            out.mechanical_energy_j,
-            &state.work,
-        ),
+        work: Work::new(e0, out.mechanical_energy_j, &state.work),
         tires: sc
             .tread
             .enabled
             .then(|| tread_tracker.summary(&state.tread, &sc.tread)),
     };
     Ok((summary, state))
+}
+
+/// Fails the run if its energy books do not close (docs/model.md §9.1): |residual| beyond
+/// [`ENERGY_AUDIT_FRACTION`] of the initial energy `e0_j`, or a non-finite residual.
+fn audit_energy(t: f64, e0_j: f64, energy_j: f64, ledger: &WorkLedger) -> Result<(), SimError> {
+    let residual = Work::new(e0_j, energy_j, ledger).residual_j();
+    if residual.abs() <= ENERGY_AUDIT_FRACTION * e0_j.abs() {
+        return Ok(());
+    }
+    Err(SimError::EnergyAudit {
+        time_s: t,
+        residual_j: residual,
+        initial_energy_j: e0_j,
+        allowed_fraction: ENERGY_AUDIT_FRACTION,
+    })
+}
+
+/// The outcome monitor's view of the three contacts; `limits` is (max stroke, limit load) of
+/// the nose and of the main legs.
+fn contact_snapshots(out: &ModelOutputs, limits: [(f64, f64); 2]) -> [ContactSnapshot<'static>; 3] {
+    let snap = |name, main_gear, c: &ContactOutput, (max_stroke_m, limit_load_n): (f64, f64)| {
+        ContactSnapshot {
+            name,
+            main_gear,
+            lateral_runway_m: c.contact_runway_m.y,
+            load_n: c.load_n,
+            stroke_m: c.stroke_m,
+            max_stroke_m,
+            limit_load_n,
+        }
+    };
+    [
+        snap("nose", false, &out.nose, limits[0]),
+        snap("left main", true, &out.main.left, limits[1]),
+        snap("right main", true, &out.main.right, limits[1]),
+    ]
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -688,6 +791,9 @@ fn make_sample(
         stroke_right_m: r.stroke_m,
         half_track_left_m: l.half_track_m,
         half_track_right_m: r.half_track_m,
+        contact_y_nose_m: o.nose.contact_runway_m.y,
+        contact_y_left_m: l.contact_runway_m.y,
+        contact_y_right_m: r.contact_runway_m.y,
         thrust_n: o.thrust_n,
         yaw_moment_rudder_nm: o.aero.rudder_yaw_moment_nm,
         yaw_moment_steering_nm: o.steering_yaw_moment_nm,

@@ -21,7 +21,10 @@ use rollout_sim::campaign::directional::{
 use rollout_sim::{rudder_authority_nm, Sample, Summary};
 
 /// Metric columns shared by every campaign CSV (units in the names).
-const METRIC_COLUMNS: [&str; 14] = [
+const METRIC_COLUMNS: [&str; 17] = [
+    "outcome",
+    "outcome_time_s",
+    "outcome_detail",
     "max_yaw_deg",
     "max_lateral_m",
     "path_m",
@@ -42,6 +45,10 @@ fn metric_cells(s: &Summary) -> Vec<String> {
     let m = &s.peak_yaw_moment;
     let r = &s.peak_nondimensional_yaw_moment;
     vec![
+        s.outcome.to_string(),
+        format!("{:.3}", s.outcome_time_s),
+        // The detail may hold an error message: keep CSV cells free of separators.
+        s.outcome_detail.to_string().replace([',', '\n'], ";"),
         format!("{:.3}", s.max_yaw_deg),
         format!("{:.3}", s.max_lateral_m),
         format!("{:.1}", s.path_m),
@@ -101,10 +108,22 @@ fn report_table(runs: &[CampaignRun], with_latency: bool) -> Table {
         "locked wheel [s]",
         "M_DB/M_DB,max",
         "corridor",
+        "outcome",
     ]);
     let mut t = Table::new(header);
     for r in runs {
         let s = &r.summary;
+        // docs/campaigns.md: a terminal run's metrics are marked (they end at the event, they
+        // are not a roll-out's); a failed run has none.
+        let mark = |v: String| {
+            if s.outcome.is_terminal() {
+                format!("{v} †")
+            } else if s.outcome.is_normal() {
+                v
+            } else {
+                "-".to_owned()
+            }
+        };
         let mut row = vec![
             r.condition.runway.name().to_owned(),
             r.condition.gust.name().to_owned(),
@@ -114,19 +133,24 @@ fn report_table(runs: &[CampaignRun], with_latency: bool) -> Table {
             row.push(latency_label(r.failure));
         }
         row.extend([
-            format!("{:.2}", s.max_yaw_deg),
-            format!("{:.2}", s.max_lateral_m),
-            format!("{:.0}", s.path_m),
-            format!("{:.1}", s.time_s),
-            format!("{:.2}", s.max_locked_wheel_time_s),
-            format!(
+            mark(format!("{:.2}", s.max_yaw_deg)),
+            mark(format!("{:.2}", s.max_lateral_m)),
+            mark(format!("{:.0}", s.path_m)),
+            mark(format!("{:.1}", s.time_s)),
+            mark(format!("{:.2}", s.max_locked_wheel_time_s)),
+            mark(format!(
                 "{:.2}",
                 s.peak_nondimensional_yaw_moment.differential_brakes
-            ),
+            )),
             if s.corridor_excursion {
                 "left".to_owned()
             } else {
                 "kept".to_owned()
+            },
+            if s.outcome.is_normal() {
+                s.outcome.to_string()
+            } else {
+                format!("{} at {:.2} s", s.outcome, s.outcome_time_s)
             },
         ]);
         t.push(row);
@@ -190,6 +214,39 @@ fn trajectory_chart(
     chart
 }
 
+/// The notes under a report table: what † means, and the error of every failed run.
+fn outcome_notes(runs: &[CampaignRun]) -> String {
+    let mut notes = String::new();
+    if runs.iter().any(|r| r.summary.outcome.is_terminal()) {
+        notes.push_str(
+            "\n† the run ended in a terminal outcome (docs/model.md §9.1): its metrics end at the \
+             event and are not those of a roll-out.\n",
+        );
+    }
+    for r in runs {
+        if let Some(e) = &r.error {
+            notes.push_str(&format!("\nfailed: {}: {e}\n", r.summary.scenario));
+        }
+    }
+    notes
+}
+
+/// Writes a run table's CSV and its Markdown report with the outcome notes.
+fn write_run_tables(
+    out: &mut OutputDir,
+    name: &str,
+    csv: &Table,
+    md: &Table,
+    runs: &[CampaignRun],
+) -> Result<(), CliError> {
+    out.write(&format!("{name}.csv"), csv.to_csv())?;
+    out.write(
+        &format!("{name}.md"),
+        format!("{}{}", md.to_markdown(), outcome_notes(runs)),
+    )?;
+    Ok(())
+}
+
 fn write_tables(out: &mut OutputDir, name: &str, csv: &Table, md: &Table) -> Result<(), CliError> {
     out.write(&format!("{name}.csv"), csv.to_csv())?;
     out.write(&format!("{name}.md"), md.to_markdown())?;
@@ -212,8 +269,9 @@ pub fn authority(ctx: &Context) -> Result<(), CliError> {
     let csv = runs_table(&runs, false);
     let md = report_table(&runs, false);
     println!(
-        "C1 — command-axis authority (all three axes active)\n{}",
-        md.to_text()
+        "C1 — command-axis authority (all three axes active)\n{}{}",
+        md.to_text(),
+        outcome_notes(&runs)
     );
 
     let mut charts = Vec::new();
@@ -276,7 +334,7 @@ pub fn authority(ctx: &Context) -> Result<(), CliError> {
         );
     }
     let mut out = OutputDir::create(&ctx.campaign_dir("authority"))?;
-    write_tables(&mut out, "authority", &csv, &md)?;
+    write_run_tables(&mut out, "authority", &csv, &md, &runs)?;
     out.write("authority_yaw_moment_vs_speed.svg", panels_svg(&charts, 2)?)?;
     commit(out)
 }
@@ -288,8 +346,9 @@ pub fn commands(ctx: &Context) -> Result<(), CliError> {
     let csv = runs_table(&runs, false);
     let md = report_table(&runs, false);
     println!(
-        "C2 — single and combined command axes (R capped at 20 s)\n{}",
-        md.to_text()
+        "C2 — single and combined command axes (R capped at 20 s)\n{}{}",
+        md.to_text(),
+        outcome_notes(&runs)
     );
     let calibration: Vec<Summary> = runs
         .iter()
@@ -341,7 +400,7 @@ pub fn commands(ctx: &Context) -> Result<(), CliError> {
     );
 
     let mut out = OutputDir::create(&ctx.campaign_dir("commands"))?;
-    write_tables(&mut out, "commands", &csv, &md)?;
+    write_run_tables(&mut out, "commands", &csv, &md, &runs)?;
     write_tables(&mut out, "sensitivity", &sens_csv, &sens_md)?;
     out.write("calibration.md", &cal)?;
     out.write(
@@ -403,8 +462,9 @@ pub fn latency(ctx: &Context) -> Result<(), CliError> {
     let csv = runs_table(&runs, true);
     let md = report_table(&runs, true);
     println!(
-        "C3 — steering jam at t_f, stand-by differential brakes after t_l (constant gust)\n{}",
-        md.to_text()
+        "C3 — steering jam at t_f, stand-by differential brakes after t_l (constant gust)\n{}{}",
+        md.to_text(),
+        outcome_notes(&runs)
     );
     let mut steering = Vec::new();
     let mut moment = Vec::new();
@@ -472,7 +532,7 @@ pub fn latency(ctx: &Context) -> Result<(), CliError> {
         });
     }
     let mut out = OutputDir::create(&ctx.campaign_dir("latency"))?;
-    write_tables(&mut out, "latency", &csv, &md)?;
+    write_run_tables(&mut out, "latency", &csv, &md, &runs)?;
     out.write("latency_steering_angle.svg", panels_svg(&steering, 2)?)?;
     out.write("latency_yaw_moment.svg", panels_svg(&moment, 2)?)?;
     out.write("latency_trajectories.svg", panels_svg(&traj, 2)?)?;

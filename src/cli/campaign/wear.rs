@@ -41,10 +41,11 @@ fn progress_bar(len: usize) -> ProgressBar {
 
 /// The full CSV table (every column of [`WearRow::COLUMNS`]).
 fn csv_table(rows: &[WearRow]) -> Table {
-    let mut t = Table::new(WearRow::COLUMNS);
+    let mut t = Table::new(WearRow::COLUMNS.iter().copied().chain(["outcome"]));
     for r in rows {
         let mut cells: Vec<String> = r.labels().iter().map(|s| (*s).to_owned()).collect();
         cells.extend(r.values().iter().map(|v| format!("{v:.6}")));
+        cells.push(r.outcome.to_string());
         t.push(cells);
     }
     t
@@ -63,19 +64,29 @@ fn report_table(rows: &[WearRow]) -> Table {
         "heat in [kJ]",
         "slid [m]",
         "locked [s]",
+        "outcome",
     ]);
     for r in rows {
+        // docs/campaigns.md: a terminal run's figures are marked (they end at the event).
+        let m = |v: String| {
+            if r.outcome.is_terminal() {
+                format!("{v} †")
+            } else {
+                v
+            }
+        };
         t.push([
             r.runway.to_owned(),
             r.scenario.to_owned(),
             r.tire.to_owned(),
-            format!("{:.3}", r.worn_volume_cm3),
-            format!("{:.1}", r.peak_temperature_c),
-            format!("{:.3}", r.peak_time_s),
-            format!("{:.4}", r.flat_spot_depth_mm),
-            format!("{:.1}", r.heat_into_tire_kj),
-            format!("{:.1}", r.sliding_distance_m),
-            format!("{:.3}", r.locked_time_s),
+            m(format!("{:.3}", r.worn_volume_cm3)),
+            m(format!("{:.1}", r.peak_temperature_c)),
+            m(format!("{:.3}", r.peak_time_s)),
+            m(format!("{:.4}", r.flat_spot_depth_mm)),
+            m(format!("{:.1}", r.heat_into_tire_kj)),
+            m(format!("{:.1}", r.sliding_distance_m)),
+            m(format!("{:.3}", r.locked_time_s)),
+            r.outcome.to_string(),
         ]);
     }
     t

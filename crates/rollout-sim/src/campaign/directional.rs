@@ -27,6 +27,7 @@ use super::par_map;
 use crate::error::SimError;
 use crate::gust::Gust;
 use crate::metrics::Summary;
+use crate::outcome::Outcome;
 use crate::recorder::Sample;
 use crate::scenario::{Failure, Runway, Scenario};
 use crate::sim::simulate;
@@ -217,10 +218,26 @@ pub struct CampaignRun {
     pub config: AxisConfig,
     /// Failure case (always [`FailureCase::None`] in C1 and C2).
     pub failure: FailureCase,
-    /// Summary metrics.
+    /// Summary metrics (with the run's outcome; [`Summary::failed`] when the simulation
+    /// returned an error).
     pub summary: Summary,
-    /// Time history at [`HISTORY_RATE_HZ`] (empty if histories were not requested).
+    /// Time history at [`HISTORY_RATE_HZ`] (empty if histories were not requested or the run
+    /// failed).
     pub history: Vec<Sample>,
+    /// Why the run failed (numerical blow-up, energy audit), if it did: the campaign goes on
+    /// and the run is a row with outcome `failed`.
+    pub error: Option<SimError>,
+}
+
+/// Simulates one campaign scenario; a run that fails (numerical blow-up, energy audit) comes
+/// back as a [`Summary::failed`] row with its error instead of ending the campaign. An
+/// invalid scenario is still an error (bad input, not a result).
+pub fn simulate_row(s: &Scenario) -> Result<(Summary, Vec<Sample>, Option<SimError>), SimError> {
+    match simulate(s) {
+        Ok(out) => Ok((out.summary, out.history, None)),
+        Err(e @ SimError::Scenario(_)) => Err(e),
+        Err(e) => Ok((Summary::failed(&s.name, &e), Vec::new(), Some(e))),
+    }
 }
 
 /// The scenario of one campaign run: `base` with the condition, axes and failure case
@@ -295,13 +312,15 @@ fn run_jobs(
     par_map(
         jobs,
         |&(condition, config, failure)| {
-            let out = simulate(&scenario(base, condition, config, failure, history))?;
+            let (summary, history, error) =
+                simulate_row(&scenario(base, condition, config, failure, history))?;
             Ok(CampaignRun {
                 condition,
                 config,
                 failure,
-                summary: out.summary,
-                history: out.history,
+                summary,
+                history,
+                error,
             })
         },
         progress,
@@ -396,10 +415,12 @@ pub fn latency(
     run_jobs(base, &jobs, true, progress)
 }
 
-/// The C4 criterion: the aircraft stays inside the corridor and no main wheel is locked for
-/// longer than `locked_threshold_s`.
+/// The C4 criterion: the aircraft stays inside the corridor, no main wheel is locked for
+/// longer than `locked_threshold_s`, and the run ends `stopped` (docs/campaigns.md C4).
 pub fn latency_admissible(summary: &Summary, locked_threshold_s: f64) -> bool {
-    !summary.corridor_excursion && summary.max_locked_wheel_time_s <= locked_threshold_s
+    summary.outcome == Outcome::Stopped
+        && !summary.corridor_excursion
+        && summary.max_locked_wheel_time_s <= locked_threshold_s
 }
 
 /// The criterion of C4 in words, for the outputs.
@@ -407,7 +428,7 @@ pub fn latency_criterion_text(base: &Scenario, locked_threshold_s: f64) -> Strin
     format!(
         "largest stand-by latency t_l (steering jam in place at t_f, constant gust, dry/wet) for which \
          |y_CG| stays within the {:.2} m corridor half-width and no main wheel is locked \
-         (λ > {:.2}, above {:.1} m/s) for longer than {:.3} s; bisection on [0, {:.1}] s to {:.0} ms",
+         (λ > {:.2}, above {:.1} m/s) for longer than {:.3} s, and the run ends `stopped`; bisection on [0, {:.1}] s to {:.0} ms",
         base.metrics.corridor_half_width_m,
         base.metrics.locked_slip_ratio,
         base.metrics.locked_wheel_min_speed_m_s,
@@ -489,7 +510,7 @@ fn bisect_latency(
             FailureCase::Jam { latency_s },
             false,
         );
-        let summary = simulate(&s)?.summary;
+        let summary = simulate_row(&s)?.0;
         progress();
         let ok = latency_admissible(&summary, threshold);
         evaluations.push((latency_s, ok, summary));
@@ -650,7 +671,7 @@ pub fn sensitivity(
         .collect();
     let results = par_map(
         &jobs,
-        |&(i, c, k, f)| simulate(&scenario(&variants[i].3, c, k, f, false)).map(|o| o.summary),
+        |&(i, c, k, f)| simulate_row(&scenario(&variants[i].3, c, k, f, false)).map(|r| r.0),
         progress,
     );
     let mut rows = Vec::with_capacity(variants.len());

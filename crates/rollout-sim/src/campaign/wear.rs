@@ -26,6 +26,7 @@ use super::par_map;
 use crate::error::SimError;
 use crate::events::Event;
 use crate::metrics::Summary;
+use crate::outcome::Outcome;
 use crate::recorder::{Observer, Sample};
 use crate::scenario::{Failure, Scenario, FAILURE_TIME_S};
 use crate::sim::simulate_observed;
@@ -310,6 +311,9 @@ pub struct WearRow {
     pub worn_percent_of_critical: f64,
     /// Time the wheel spent locked (main wheels; 0 for the nose), s.
     pub locked_time_s: f64,
+    /// How the run ended (docs/model.md §9.1); the tire's figures of a terminal run end at the
+    /// event and are not a roll-out's.
+    pub outcome: Outcome,
 }
 
 impl WearRow {
@@ -377,6 +381,7 @@ pub fn rows(runs: &[WearRun]) -> Vec<WearRow> {
                     "right" => locked.right,
                     _ => 0.0,
                 },
+                outcome: r.summary.outcome,
             })
         })
         .collect()
