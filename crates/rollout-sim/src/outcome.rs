@@ -576,7 +576,10 @@ mod tests {
         let c = [contact("right main", true, 1.0, 4.2e4, 0.2201)];
         let e = m.update(&snap(0.002, 0.0, 0.0, &c)).unwrap();
         assert_eq!(e.outcome, Outcome::GearOverload);
-        assert_eq!(e.detail.threshold.to_bits(), MAIN_GEAR_LIMIT_LOAD_N.to_bits());
+        assert_eq!(
+            e.detail.threshold.to_bits(),
+            MAIN_GEAR_LIMIT_LOAD_N.to_bits()
+        );
     }
 
     #[test]
