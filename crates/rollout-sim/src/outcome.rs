@@ -36,12 +36,14 @@ pub const LIFT_OFF_TIME_S: f64 = 0.2;
 /// test (3.0 m/s sink rate, lift = weight, CS 25.473; rollout-gear validation figures,
 /// 41.4 kN, load factor 2.25 on the static load).
 pub const MAIN_GEAR_LIMIT_LOAD_N: f64 = 41_400.0;
-/// Nose-gear limit load, N \[D\]: the braked-roll limit load of CS 25.493 — the nose reaction
-/// with a drag of 0.8 × the main-gear vertical reaction at the CG height, times the 1.2
-/// ground-load factor: 1.2 · W·(l_m + 0.8·h_cg)/(l_n + l_m) = 1.2 · 44,483 · (0.74 + 0.8·1.40) /
-/// 4.93 = 20.1 kN. (The nose leg's drop test is not its design case: it touches down after the
-/// mains, at a lower sink rate; see the rollout-gear crate docs.)
-pub const NOSE_GEAR_LIMIT_LOAD_N: f64 = 20_100.0;
+/// Nose-gear limit load, N \[D\]\[E\]: the braked-roll nose reaction of CS 25.493(c)(2),
+/// V_N = W/(A + B)·(B + f·μ·A·E/(A + B + μ·E)), with the dynamic response factor f = 2.0 the
+/// rule prescribes without a substantiated lower one, μ = 0.8, A = 4.19 m (CG to nose wheel),
+/// B = 0.74 m (CG to main wheels), E = 1.20 m (static CG height), W = 44,483 N — 19.0 kN —
+/// times the 1.2 limit vertical load factor of CS 25.493(b)(1): 22.8 kN. (The nose leg's drop
+/// test is not its design case: it touches down after the mains, at a lower sink rate; see the
+/// rollout-gear crate docs.)
+pub const NOSE_GEAR_LIMIT_LOAD_N: f64 = 22_800.0;
 
 /// Largest |energy-audit residual| a run may end with, as a fraction of its initial mechanical
 /// energy (docs/model.md §9.1: 1 %); beyond it the run fails with `SimError::EnergyAudit`.
@@ -189,7 +191,7 @@ pub struct OutcomeParams {
     /// this is a gear overload. Default 41,400 \[D\] ([`MAIN_GEAR_LIMIT_LOAD_N`], the design drop
     /// test). Allowed 1,000–1,000,000.
     pub main_gear_limit_load_n: f64,
-    /// Nose-gear limit load, N. Default 20,100 \[D\] ([`NOSE_GEAR_LIMIT_LOAD_N`], CS 25.493
+    /// Nose-gear limit load, N. Default 22,800 \[D\]\[E\] ([`NOSE_GEAR_LIMIT_LOAD_N`], CS 25.493
     /// braked roll). Allowed 1,000–1,000,000.
     pub nose_gear_limit_load_n: f64,
     /// Keep integrating after a terminal outcome (for plots of what would follow; the first
@@ -301,8 +303,8 @@ pub struct OutcomeSnapshot<'a> {
 #[derive(Clone, Debug, PartialEq)]
 pub struct OutcomeMonitor {
     half_width_m: f64,
-    ground_loop_rad: f64,
-    wingtip_rad: f64,
+    ground_loop_deg: f64,
+    wingtip_deg: f64,
     lift_off_time_s: f64,
     touched_down: bool,
     unloaded_since_s: Option<f64>,
@@ -314,8 +316,8 @@ impl OutcomeMonitor {
     pub fn new(p: &OutcomeParams) -> Self {
         Self {
             half_width_m: 0.5 * p.runway_width_m,
-            ground_loop_rad: p.ground_loop_heading_deg.to_radians(),
-            wingtip_rad: p.wingtip_bank_deg.to_radians(),
+            ground_loop_deg: p.ground_loop_heading_deg,
+            wingtip_deg: p.wingtip_bank_deg,
             lift_off_time_s: p.lift_off_time_s,
             touched_down: false,
             unloaded_since_s: None,
@@ -375,24 +377,26 @@ impl OutcomeMonitor {
                 );
             }
         }
-        if s.heading_rad.abs() > self.ground_loop_rad {
+        let heading_deg = s.heading_rad.to_degrees();
+        if heading_deg.abs() > self.ground_loop_deg {
             return event(
                 Outcome::GroundLoop,
                 OutcomeDetail {
                     quantity: "heading".to_owned(),
-                    value: s.heading_rad.to_degrees(),
-                    threshold: self.ground_loop_rad.to_degrees(),
+                    value: heading_deg,
+                    threshold: self.ground_loop_deg,
                     unit: "deg",
                 },
             );
         }
-        if s.bank_rad.abs() > self.wingtip_rad {
+        let bank_deg = s.bank_rad.to_degrees();
+        if bank_deg.abs() > self.wingtip_deg {
             return event(
                 Outcome::WingtipStrike,
                 OutcomeDetail {
                     quantity: "bank".to_owned(),
-                    value: s.bank_rad.to_degrees(),
-                    threshold: self.wingtip_rad.to_degrees(),
+                    value: bank_deg,
+                    threshold: self.wingtip_deg,
                     unit: "deg",
                 },
             );
@@ -491,10 +495,11 @@ mod tests {
 
     #[test]
     fn nose_limit_load_is_the_braked_roll_case() {
-        // CS 25.493: 1.2 × W·(l_m + 0.8·h)/(l_n + l_m), reference geometry (docs/model.md §2).
+        // CS 25.493(c)(2) with f = 2.0, μ = 0.8, times 1.2 (CS 25.493(b)(1)), reference
+        // geometry (docs/model.md §2) and the 1.20 m static CG height.
         let w = 4536.0 * 9.80665;
-        let (ln, lm, h) = (4.19, 0.74, 1.40);
-        let v = 1.2 * w * (lm + 0.8 * h) / (ln + lm);
+        let (a, b, e, mu, f) = (4.19, 0.74, 1.20, 0.8, 2.0);
+        let v = 1.2 * w / (a + b) * (b + f * mu * a * e / (a + b + mu * e));
         assert!((v - NOSE_GEAR_LIMIT_LOAD_N).abs() < 0.01 * v, "{v}");
     }
 

@@ -309,11 +309,24 @@ fn run_jobs(
     history: bool,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<CampaignRun>, SimError> {
+    run_jobs_with(base, jobs, history, false, progress)
+}
+
+/// [`run_jobs`], optionally keeping terminal runs going to the end (the outcome switch of
+/// docs/model.md §9.1): the first outcome is still the one reported.
+fn run_jobs_with(
+    base: &Scenario,
+    jobs: &[Job],
+    history: bool,
+    continue_after_terminal: bool,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<CampaignRun>, SimError> {
     par_map(
         jobs,
         |&(condition, config, failure)| {
-            let (summary, history, error) =
-                simulate_row(&scenario(base, condition, config, failure, history))?;
+            let mut s = scenario(base, condition, config, failure, history);
+            s.outcomes.continue_after_terminal |= continue_after_terminal;
+            let (summary, history, error) = simulate_row(&s)?;
             Ok(CampaignRun {
                 condition,
                 config,
@@ -393,6 +406,12 @@ pub fn latency_cases() -> Vec<FailureCase> {
 
 /// C3: steering active, differential brakes stand-by, constant gust, dry then wet; per runway
 /// the no-failure reference and the five latencies, with histories.
+///
+/// The runs go on after a terminal outcome (the scenario switch of docs/model.md §9.1): C3's
+/// figures compare the whole trajectories of the latencies with the no-failure run, and its
+/// tables are the thesis's Tables 3.2/3.3. Each run still reports its first outcome and when
+/// it happened, and the tables mark the metrics of a terminal run (they include what follows
+/// the loss of control).
 pub fn latency(
     base: &Scenario,
     progress: &(dyn Fn() + Sync),
@@ -412,7 +431,7 @@ pub fn latency(
             })
         })
         .collect();
-    run_jobs(base, &jobs, true, progress)
+    run_jobs_with(base, &jobs, true, true, progress)
 }
 
 /// The C4 criterion: the aircraft stays inside the corridor, no main wheel is locked for
