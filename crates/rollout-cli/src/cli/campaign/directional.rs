@@ -22,9 +22,6 @@ use rollout_sim::{rudder_authority_nm, Sample, Summary};
 
 /// Metric columns shared by every campaign CSV (units in the names).
 const METRIC_COLUMNS: [&str; 17] = [
-    "outcome",
-    "outcome_time_s",
-    "outcome_detail",
     "max_yaw_deg",
     "max_lateral_m",
     "path_m",
@@ -39,16 +36,15 @@ const METRIC_COLUMNS: [&str; 17] = [
     "peak_passive_brake_moment_nm",
     "peak_steering_moment_ratio",
     "peak_differential_brake_moment_ratio",
+    "outcome",
+    "outcome_time_s",
+    "outcome_detail",
 ];
 
 fn metric_cells(s: &Summary) -> Vec<String> {
     let m = &s.peak_yaw_moment;
     let r = &s.peak_nondimensional_yaw_moment;
     vec![
-        s.outcome.to_string(),
-        format!("{:.3}", s.outcome_time_s),
-        // The detail may hold an error message: keep CSV cells free of separators.
-        s.outcome_detail.to_string().replace([',', '\n'], ";"),
         format!("{:.3}", s.max_yaw_deg),
         format!("{:.3}", s.max_lateral_m),
         format!("{:.1}", s.path_m),
@@ -63,6 +59,10 @@ fn metric_cells(s: &Summary) -> Vec<String> {
         format!("{:.0}", m.passive_brakes_nm),
         format!("{:.3}", r.steering),
         format!("{:.3}", r.differential_brakes),
+        s.outcome.to_string(),
+        format!("{:.3}", s.outcome_time_s),
+        // The detail may hold an error message: keep CSV cells free of separators.
+        s.outcome_detail.to_string().replace([',', '\n'], ";"),
     ]
 }
 
