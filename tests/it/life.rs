@@ -230,3 +230,89 @@ fn condition_simulations_do_not_depend_on_the_thread_count() {
         .expect("serial run");
     assert_eq!(serial.as_slice(), nominal_landings());
 }
+
+#[test]
+fn incidents_are_not_wear_samples_and_remove_the_tire() {
+    use rollout::sim::{Outcome, OutcomeDetail};
+    // The nominal landings (all `stopped`) and, in the dry constant-gust class, a copy that
+    // ended in a wingtip strike with a huge wear: it must be listed as an incident, count in
+    // the class's incident rate, and contribute nothing to the wear statistics.
+    let nominal = nominal_landings();
+    assert!(nominal.iter().all(|l| l.outcome == Outcome::Stopped));
+    let class = LandingCondition::DRY_CONSTANT;
+    let mut landings = nominal.to_vec();
+    let mut incident = nominal
+        .iter()
+        .find(|l| l.condition == class)
+        .unwrap()
+        .clone();
+    incident.outcome = Outcome::WingtipStrike;
+    incident.outcome_time_s = 4.9;
+    incident.outcome_detail = OutcomeDetail {
+        quantity: "bank".to_owned(),
+        value: 10.01,
+        threshold: 10.0,
+        unit: "deg",
+    };
+    incident.physical_worn_m3.left = 1e-3;
+    incident.physical_worn_m3.right = 1e-3;
+    landings.push(incident);
+    let config = LifeConfig::reference();
+    let clean = jet_life(&config, nominal).expect("life");
+    let life = jet_life(&config, &landings).expect("life");
+
+    // Wear: the class's statistics are those of its stopped landing alone.
+    let of = |r: &rollout::life::LifeReport| {
+        r.conditions
+            .iter()
+            .find(|c| c.condition == class)
+            .unwrap()
+            .clone()
+    };
+    assert_eq!(of(&life), of(&clean));
+    assert_eq!(of(&life).runs, 1);
+    assert_eq!(life.primary().simulation, clean.primary().simulation);
+
+    // Incidents: one of two landings of the class, 500 per 1,000; the mix's rate is that
+    // class's share of it.
+    let inc = &life.incidents;
+    assert_eq!((inc.total, inc.landings), (1, nominal.len() + 1));
+    let c = inc
+        .by_condition
+        .iter()
+        .find(|c| c.condition == class)
+        .unwrap();
+    assert_eq!((c.incidents, c.landings), (1, 2));
+    assert!((c.rate_per_1000 - 500.0).abs() < 1e-9);
+    let q = config.mix.share_of(class) * 0.5;
+    assert!((inc.mix_rate_per_1000 - 1e3 * q).abs() < 1e-9);
+    let by = |o: Outcome| {
+        inc.by_outcome
+            .iter()
+            .find(|x| x.outcome == o)
+            .unwrap()
+            .count
+    };
+    assert_eq!(
+        (by(Outcome::WingtipStrike), by(Outcome::RunwayExcursion)),
+        (1, 0)
+    );
+    assert_eq!(inc.list[0].outcome, Outcome::WingtipStrike);
+    assert_eq!(clean.incidents.total, 0);
+
+    // Removal by incident: a tire worn out after w landings leaves after min(w, N), N
+    // geometric(q): E = (1 − (1 − q)^w)/q, averaged over the wear-out samples by hand.
+    let w = &life.distribution_simulation;
+    let by_hand = w
+        .iter()
+        .map(|&w| (1.0 - (1.0 - q).powf(w as f64)) / q)
+        .sum::<f64>()
+        / w.len() as f64;
+    let r = life.primary().with_incidents;
+    assert!((r.mean_landings - by_hand).abs() < 1e-9 * by_hand);
+    assert!(r.mean_landings < life.primary().simulation.mean);
+    assert!(
+        (clean.primary().with_incidents.mean_landings - clean.primary().simulation.mean).abs()
+            < 1e-6
+    );
+}

@@ -138,3 +138,71 @@ fn bad_scenarios_exit_2_name_the_field_and_write_nothing() {
     let missing = rollout(&["run", dir.join("nope.ron").to_str().unwrap()]);
     assert_eq!(missing.status.code(), Some(2));
 }
+
+#[test]
+fn energy_books_that_cannot_close_exit_1_naming_the_audit_and_write_nothing() {
+    // docs/model.md §9.1: the largest allowed step (1 ms) with a 0.1 kg·m² main wheel, whose
+    // slip dynamics are faster than the step; the run stays finite but its energy audit does
+    // not close, so it is not a result.
+    let dir = temp_dir("run-energy-audit");
+    let file = dir.join("bad-books.ron");
+    std::fs::write(
+        &file,
+        "(integrator: (step_s: 0.001), brakes: (main_wheel: (inertia_kg_m2: 0.1, rolling_radius_m: 0.25)))",
+    )
+    .unwrap();
+    let out_dir = dir.join("run");
+    let out = rollout(&[
+        "run",
+        file.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    let err = stderr(&out);
+    assert!(err.contains("energy audit"), "{err}");
+    assert!(err.contains("t = "), "{err}");
+    assert!(!out_dir.exists());
+}
+
+#[test]
+fn a_terminal_outcome_is_printed_first_with_a_warning() {
+    // The wet runway with a steering runaway and no stand-by leaves the runway.
+    let dir = temp_dir("run-excursion");
+    let file = dir.join("runaway.ron");
+    std::fs::write(
+        &file,
+        "(runway: Wet, control: (failure: Steering(schedule: (time_s: 5.0, mode: Runaway(rate_rad_s: 0.5)), standby: None)))",
+    )
+    .unwrap();
+    let out_dir = dir.join("run");
+    let json = dir.join("run-json");
+    let v = json_run(&[
+        "run",
+        file.to_str().unwrap(),
+        "--json",
+        "--out",
+        json.to_str().unwrap(),
+    ]);
+    assert_eq!(v["outcome"], "runway-excursion");
+    assert!(v["outcome_time_s"].as_f64().is_some_and(|t| t > 5.0));
+    assert!(v["outcome_detail"]["value"].as_f64().unwrap().abs() > 15.0);
+    let out = rollout(&[
+        "run",
+        file.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(
+        text.trim_start().starts_with("OUTCOME: runway-excursion"),
+        "{text}"
+    );
+    assert!(stderr(&out).contains("warning"), "{}", stderr(&out));
+    let events = std::fs::read_to_string(out_dir.join("events.txt")).unwrap();
+    assert!(
+        events.contains("TERMINAL OUTCOME runway-excursion"),
+        "{events}"
+    );
+}
