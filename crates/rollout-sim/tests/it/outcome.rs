@@ -72,7 +72,10 @@ fn runaway_on_wet_leaves_the_runway_when_a_main_contact_crosses_the_edge() {
         "contact crosses at {crossing} s, outcome at {} s",
         s.outcome_time_s
     );
-    assert!(s.outcome_detail.value.abs() > edge && s.outcome_detail.threshold == edge);
+    assert!(
+        s.outcome_detail.value.abs() > edge
+            && s.outcome_detail.threshold.to_bits() == edge.to_bits()
+    );
     // The CG stops inside the edge, a wheel track (plus the main gear's lever arm when
     // yawed) from it: max |y| is that of a run stopped at the edge, not of the spin after it.
     let ht_max = sc.gear.main.half_track_m(sc.gear.main.strut.max_stroke_m);
@@ -100,7 +103,10 @@ fn runaway_on_a_wide_dry_runway_ground_loops_at_thirty_degrees() {
     let limit = sc.outcomes.ground_loop_heading_deg;
     let crossing = first_time(&out.history, |x| x.yaw_deg.abs() > limit).unwrap();
     assert!((crossing - s.outcome_time_s).abs() <= PERIOD_S + 1e-9);
-    assert!(s.outcome_detail.value.abs() > limit && s.outcome_detail.threshold == limit);
+    assert!(
+        s.outcome_detail.value.abs() > limit
+            && s.outcome_detail.threshold.to_bits() == limit.to_bits()
+    );
     // Decided at the crossing, not later: one period earlier the heading was inside.
     assert!(s.outcome_detail.value.abs() - limit < 0.1);
 }
@@ -120,7 +126,10 @@ fn a_strong_crosswind_on_a_dry_runway_banks_past_the_wingtip_clearance() {
     let limit = sc.outcomes.wingtip_bank_deg;
     let crossing = first_time(&out.history, |x| x.roll_deg.abs() > limit).unwrap();
     assert!((crossing - s.outcome_time_s).abs() <= PERIOD_S + 1e-9);
-    assert!(s.outcome_detail.value.abs() > limit && s.outcome_detail.threshold == limit);
+    assert!(
+        s.outcome_detail.value.abs() > limit
+            && s.outcome_detail.threshold.to_bits() == limit.to_bits()
+    );
 }
 
 #[test]
@@ -174,7 +183,9 @@ fn a_three_point_touchdown_at_three_metres_per_second_overloads_the_nose_gear() 
     })
     .unwrap();
     assert!((crossing - s.outcome_time_s).abs() <= PERIOD_S + 1e-9);
-    assert!(s.outcome_detail.value > limit && s.outcome_detail.threshold == limit);
+    assert!(
+        s.outcome_detail.value > limit && s.outcome_detail.threshold.to_bits() == limit.to_bits()
+    );
     assert!(s.outcome_detail.quantity.starts_with("nose"));
     // Decided at the first bottoming above the limit: the load one period earlier was not.
     assert!(out
@@ -229,7 +240,7 @@ fn books_that_cannot_close_fail_the_run_naming_the_energy_audit() {
     sc.brakes.main_wheel.inertia_kg_m2 = 0.1;
     let e = simulate(&sc).unwrap_err();
     assert!(
-        matches!(e, SimError::EnergyAudit { allowed_fraction, .. } if allowed_fraction == 0.01),
+        matches!(e, SimError::EnergyAudit { allowed_fraction, .. } if (allowed_fraction - 0.01).abs() < 1e-15),
         "{e}"
     );
     assert_eq!(e.subsystem(), "energy audit");
