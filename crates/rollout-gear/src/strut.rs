@@ -1,7 +1,7 @@
-//! The oleo-pneumatic shock absorber (MODEL.md §7.1): polytropic air spring, orifice damping,
+//! The oleo-pneumatic shock absorber (docs/model.md §7.1): polytropic air spring, orifice damping,
 //! smooth seal friction and penalty end stops, with the dissipated powers for energy audits.
 
-use crate::error::{in_range, non_negative, positive, GearError};
+use crate::error::GearError;
 use serde::{Deserialize, Serialize};
 
 /// Exponent differences below this are treated as the isothermal limit n = 1 in the air-spring
@@ -12,7 +12,7 @@ const ISOTHERMAL_EPS: f64 = 1e-12;
 /// each time: 200 iterations reach machine precision from any finite bracket).
 const STATIC_SOLVER_ITERATIONS: usize = 200;
 
-/// Parameters of one oleo-pneumatic strut (MODEL.md §7.1).
+/// Parameters of one oleo-pneumatic strut (docs/model.md §7.1).
 ///
 /// Stroke `s` is measured from full extension (s = 0) towards full compression
 /// (s = `max_stroke_m`); forces are compressive-positive (a positive strut force pushes the
@@ -28,7 +28,7 @@ const STATIC_SOLVER_ITERATIONS: usize = 200;
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StrutParams {
-    /// Air-piston area A_a, m². Main 2.4e-3, nose 1.0e-3 \[E\] (MODEL.md §7.1).
+    /// Air-piston area A_a, m². Main 2.4e-3, nose 1.0e-3 \[E\] (docs/model.md §7.1).
     pub air_area_m2: f64,
     /// Hydraulic (oil-piston) area A_h, m². Equal to A_a by default: main 2.4e-3, nose 1.0e-3 \[E\].
     pub hydraulic_area_m2: f64,
@@ -39,7 +39,7 @@ pub struct StrutParams {
     /// Maximum stroke s_max (full compression), m. Main 0.22, nose 0.20 \[E\].
     pub max_stroke_m: f64,
     /// Polytropic index n of the gas, in [1, 1.4]. Default 1.1 (slow, near-isothermal
-    /// compression); 1.3–1.4 for impacts \[E\] (MODEL.md §7.1).
+    /// compression); 1.3–1.4 for impacts \[E\] (docs/model.md §7.1).
     pub polytropic_index: f64,
     /// Hydraulic-oil density ρ, kg/m³. Default 850 \[S\] (MIL-PRF-5606 class oil).
     pub oil_density_kg_m3: f64,
@@ -49,7 +49,7 @@ pub struct StrutParams {
     /// static load at 2.5 m/s stroke rate).
     pub orifice_area_m2: f64,
     /// Net orifice area in extension (rebound), m²; `None` = the compression orifice is used
-    /// both ways. Default `None` \[E\] (MODEL.md §7.1: the separate rebound orifice is optional).
+    /// both ways. Default `None` \[E\] (docs/model.md §7.1: the separate rebound orifice is optional).
     pub rebound_orifice_area_m2: Option<f64>,
     /// Seal-friction coefficient μ_seal (friction force / air-spring force), in [0, 1).
     /// Default 0.05 \[E\].
@@ -95,7 +95,7 @@ pub struct StrutForces {
 }
 
 impl StrutParams {
-    /// The reference aircraft's main-gear strut (MODEL.md §7.1, all \[E\] unless noted).
+    /// The reference aircraft's main-gear strut (docs/model.md §7.1, all \[E\] unless noted).
     ///
     /// ```
     /// let strut = rollout_gear::StrutParams::reference_main();
@@ -120,7 +120,7 @@ impl StrutParams {
         }
     }
 
-    /// The reference aircraft's nose-gear strut (MODEL.md §7.1, all \[E\] unless noted).
+    /// The reference aircraft's nose-gear strut (docs/model.md §7.1, all \[E\] unless noted).
     ///
     /// ```
     /// let strut = rollout_gear::StrutParams::reference_nose();
@@ -146,33 +146,44 @@ impl StrutParams {
     /// friction outside [0, 0.99] ([`GearError::OutOfRange`]); V0 ≤ A_a·s_max
     /// ([`GearError::GasVolumeCollapses`]).
     pub fn validate(&self) -> Result<(), GearError> {
-        positive("strut.air_area_m2", self.air_area_m2)?;
-        positive("strut.hydraulic_area_m2", self.hydraulic_area_m2)?;
-        positive("strut.precharge_pressure_pa", self.precharge_pressure_pa)?;
-        positive("strut.gas_volume_m3", self.gas_volume_m3)?;
-        positive("strut.max_stroke_m", self.max_stroke_m)?;
-        in_range("strut.polytropic_index", self.polytropic_index, 1.0, 1.4)?;
-        positive("strut.oil_density_kg_m3", self.oil_density_kg_m3)?;
-        positive("strut.discharge_coefficient", self.discharge_coefficient)?;
-        in_range(
-            "strut.discharge_coefficient",
-            self.discharge_coefficient,
-            0.0,
-            1.0,
-        )?;
-        positive("strut.orifice_area_m2", self.orifice_area_m2)?;
+        use crate::limits as l;
+        l::STRUT_AIR_AREA_M2.check(self.air_area_m2)?;
+        l::STRUT_HYDRAULIC_AREA_M2.check(self.hydraulic_area_m2)?;
+        l::STRUT_PRECHARGE_PRESSURE_PA.check(self.precharge_pressure_pa)?;
+        l::STRUT_GAS_VOLUME_M3.check(self.gas_volume_m3)?;
+        l::STRUT_MAX_STROKE_M.check(self.max_stroke_m)?;
+        l::STRUT_POLYTROPIC_INDEX.check(self.polytropic_index)?;
+        l::STRUT_OIL_DENSITY_KG_M3.check(self.oil_density_kg_m3)?;
+        l::STRUT_DISCHARGE_COEFFICIENT.check(self.discharge_coefficient)?;
+        l::STRUT_ORIFICE_AREA_M2.check(self.orifice_area_m2)?;
         if let Some(a) = self.rebound_orifice_area_m2 {
-            positive("strut.rebound_orifice_area_m2", a)?;
+            l::STRUT_REBOUND_ORIFICE_AREA_M2.check(a)?;
         }
-        in_range(
-            "strut.seal_friction_coefficient",
-            self.seal_friction_coefficient,
-            0.0,
-            0.99,
-        )?;
-        positive("strut.friction_velocity_m_s", self.friction_velocity_m_s)?;
-        positive("strut.stop_stiffness_n_m", self.stop_stiffness_n_m)?;
-        non_negative("strut.stop_damping_n_s_m", self.stop_damping_n_s_m)?;
+        l::STRUT_SEAL_FRICTION_COEFFICIENT.check(self.seal_friction_coefficient)?;
+        l::STRUT_FRICTION_VELOCITY_M_S.check(self.friction_velocity_m_s)?;
+        l::STRUT_STOP_STIFFNESS_N_M.check(self.stop_stiffness_n_m)?;
+        l::STRUT_STOP_DAMPING_N_S_M.check(self.stop_damping_n_s_m)?;
+        // The orifice coefficient grows as (A_h/A_o)²: a pin-hole orifice makes the strut a
+        // rigid link (and the equations stiff beyond any step).
+        let min_orifice_m2 = l::MIN_ORIFICE_TO_HYDRAULIC_AREA * self.hydraulic_area_m2;
+        for (field, area) in [
+            (l::STRUT_ORIFICE_AREA_M2, Some(self.orifice_area_m2)),
+            (
+                l::STRUT_REBOUND_ORIFICE_AREA_M2,
+                self.rebound_orifice_area_m2,
+            ),
+        ] {
+            if let Some(area) = area {
+                if area < min_orifice_m2 {
+                    return Err(GearError::OutOfRange {
+                        name: field.field,
+                        value: area,
+                        min: min_orifice_m2,
+                        max: field.max,
+                    });
+                }
+            }
+        }
         let swept = self.air_area_m2 * self.max_stroke_m;
         if self.gas_volume_m3 <= swept {
             return Err(GearError::GasVolumeCollapses {
@@ -276,7 +287,7 @@ impl StrutParams {
     }
 
     /// Every force of the strut at stroke `s` and stroke rate `ṡ` (compression positive),
-    /// with the dissipated powers (MODEL.md §7.1):
+    /// with the dissipated powers (docs/model.md §7.1):
     ///
     /// - F_air = p0·A_a·(V0/(V0 − A_a·s))^n
     /// - F_oil = ρ·A_h³/(2·(Cd·A_n)²)·ṡ·|ṡ|
@@ -288,7 +299,7 @@ impl StrutParams {
             self.orifice_coefficient(stroke_rate_m_s) * stroke_rate_m_s * stroke_rate_m_s.abs();
         let friction = self.seal_friction_coefficient
             * air.abs()
-            * (stroke_rate_m_s / self.friction_velocity_m_s).tanh();
+            * crate::math::tanh(stroke_rate_m_s / self.friction_velocity_m_s);
         let pen = self.stop_penetration_m(stroke_m);
         let spring = self.stop_stiffness_n_m * pen;
         let raw = spring + self.stop_damping_n_s_m * stroke_rate_m_s;

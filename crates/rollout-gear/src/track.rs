@@ -1,12 +1,12 @@
 //! Main-gear wheel-track geometry: a fixed half-track or the tripod gear whose half-track grows
-//! with stroke (MODEL.md §2, §7.1).
+//! with stroke (docs/model.md §2, §7.1).
 
-use crate::error::{non_negative, GearError};
+use crate::error::GearError;
 use serde::{Deserialize, Serialize};
 
-/// Main half-track at full extension, m \[T\] (MODEL.md §2: nominal 1.255 m).
+/// Main half-track at full extension, m \[T\] (docs/model.md §2: nominal 1.255 m).
 pub const MAIN_HALF_TRACK_EXTENDED_M: f64 = 1.255;
-/// Main half-track at full compression of the tripod gear, m \[T\] (MODEL.md §2: +0.35 m).
+/// Main half-track at full compression of the tripod gear, m \[T\] (docs/model.md §2: +0.35 m).
 pub const MAIN_HALF_TRACK_COMPRESSED_M: f64 = 1.605;
 
 /// How the lateral position of the contact point (the half-track) depends on the stroke.
@@ -48,13 +48,13 @@ impl TrackGeometry {
     /// Checks every half-track is finite and ≥ 0.
     pub fn validate(&self) -> Result<(), GearError> {
         match *self {
-            Self::Fixed { half_track_m } => non_negative("track.half_track_m", half_track_m),
+            Self::Fixed { half_track_m } => crate::limits::TRACK_HALF_TRACK_M.check(half_track_m),
             Self::Tripod {
                 extended_half_track_m,
                 compressed_half_track_m,
             } => {
-                non_negative("track.extended_half_track_m", extended_half_track_m)?;
-                non_negative("track.compressed_half_track_m", compressed_half_track_m)
+                crate::limits::TRACK_EXTENDED_HALF_TRACK_M.check(extended_half_track_m)?;
+                crate::limits::TRACK_COMPRESSED_HALF_TRACK_M.check(compressed_half_track_m)
             }
         }
     }

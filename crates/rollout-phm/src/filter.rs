@@ -23,7 +23,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
 use serde::{Deserialize, Serialize};
 
-use crate::error::{check_positive, check_positive_at_most, check_range, PhmError};
+use crate::error::{check_positive, check_range, PhmError};
 use crate::life::LifeModel;
 use crate::stats::{stream_rng, weighted_quantile};
 
@@ -37,11 +37,11 @@ pub const DEFAULT_RUL_HORIZON_LANDINGS: u64 = 100_000;
 /// Default Liu–West kernel bandwidth after resampling, − \[E\] (Liu & West 2001 use
 /// h² = 1 − ((3δ − 1)/(2δ))² ≈ 0.005–0.02 for discount factors δ = 0.95–0.99).
 pub const DEFAULT_KERNEL_BANDWIDTH: f64 = 0.1;
-/// Main-tire tread band width w_tread, m \[E\] (MODEL.md §10).
+/// Main-tire tread band width w_tread, m \[E\] (docs/model.md §10).
 pub const MAIN_TREAD_WIDTH_M: f64 = 0.11;
-/// Main-tire groove depth when new d_groove, m \[E\] (MODEL.md §10).
+/// Main-tire groove depth when new d_groove, m \[E\] (docs/model.md §10).
 pub const MAIN_GROOVE_DEPTH_M: f64 = 6.5e-3;
-/// Main-tire outside radius R, m \[S\] (22x5.75-12, 0.559 m diameter, MODEL.md §7.2).
+/// Main-tire outside radius R, m \[S\] (22x5.75-12, 0.559 m diameter, docs/model.md §7.2).
 pub const MAIN_OUTSIDE_RADIUS_M: f64 = 0.2795;
 
 /// Converts tread depth to worn volume: V = A_band·(d_new − d), A_band = 2π·R·w_tread.
@@ -55,11 +55,11 @@ pub struct TreadGauge {
 }
 
 impl TreadGauge {
-    /// The main tire of MODEL.md §7.2/§10: d_new 6.5 mm, A_band = 2π·0.2795 m·0.11 m.
+    /// The main tire of docs/model.md §7.2/§10: d_new 6.5 mm, A_band = 2π·0.2795 m·0.11 m.
     ///
     /// ```
     /// let g = rollout_phm::TreadGauge::reference_main();
-    /// // Critical volume ≈ 2π·R·w·d ≈ 1.26e-3 m³ (MODEL.md §10).
+    /// // Critical volume ≈ 2π·R·w·d ≈ 1.26e-3 m³ (docs/model.md §10).
     /// assert!((g.critical_volume_m3() - 1.2557e-3).abs() < 1e-6);
     /// ```
     pub fn reference_main() -> Self {
@@ -80,8 +80,8 @@ impl TreadGauge {
     }
 
     fn validate(&self) -> Result<(), PhmError> {
-        check_positive("gauge.new_depth_m", self.new_depth_m)?;
-        check_positive("gauge.band_area_m2", self.band_area_m2)
+        crate::limits::GAUGE_NEW_DEPTH_M.check(self.new_depth_m)?;
+        crate::limits::GAUGE_BAND_AREA_M2.check(self.band_area_m2)
     }
 }
 
@@ -187,42 +187,23 @@ impl FilterParams {
 
     /// Checks every field.
     pub fn validate(&self) -> Result<(), PhmError> {
-        const BIG: f64 = f64::MAX;
-        check_range("particles", self.particles as f64, 2.0, BIG)?;
+        use crate::limits as l;
+        l::PARTICLES.check(self.particles as f64)?;
         if !(self.critical_volume_m3.is_finite() && self.critical_volume_m3 > 0.0) {
             return Err(PhmError::NonPositiveCriticalVolume {
                 value: self.critical_volume_m3,
             });
         }
-        check_range("initial_worn_mean_m3", self.initial_worn_mean_m3, 0.0, BIG)?;
-        check_range(
-            "initial_worn_std_dev_m3",
-            self.initial_worn_std_dev_m3,
-            0.0,
-            BIG,
-        )?;
-        check_positive("rate_mean_m3", self.rate_mean_m3)?;
-        check_range("rate_std_dev_m3", self.rate_std_dev_m3, 0.0, BIG)?;
-        check_range("landing_std_dev_m3", self.landing_std_dev_m3, 0.0, BIG)?;
-        check_range(
-            "rate_drift_std_dev_m3",
-            self.rate_drift_std_dev_m3,
-            0.0,
-            BIG,
-        )?;
-        check_positive_at_most("resample_threshold", self.resample_threshold, 1.0)?;
-        check_range(
-            "rul_horizon_landings",
-            self.rul_horizon_landings as f64,
-            1.0,
-            BIG,
-        )?;
-        check_range(
-            "kernel_bandwidth",
-            self.kernel_bandwidth,
-            0.0,
-            MAX_KERNEL_BANDWIDTH,
-        )?;
+        l::CRITICAL_VOLUME_M3.check(self.critical_volume_m3)?;
+        l::INITIAL_WORN_MEAN_M3.check(self.initial_worn_mean_m3)?;
+        l::INITIAL_WORN_STD_DEV_M3.check(self.initial_worn_std_dev_m3)?;
+        l::RATE_MEAN_M3.check(self.rate_mean_m3)?;
+        l::RATE_STD_DEV_M3.check(self.rate_std_dev_m3)?;
+        l::LANDING_STD_DEV_M3.check(self.landing_std_dev_m3)?;
+        l::RATE_DRIFT_STD_DEV_M3.check(self.rate_drift_std_dev_m3)?;
+        l::RESAMPLE_THRESHOLD.check(self.resample_threshold)?;
+        l::RUL_HORIZON_LANDINGS.check(self.rul_horizon_landings as f64)?;
+        l::KERNEL_BANDWIDTH.check(self.kernel_bandwidth)?;
         self.gauge.validate()
     }
 }

@@ -8,6 +8,7 @@ use crate::error::{ScenarioError, SimError};
 use crate::events::{Event, EventKind, MainWheel, StopReason};
 use crate::fast::{aircraft_error_norm, FastStepper};
 use crate::integrator::{rk4_step, steps_per_period, IntegrationMethod};
+use crate::layout::{GearLayout, TireSlot, LEFT_MAIN, RIGHT_MAIN};
 use crate::metrics::{Authorities, AxisMoments, AxisRatios, PerWheel, Summary, Work};
 use crate::model::{ContactOutput, HeldCommands, ModelOutputs, Vehicle};
 use crate::outcome::{
@@ -18,9 +19,9 @@ use crate::recorder::Observer;
 use crate::rigid_body::Attitude;
 use crate::scenario::{Failure, NoseWheelMode, Scenario};
 use crate::sim::{
-    authorities, initial_state, initial_thrust_n, make_sample, project_state, MainLegs,
+    authorities, initial_state, initial_thrust_n, layout_static_loads_n, make_sample, project_state,
 };
-use crate::state::{AircraftState, MainPair, WorkLedger};
+use crate::state::{AircraftState, WorkLedger, MAX_BRAKE_CHANNELS, MAX_LEGS};
 use crate::tread::TreadTracker;
 use crate::vec3::Vec3;
 use rollout_brakes::{Antiskid, AntiskidInput, AntiskidOutput};
@@ -57,16 +58,17 @@ impl WheelTrack {
 /// The discrete controllers of a run and the commands they hold between samples.
 struct Controllers {
     controller: DirectionalController,
-    antiskid: MainPair<Antiskid>,
+    /// One antiskid per brake channel.
+    antiskid: Vec<Antiskid>,
     schedule: Option<FailureSchedule>,
     held: HeldCommands,
     commands: Option<Commands>,
-    skid_out: MainPair<Option<AntiskidOutput>>,
+    skid_out: [Option<AntiskidOutput>; MAX_BRAKE_CHANNELS],
     angle_at_failure: Option<f64>,
 }
 
 impl Controllers {
-    fn new(sc: &Scenario) -> Result<Self, ScenarioError> {
+    fn new(sc: &Scenario, layout: &GearLayout) -> Result<Self, ScenarioError> {
         let axes = sc.control.axes;
         let (schedule, standby) = match &sc.control.failure {
             Failure::None => (None, None),
@@ -85,11 +87,15 @@ impl Controllers {
         }
         Ok(Self {
             controller,
-            antiskid: MainPair::new(antiskid()?, antiskid()?),
+            antiskid: layout
+                .channels()
+                .iter()
+                .map(|_| antiskid())
+                .collect::<Result<_, _>>()?,
             schedule,
             held,
             commands: None,
-            skid_out: MainPair::default(),
+            skid_out: [None; MAX_BRAKE_CHANNELS],
             angle_at_failure: None,
         })
     }
@@ -104,7 +110,8 @@ impl Controllers {
 /// Running peaks and integrals of the summary metrics.
 #[derive(Default)]
 struct MetricTracker {
-    wheels: MainPair<WheelTrack>,
+    /// Per leg (the braked legs' slots are used).
+    wheels: [WheelTrack; MAX_LEGS],
     max_yaw: f64,
     max_lat: f64,
     max_steer: f64,
@@ -150,11 +157,18 @@ pub(crate) struct RunState<'a, M: ?Sized, N: ?Sized, O: ?Sized> {
     outcome: OutcomeWatch,
 }
 
+/// One leg as the outcome monitor needs it.
+struct WatchedLeg {
+    name: String,
+    main_gear: bool,
+    max_stroke_m: f64,
+    limit_load_n: f64,
+}
+
 /// The run-outcome monitor (docs/model.md §9.1) and what it needs about the legs.
 struct OutcomeWatch {
     monitor: OutcomeMonitor,
-    /// (max stroke, limit load) of the nose and of the main legs.
-    limits: [(f64, f64); 2],
+    legs: Vec<WatchedLeg>,
     /// The first terminal outcome.
     terminal: Option<OutcomeEvent>,
     /// Whether the run ends at it (else it goes on, for plots).
@@ -162,36 +176,38 @@ struct OutcomeWatch {
 }
 
 impl OutcomeWatch {
-    fn new(sc: &Scenario, legs: &MainLegs) -> Self {
+    fn new(sc: &Scenario, layout: &GearLayout) -> Self {
         let o = &sc.outcomes;
+        let legs = layout
+            .legs()
+            .iter()
+            .map(|leg| {
+                let main_gear = leg.tire == TireSlot::Main;
+                let side = if leg.lateral_sign < 0.0 {
+                    "left "
+                } else if leg.lateral_sign > 0.0 {
+                    "right "
+                } else {
+                    ""
+                };
+                WatchedLeg {
+                    name: format!("{side}{}", if main_gear { "main" } else { "nose" }),
+                    main_gear,
+                    max_stroke_m: leg.params.strut.max_stroke_m,
+                    limit_load_n: if main_gear {
+                        o.main_gear_limit_load_n
+                    } else {
+                        o.nose_gear_limit_load_n
+                    },
+                }
+            })
+            .collect();
         Self {
             monitor: OutcomeMonitor::new(o),
-            limits: [
-                (sc.gear.nose.strut.max_stroke_m, o.nose_gear_limit_load_n),
-                (legs.right.strut.max_stroke_m, o.main_gear_limit_load_n),
-            ],
+            legs,
             terminal: None,
             ends_run: !o.continue_after_terminal,
         }
-    }
-
-    /// The monitor's view of the three contacts.
-    fn snapshots(&self, out: &ModelOutputs) -> [ContactSnapshot<'static>; 3] {
-        let snap =
-            |name, main_gear, c: &ContactOutput, (max_stroke_m, limit_load_n)| ContactSnapshot {
-                name,
-                main_gear,
-                lateral_runway_m: c.contact_runway_m.y,
-                load_n: c.load_n,
-                stroke_m: c.stroke_m,
-                max_stroke_m,
-                limit_load_n,
-            };
-        [
-            snap("nose", false, &out.nose, self.limits[0]),
-            snap("left main", true, &out.main.left, self.limits[1]),
-            snap("right main", true, &out.main.right, self.limits[1]),
-        ]
     }
 }
 
@@ -219,7 +235,7 @@ where
     /// The run at touchdown (logs the touchdown event).
     pub(crate) fn new(
         sc: &'a Scenario,
-        legs: &MainLegs,
+        layout: &GearLayout,
         mut vehicle: Vehicle<'a, M, N>,
         observer: &'a mut O,
     ) -> Result<Self, ScenarioError> {
@@ -237,9 +253,10 @@ where
         } else {
             None
         };
-        let state = initial_state(sc, legs);
+        let state = initial_state(sc, layout)?;
+        let loads = layout_static_loads_n(sc, layout)?;
         vehicle.initial_thrust_n = initial_thrust_n(sc, &state);
-        let ctl = Controllers::new(sc)?;
+        let ctl = Controllers::new(sc, layout)?;
         let rudder = &sc.control.controller.rudder_actuator;
         let mut run = Self {
             sc,
@@ -256,9 +273,9 @@ where
             metrics: MetricTracker::default(),
             flags: EventFlags::default(),
             tread: TreadTracker::new(&state.tread),
-            authority: authorities(sc, legs),
+            authority: authorities(sc, layout, &loads),
             rudder_max_rad: rudder.max_angle_rad.abs().max(rudder.min_angle_rad.abs()),
-            outcome: OutcomeWatch::new(sc, legs),
+            outcome: OutcomeWatch::new(sc, layout),
             state,
         };
         run.event(0.0, EventKind::Touchdown);
@@ -355,27 +372,91 @@ where
         };
         let brakes_on = t >= sc.braking.brakes_on_s - SCHEDULE_TOLERANCE_S;
         let dl = c.differential_slip;
-        let w = state.wheel_speed_rad_s;
-        let input = |omega: f64, pair: f64, offset: f64| AntiskidInput {
-            time_s: t,
-            wheel_speed_rad_s: omega,
-            pair_wheel_speed_rad_s: pair,
-            ground_speed_m_s: ground_speed,
-            brakes_on,
-            demand_pa: sc.braking.demand_pa,
-            slip_offset: offset,
-            differential_active: c.active_axes.differential_brakes,
+        let layout = self.vehicle.layout;
+        // A channel's antiskid sees the mean spin of the wheels it brakes.
+        let channel_speed = |ch: usize| {
+            let legs = &layout.channels()[ch].legs;
+            legs.iter()
+                .map(|&i| state.wheel_speed_rad_s[i])
+                .sum::<f64>()
+                / legs.len() as f64
         };
-        let skid = &mut self.ctl.antiskid;
-        let ol = skid.left.update(&input(w.left, w.right, -dl), self.ctrl_dt);
-        let or = skid.right.update(&input(w.right, w.left, dl), self.ctrl_dt);
-        held.pressure_command_pa = MainPair::new(ol.pressure_command_pa, or.pressure_command_pa);
-        self.ctl.skid_out = MainPair::new(Some(ol), Some(or));
+        for (ch, channel) in layout.channels().iter().enumerate() {
+            let o = self.ctl.antiskid[ch].update(
+                &AntiskidInput {
+                    time_s: t,
+                    wheel_speed_rad_s: channel_speed(ch),
+                    pair_wheel_speed_rad_s: channel_speed(channel.pair),
+                    ground_speed_m_s: ground_speed,
+                    brakes_on,
+                    demand_pa: sc.braking.demand_pa,
+                    slip_offset: channel.differential_sign * dl,
+                    differential_active: c.active_axes.differential_brakes,
+                },
+                self.ctrl_dt,
+            );
+            held.pressure_command_pa[ch] = o.pressure_command_pa;
+            self.ctl.skid_out[ch] = Some(o);
+        }
         self.ctl.commands = Some(c);
         if !self.flags.standby && self.ctl.controller.standby_activation_time_s().is_some() {
             self.flags.standby = true;
             self.event(t, EventKind::StandbyActivated);
         }
+    }
+
+    /// Once per controller period: the energy audit (an error if the books do not close) and
+    /// the outcome monitor. Returns whether a terminal outcome ends the run here.
+    fn check_outcome(&mut self, out: &ModelOutputs) -> Result<bool, SimError> {
+        let t = self.time_s();
+        let e0 = *self
+            .metrics
+            .initial_energy
+            .get_or_insert(out.mechanical_energy_j);
+        audit_energy(t, e0, out.mechanical_energy_j, &self.state.work)?;
+        if self.outcome.terminal.is_some() {
+            return Ok(false);
+        }
+        let contacts: Vec<ContactSnapshot<'_>> = self
+            .outcome
+            .legs
+            .iter()
+            .enumerate()
+            .map(|(i, leg)| {
+                let c = &out.contacts[i];
+                ContactSnapshot {
+                    name: &leg.name,
+                    main_gear: leg.main_gear,
+                    lateral_runway_m: c.contact_runway_m.y,
+                    load_n: c.load_n,
+                    stroke_m: c.stroke_m,
+                    max_stroke_m: leg.max_stroke_m,
+                    limit_load_n: leg.limit_load_n,
+                }
+            })
+            .collect();
+        let body = &self.state.body;
+        let snapshot = OutcomeSnapshot {
+            time_s: t,
+            heading_rad: body.euler_rad.z,
+            bank_rad: body.euler_rad.x,
+            contacts: &contacts,
+        };
+        let tripped = self.outcome.monitor.update(&snapshot);
+        drop(contacts);
+        let Some(e) = tripped else {
+            return Ok(false);
+        };
+        self.event(
+            t,
+            EventKind::TerminalOutcome {
+                outcome: e.outcome,
+                value: e.detail.value,
+                threshold: e.detail.threshold,
+            },
+        );
+        self.outcome.terminal = Some(e);
+        Ok(self.outcome.ends_run)
     }
 
     /// One loop step of the integrator from the current state under the held commands: the
@@ -393,41 +474,6 @@ where
                     .step(t, self.state, h, f, &aircraft_error_norm, &project)
             }
         }
-    }
-
-    /// Once per controller period: the energy audit (an error if the books do not close) and
-    /// the outcome monitor. Returns whether a terminal outcome ends the run here.
-    fn check_outcome(&mut self, out: &ModelOutputs) -> Result<bool, SimError> {
-        let t = self.time_s();
-        let e0 = *self
-            .metrics
-            .initial_energy
-            .get_or_insert(out.mechanical_energy_j);
-        audit_energy(t, e0, out.mechanical_energy_j, &self.state.work)?;
-        if self.outcome.terminal.is_some() {
-            return Ok(false);
-        }
-        let contacts = self.outcome.snapshots(out);
-        let body = &self.state.body;
-        let tripped = self.outcome.monitor.update(&OutcomeSnapshot {
-            time_s: t,
-            heading_rad: body.euler_rad.z,
-            bank_rad: body.euler_rad.x,
-            contacts: &contacts,
-        });
-        let Some(e) = tripped else {
-            return Ok(false);
-        };
-        self.event(
-            t,
-            EventKind::TerminalOutcome {
-                outcome: e.outcome,
-                value: e.detail.value,
-                threshold: e.detail.threshold,
-            },
-        );
-        self.outcome.terminal = Some(e);
-        Ok(self.outcome.ends_run)
     }
 
     /// Accumulates the metrics of the current state and its model outputs and detects the
@@ -458,10 +504,13 @@ where
                 .rudder
                 .max(s.rudder.angle_rad.abs() / self.rudder_max_rad);
         }
-        let (pl, pr) = (s.brakes.left.pressure_pa, s.brakes.right.pressure_pa);
         self.detect_corridor(y);
-        self.track_wheel(MainWheel::Left, &out.main.left, pl);
-        self.track_wheel(MainWheel::Right, &out.main.right, pr);
+        for (i, leg) in self.vehicle.layout.legs().iter().enumerate() {
+            if let Some(ch) = leg.brake_channel {
+                let pressure_pa = self.state.brakes[ch].pressure_pa;
+                self.track_wheel(i, &out.contacts[i], pressure_pa);
+            }
+        }
     }
 
     /// Corridor exit and re-entry events at lateral offset `y`.
@@ -479,17 +528,19 @@ where
         }
     }
 
-    /// One main wheel's pressure peak, spin-up, lock/unlock events, locked time and braking
-    /// slip mean.
-    fn track_wheel(&mut self, wheel: MainWheel, c: &ContactOutput, pressure_pa: f64) {
+    /// One braked wheel's (leg `leg`) pressure peak, spin-up, lock/unlock events, locked time
+    /// and braking slip mean.
+    fn track_wheel(&mut self, leg: usize, c: &ContactOutput, pressure_pa: f64) {
+        let wheel = if leg == LEFT_MAIN {
+            MainWheel::Left
+        } else {
+            MainWheel::Right
+        };
         let t = self.time_s();
         let m = &self.sc.metrics;
         let ground_speed = self.state.body.ground_speed_m_s();
         let brakes_on_s = self.sc.braking.brakes_on_s;
-        let track = match wheel {
-            MainWheel::Left => &mut self.metrics.wheels.left,
-            MainWheel::Right => &mut self.metrics.wheels.right,
-        };
+        let track = &mut self.metrics.wheels[leg];
         track.peak_pressure_pa = track.peak_pressure_pa.max(pressure_pa);
         let spun_up = !track.spun_up && c.load_n > 0.0 && c.slip_ratio < m.spin_up_slip_ratio;
         if spun_up {
@@ -629,8 +680,8 @@ where
             m.peaks.differential_brakes_nm / authority.differential_brakes_nm;
         ratios.passive_brakes = m.peaks.passive_brakes_nm / authority.differential_brakes_nm;
         let per_wheel = |f: fn(&WheelTrack) -> f64| PerWheel {
-            left: f(&m.wheels.left),
-            right: f(&m.wheels.right),
+            left: f(&m.wheels[LEFT_MAIN]),
+            right: f(&m.wheels[RIGHT_MAIN]),
         };
         let locked = per_wheel(|w| w.locked_time_s);
         let outcome = self.final_outcome(reason);

@@ -10,7 +10,7 @@
 //! this crate's `examples/tire_in_vehicle.rs`. Every model is a pure function of
 //! (parameters, input); models hold no state.
 //!
-//! # Conventions (MODEL.md §1)
+//! # Conventions (docs/model.md §1)
 //!
 //! SI units. Slip ratio λ = (Vx − ω·Re)/Vx, braking positive, in [−1, 1] (−1: wheel spinning at
 //! twice its rolling speed; 1: locked). Slip angle α = atan2(Vy, |Vx|) − δ in rad. Forces are in
@@ -27,7 +27,7 @@
 //! | [`Dugoff`] | Dugoff's closed form with friction reduction ε_r \[T\] ([`dugoff`]) | alternative |
 //!
 //! Rolling resistance is part of every model's output but kept apart from the slip force:
-//! [`TireForces::rolling_resistance_n`] = c_rr·Fz, c_rr = 0.02 by default \[E\] (MODEL.md §6.4).
+//! [`TireForces::rolling_resistance_n`] = c_rr·Fz, c_rr = 0.02 by default \[E\] (docs/model.md §6.4).
 //! `fx_n` never contains it; the caller applies it (as a moment c_rr·Fz·Re on a spinning wheel
 //! or as a force opposing the travel), because only the caller knows which way the wheel rolls.
 //!
@@ -64,7 +64,7 @@
 //! |F| ≤ μ_peak·Fz, odd in α, no force at zero slip). All three built-in models pass it, and a
 //! user's own model can run it in its tests.
 //!
-//! # Design notes (where MODEL.md was silent)
+//! # Design notes (where docs/model.md was silent)
 //!
 //! - **Combined slip** (Magic Formula): normalised similarity (Pacejka & Bakker) with slips
 //!   normalised by the stiffness factors (w = B·slip) and the secant min(G(own slip),
@@ -75,7 +75,7 @@
 //! - **Nose stiffness at high load**: the fitted Cα(Fz) turns negative above 23.1 kN; it is held
 //!   at its value at 15.12 kN (twice the nose tire's rated load) above that load \[E\].
 //! - **Dugoff stiffnesses** are the exact B·C·D products of Table 2.1 (7.524, 6.232, 5.973,
-//!   3.726), which MODEL.md quotes rounded (7.52, 6.23, 5.97, 3.73). Dugoff's μ is the runway
+//!   3.726), which docs/model.md quotes rounded (7.52, 6.23, 5.97, 3.73). Dugoff's μ is the runway
 //!   friction (0.8 dry, 0.4 wet), so its locked-wheel force is μ·Fz.
 //! - **Clamping**: |α| > 90° is evaluated at 90° (full side slide), λ outside [−1, 1] at the
 //!   nearest end, negative load as 0; the speed enters only Dugoff's ε_r term, by magnitude.
@@ -83,27 +83,18 @@
 //!
 //! # Performance
 //!
-//! `cargo bench -p rollout-tire` (bench binary `benches/forces.rs`: release build, one core of
-//! this machine's Intel Xeon shared with other jobs, calls through `&dyn TireModel`, best of 50
-//! batches of 200,000 calls over 1,024 varied contact states), ns per call:
-//!
-//! | model | pure λ | pure α | combined (dry/wet mixed) | combined dry | combined wet |
-//! |---|---|---|---|---|---|
-//! | Magic Formula | 38 | 39 | 84 | 97 | 72 |
-//! | nose cornering | 29 | 46 | 46 | 45 | 48 |
-//! | Dugoff | 12 | 17 | 26 | 26 | 26 |
-//!
-//! The combined-slip Magic Formula meets the issue's ≤ 100 ns target (for scale: a full
-//! MF 6.1 evaluation in MFeval.jl takes about 860 ns). It costs three curve evaluations on dry
-//! (the dry longitudinal secant can rise, so the own-slip value is needed) and two on wet. With
-//! the libm `atan`/`sin` and `hypot` it took 168 ns; the crate's branch-free polynomial
-//! `atan`/`sin` (accurate to ~1e-15, checked against the standard library by the tests) and the
-//! skipped own-slip evaluation brought it under the target.
+//! Every model is a handful of floating-point operations with no allocation; the Magic Formula
+//! uses a branch-free polynomial `atan`/`sin` (accurate to ~1e-15, checked against the standard
+//! library by the tests) and skips the own-slip evaluation of the combined-slip secant where the
+//! curve's secant cannot rise. `cargo bench -p rollout-tire` (`benches/forces.rs`) prints the
+//! cost per call of each model in pure and combined slip, through `&dyn TireModel`; measured
+//! figures are in the workspace's `docs/benchmarks.md`.
 
 pub mod conformance;
 mod contact;
 pub mod dugoff;
 mod error;
+pub mod limits;
 pub mod magic_formula;
 mod math;
 mod model;
@@ -111,10 +102,11 @@ pub mod nose;
 mod surface;
 
 pub use contact::{
-    ContactInput, TireForces, DEFAULT_ROLLING_RESISTANCE, MAX_SLIP_ANGLE_RAD, SLIP_RATIO_RANGE,
+    velocity_angle_rad, ContactInput, TireForces, DEFAULT_ROLLING_RESISTANCE, MAX_SLIP_ANGLE_RAD,
+    SLIP_RATIO_RANGE,
 };
 pub use dugoff::{Dugoff, DugoffStiffness};
-pub use error::TireError;
+pub use error::{Readable, TireError};
 pub use magic_formula::{MagicFormula, MfCoefficients, MfCurves};
 pub use model::{TireModel, TireModelKind};
 pub use nose::{CorneringStiffness, NoseCornering};

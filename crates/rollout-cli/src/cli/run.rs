@@ -1,13 +1,14 @@
 //! `rollout run [SCENARIO.ron] [--out DIR] [--json]`: simulate one landing roll-out (the
 //! embedded default scenario without a file), print the summary and the event log, and write
 //! the time history (CSV), the summary (JSON), the event log, the scenario used and the plots
-//! (SVG, including the per-tire tread temperature, heat flux, worn volume and wear rate) into
-//! DIR. Nothing is written when the scenario is invalid or the run fails.
+//! (SVG; with the tread model on, the per-tire tread temperature, heat flux, worn volume and
+//! wear rate too, as in the history's columns) into DIR. Nothing is written when the scenario is invalid or the run fails.
 
 use super::output::{pretty_json, OutputDir};
 use super::plot::{panels_svg, LineChart, Series};
 use super::table::Table;
 use super::CliError;
+use crate::cli::stdout::{out, outln};
 use rollout::sim::{
     simulate, IntegrationMethod, RunOutput, Sample, Scenario, SimError, CM3_PER_M3,
 };
@@ -34,7 +35,7 @@ pub struct Args {
 pub enum Integrator {
     /// Fixed-step RK4 at the scenario's step (1e-4 s), the reference.
     Reference,
-    /// The fast mode: Heun–Euler 2(1) with error-controlled sub-steps per controller period (≈ 14× faster).
+    /// The fast mode: Heun–Euler 2(1) with error-controlled sub-steps per controller period (much faster: docs/integration.md).
     Fast,
 }
 
@@ -71,12 +72,20 @@ pub fn run(args: Args) -> Result<(), CliError> {
     })?;
 
     let mut dir = OutputDir::create(&args.out)?;
-    dir.write("time_history.csv", history_csv(&out.history))?;
+    dir.write(
+        "time_history.csv",
+        history_csv(&out.history, scenario.tread.enabled),
+    )?;
     dir.write("summary.json", format!("{}\n", pretty_json(&out.summary)?))?;
     dir.write("events.txt", event_log(&out))?;
     dir.write("scenario.ron", scenario.to_ron())?;
     let edge_m = 0.5 * scenario.outcomes.runway_width_m;
-    for (name, svg) in plots(&out, scenario.metrics.corridor_half_width_m, edge_m)? {
+    for (name, svg) in plots(
+        &out,
+        scenario.metrics.corridor_half_width_m,
+        edge_m,
+        scenario.tread.enabled,
+    )? {
         dir.write(name, svg)?;
     }
     let written = dir.commit()?;
@@ -87,13 +96,13 @@ pub fn run(args: Args) -> Result<(), CliError> {
     if args.json {
         let line = serde_json::to_string(&out.summary)
             .map_err(|e| CliError::failed(format!("summary: {e}")))?;
-        println!("{line}");
+        outln!("{line}")?;
     } else {
-        println!("{}\n", outcome_line(&out));
-        println!("{}", summary_table(&out).to_text());
-        println!("Events");
-        print!("{}", event_log(&out));
-        println!("\nWrote {} files to {}", written.len(), args.out.display());
+        outln!("{}\n", outcome_line(&out))?;
+        outln!("{}", summary_table(&out).to_text())?;
+        outln!("Events")?;
+        out!("{}", event_log(&out))?;
+        outln!("\nWrote {} files to {}", written.len(), args.out.display())?;
     }
     Ok(())
 }
@@ -229,11 +238,16 @@ fn event_log(out: &RunOutput) -> String {
     out.events.iter().map(|e| format!("{e}\n")).collect()
 }
 
-fn history_csv(history: &[Sample]) -> String {
-    let mut s = Sample::COLUMNS.join(",");
+/// The time history as CSV; the tread model's columns only when it is on (`tread`).
+fn history_csv(history: &[Sample], tread: bool) -> String {
+    let mut s = Sample::columns(tread).join(",");
     s.push('\n');
     for row in history {
-        let cells: Vec<String> = row.values().iter().map(|v| format!("{v}")).collect();
+        let cells: Vec<String> = row
+            .values_for(tread)
+            .iter()
+            .map(|v| format!("{v}"))
+            .collect();
         s.push_str(&cells.join(","));
         s.push('\n');
     }
@@ -248,10 +262,13 @@ fn series(
     history.iter().map(|s| (x(s), y(s))).collect()
 }
 
+/// The run's plots; the tread model's (temperatures, heat flux, worn volume, wear rate) only
+/// when it is on (`tread`); the runway edges at ±`edge_m` for a terminal run.
 fn plots(
     out: &RunOutput,
     corridor_m: f64,
     edge_m: f64,
+    tread: bool,
 ) -> Result<Vec<(&'static str, String)>, CliError> {
     let h = &out.history;
     let t = |s: &Sample| s.time_s;
@@ -454,7 +471,7 @@ fn plots(
             |s| s.wear_rate_right_cm3_s,
         ],
     );
-    Ok(vec![
+    let mut plots = vec![
         ("trajectory.svg", trajectory.to_svg()?),
         ("yaw.svg", yaw.to_svg()?),
         ("yaw_moments.svg", moments.to_svg()?),
@@ -466,9 +483,14 @@ fn plots(
             "overview.svg",
             panels_svg(&[yaw, slips, pressures, loads], 2)?,
         ),
-        ("tread_temperatures.svg", temperatures.to_svg()?),
-        ("heat_flux.svg", heat_flux.to_svg()?),
-        ("worn_volume.svg", worn.to_svg()?),
-        ("wear_rate.svg", wear_rate.to_svg()?),
-    ])
+    ];
+    if tread {
+        plots.extend([
+            ("tread_temperatures.svg", temperatures.to_svg()?),
+            ("heat_flux.svg", heat_flux.to_svg()?),
+            ("worn_volume.svg", worn.to_svg()?),
+            ("wear_rate.svg", wear_rate.to_svg()?),
+        ]);
+    }
+    Ok(plots)
 }

@@ -28,7 +28,7 @@ fn default_run_writes_every_output_and_prints_the_metrics() {
     assert!(v["locked_wheel_time_s"]["right"].as_f64().is_some());
     assert!(v["corridor_excursion"].as_bool().is_some());
     // A landing at 50 m/s braked at λ* = 0.05 on a dry runway stops in a few hundred metres
-    // (MODEL.md §3; CAMPAIGNS.md's thesis runs: 737–739 m).
+    // (docs/model.md §3; docs/campaigns.md's thesis runs: 737–739 m).
     let path = v["path_m"].as_f64().unwrap();
     assert!(path > 300.0 && path < 800.0, "path {path}");
     for f in [
@@ -205,4 +205,65 @@ fn a_terminal_outcome_is_printed_first_with_a_warning() {
         events.contains("TERMINAL OUTCOME runway-excursion"),
         "{events}"
     );
+}
+
+/// With the tread model off, the history has no tread columns and no tread plots are
+/// written; with it on, both are there.
+#[test]
+fn tread_columns_and_plots_only_with_the_tread_model() {
+    let dir = temp_dir("run-tread");
+    let tread_plots = [
+        "tread_temperatures.svg",
+        "heat_flux.svg",
+        "worn_volume.svg",
+        "wear_rate.svg",
+    ];
+    for enabled in [false, true] {
+        let ron = dir.join(format!("tread-{enabled}.ron"));
+        let text = format!("(stop: (time_cap_s: 0.5), tread: (enabled: {enabled}))");
+        std::fs::write(&ron, text).unwrap();
+        let out_dir = dir.join(format!("out-{enabled}"));
+        let out = rollout(&[
+            "run",
+            ron.to_str().unwrap(),
+            "--out",
+            out_dir.to_str().unwrap(),
+        ]);
+        assert!(out.status.success(), "{}", stderr(&out));
+        let csv = std::fs::read_to_string(out_dir.join("time_history.csv")).unwrap();
+        let header = csv.lines().next().unwrap();
+        let row = csv.lines().nth(1).unwrap();
+        assert_eq!(header.split(',').count(), row.split(',').count());
+        let tread_columns = ["tread_temp_", "heat_flux_", "worn_volume_", "wear_rate_"]
+            .iter()
+            .any(|c| header.contains(c));
+        assert_eq!(tread_columns, enabled, "{header}");
+        for f in tread_plots {
+            assert_eq!(out_dir.join(f).is_file(), enabled, "{f}");
+        }
+    }
+}
+
+#[test]
+fn a_closed_stdout_ends_the_run_quietly() {
+    // `rollout run | head -1` with `head` gone before the first line: the reader end of the
+    // pipe is closed before the run prints (it simulates first), so every print meets a broken
+    // pipe, which must end the program without a panic message.
+    let dir = crate::common::temp_dir("closed-pipe");
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_rollout"))
+        .args(["run", "--out", dir.join("run").to_str().unwrap()])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("the rollout binary starts");
+    drop(child.stdout.take());
+    let out = child.wait_with_output().expect("the run ends");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !err.contains("panicked") && !err.contains("Broken pipe"),
+        "{err}"
+    );
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    // The outputs were written before the printing.
+    assert!(dir.join("run/summary.json").is_file());
 }

@@ -42,7 +42,7 @@ const WET_CONSTANT: Condition = Condition {
 
 #[test]
 fn calibration_condition_lateral_metrics_are_within_tolerance_of_table_3_1() {
-    // Issue 7: max yaw and max lateral displacement within ±25 % of thesis Table 3.1 (dry,
+    // Max yaw and max lateral displacement within ±25 % of thesis Table 3.1 (dry,
     // bump). The path target (±5 %) is NOT reached inside the allowed ranges without losing
     // the aircraft under the constant gust (docs/validation.md); its residual is checked
     // against the documented bound below instead of the tolerance.
@@ -182,7 +182,7 @@ fn wet_runway_under_the_constant_gust_is_the_hardest_case() {
 
 #[test]
 fn latency_campaign_lateral_displacement_does_not_decrease_with_latency() {
-    // A later stand-by leaves the jammed aircraft uncontrolled for longer (MODEL.md §8.1).
+    // A later stand-by leaves the jammed aircraft uncontrolled for longer (docs/model.md §8.1).
     let runs = latency(&Scenario::default_scenario(), &|| {}).expect("C3 runs");
     for runway in RunwayCase::ALL {
         let lat: Vec<f64> = runs

@@ -72,7 +72,7 @@ proptest! {
         surface in surface(), load in 1.0..=MAX_LOAD_N, deg in slip_angle_deg(),
         l1 in slip_ratio(), l2 in slip_ratio(),
     ) {
-        // |Fy| non-increasing in |λ| at fixed α (MODEL.md §6.1).
+        // |Fy| non-increasing in |λ| at fixed α (docs/model.md §6.1).
         let mf = MagicFormula::thesis_main_gear();
         let (small, large) = if l1.abs() <= l2.abs() { (l1, l2) } else { (l2, l1) };
         let a = mf.forces(&input(load, small, deg, surface)).fy_n.abs();
@@ -85,7 +85,7 @@ proptest! {
         surface in surface(), load in 1.0..=MAX_LOAD_N, l in slip_ratio(),
         d1 in slip_angle_deg(), d2 in slip_angle_deg(),
     ) {
-        // |Fx| non-increasing in |α| at fixed λ (MODEL.md §6.1).
+        // |Fx| non-increasing in |α| at fixed λ (docs/model.md §6.1).
         let mf = MagicFormula::thesis_main_gear();
         let (small, large) = if d1.abs() <= d2.abs() { (d1, d2) } else { (d2, d1) };
         let a = mf.forces(&input(load, l, small, surface)).fx_n.abs();
@@ -233,5 +233,26 @@ fn secant_never_rises_when_e_is_above_the_threshold() {
         assert!(curve.secant_can_rise());
         let g = |w: f64| crate::mf_oracle(1.0, c, 1.0, threshold - 0.5, w) / w;
         assert!(g(0.05) > g(0.01), "C {c}");
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 2_000, ..ProptestConfig::default() })]
+
+    /// The velocity angle atan2(Vy, |Vx|) with the crate's `atan` is within 1e-14 relative of
+    /// libm's `atan2` (the bound for hot-path approximations is 1e-12), from creep speeds to
+    /// landing speeds, either sign, and for the tiny lateral speeds of a straight roll.
+    #[test]
+    fn velocity_angle_matches_libm_atan2(
+        vx in -90.0..90.0_f64,
+        vy in -90.0..90.0_f64,
+        tiny in -1e-9..1e-9_f64,
+    ) {
+        for (y, x) in [(vy, vx), (tiny, vx), (vy, tiny), (vy, 0.0), (0.0, vx)] {
+            let oracle = y.atan2(x.abs());
+            let got = rollout_tire::velocity_angle_rad(y, x);
+            let err = if oracle == 0.0 { got.abs() } else { ((got - oracle) / oracle).abs() };
+            prop_assert!(err <= 1e-14, "atan2({y}, |{x}|): {got} vs {oracle}");
+        }
     }
 }
