@@ -63,8 +63,9 @@ mod verification;
 
 pub use error::LifeError;
 pub use jet::{
-    jet_life, simulate_conditions, BandCoverage, CheckRow, ConditionSummary, FilterTuning,
-    LifeConfig, LifeReport, OperatorRul, RulFigures, SequencePoint, DEFAULT_CHECKS_EVERY,
+    incidents, jet_life, simulate_conditions, BandCoverage, CheckRow, ConditionIncidents,
+    ConditionSummary, FilterTuning, Incident, IncidentReport, IncidentRul, LifeConfig, LifeReport,
+    OperatorRul, OutcomeCount, RulFigures, SequencePoint, DEFAULT_CHECKS_EVERY,
     DEFAULT_COVERAGE_HISTORIES, DEFAULT_GAUGE_NOISE_M, DEFAULT_MONTE_CARLO_SAMPLES, DEFAULT_SEED,
     DEFAULT_TIRE_LIVES, METRIC_ALPHA, METRIC_LAMBDA, RUL_BAND_LEVEL, SENSOR_SEED_OFFSET,
 };

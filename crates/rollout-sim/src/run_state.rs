@@ -8,16 +8,20 @@ use crate::error::{ScenarioError, SimError};
 use crate::events::{Event, EventKind, MainWheel, StopReason};
 use crate::fast::{aircraft_error_norm, FastStepper};
 use crate::integrator::{rk4_step_split, steps_per_period, IntegrationMethod};
-use crate::layout::{GearLayout, LEFT_MAIN, RIGHT_MAIN};
+use crate::layout::{GearLayout, TireSlot, LEFT_MAIN, RIGHT_MAIN};
 use crate::metrics::{Authorities, AxisMoments, AxisRatios, PerWheel, Summary, Work};
 use crate::model::{ContactOutput, HeldCommands, ModelOutputs, Vehicle};
+use crate::outcome::{
+    ContactSnapshot, Outcome, OutcomeDetail, OutcomeEvent, OutcomeMonitor, OutcomeSnapshot,
+    ENERGY_AUDIT_FRACTION,
+};
 use crate::recorder::Observer;
 use crate::rigid_body::Attitude;
 use crate::scenario::{Failure, NoseWheelMode, Scenario};
 use crate::sim::{
     authorities, initial_state, initial_thrust_n, layout_static_loads_n, make_sample, project_state,
 };
-use crate::state::{AircraftState, MAX_BRAKE_CHANNELS, MAX_LEGS};
+use crate::state::{AircraftState, WorkLedger, MAX_BRAKE_CHANNELS, MAX_LEGS};
 use crate::tread::TreadTracker;
 use crate::vec3::Vec3;
 use rollout_brakes::{Antiskid, AntiskidInput, AntiskidOutput};
@@ -150,6 +154,76 @@ pub(crate) struct RunState<'a, M: ?Sized, N: ?Sized, O: ?Sized> {
     tread: TreadTracker,
     authority: Authorities,
     rudder_max_rad: f64,
+    outcome: OutcomeWatch,
+}
+
+/// One leg as the outcome monitor needs it.
+struct WatchedLeg {
+    name: String,
+    main_gear: bool,
+    max_stroke_m: f64,
+    limit_load_n: f64,
+}
+
+/// The run-outcome monitor (docs/model.md §9.1) and what it needs about the legs.
+struct OutcomeWatch {
+    monitor: OutcomeMonitor,
+    legs: Vec<WatchedLeg>,
+    /// The first terminal outcome.
+    terminal: Option<OutcomeEvent>,
+    /// Whether the run ends at it (else it goes on, for plots).
+    ends_run: bool,
+}
+
+impl OutcomeWatch {
+    fn new(sc: &Scenario, layout: &GearLayout) -> Self {
+        let o = &sc.outcomes;
+        let legs = layout
+            .legs()
+            .iter()
+            .map(|leg| {
+                let main_gear = leg.tire == TireSlot::Main;
+                let side = if leg.lateral_sign < 0.0 {
+                    "left "
+                } else if leg.lateral_sign > 0.0 {
+                    "right "
+                } else {
+                    ""
+                };
+                WatchedLeg {
+                    name: format!("{side}{}", if main_gear { "main" } else { "nose" }),
+                    main_gear,
+                    max_stroke_m: leg.params.strut.max_stroke_m,
+                    limit_load_n: if main_gear {
+                        o.main_gear_limit_load_n
+                    } else {
+                        o.nose_gear_limit_load_n
+                    },
+                }
+            })
+            .collect();
+        Self {
+            monitor: OutcomeMonitor::new(o),
+            legs,
+            terminal: None,
+            ends_run: !o.continue_after_terminal,
+        }
+    }
+}
+
+/// Fails the run if its energy books do not close (docs/model.md §9.1): |residual| beyond
+/// [`ENERGY_AUDIT_FRACTION`] of the initial energy `e0_j`, or a non-finite residual.
+fn audit_energy(t: f64, e0_j: f64, energy_j: f64, ledger: &WorkLedger) -> Result<(), SimError> {
+    let residual = Work::new(e0_j, energy_j, ledger).residual_j();
+    if residual.abs() <= ENERGY_AUDIT_FRACTION * e0_j.abs() {
+        return Ok(());
+    }
+    Err(SimError::EnergyAudit {
+        time_s: t,
+        residual_j: residual,
+        initial_energy_j: e0_j,
+        allowed_fraction: ENERGY_AUDIT_FRACTION,
+    })
 }
 
 impl<'a, M, N, O> RunState<'a, M, N, O>
@@ -201,6 +275,7 @@ where
             tread: TreadTracker::new(&state.tread),
             authority: authorities(sc, layout, &loads),
             rudder_max_rad: rudder.max_angle_rad.abs().max(rudder.min_angle_rad.abs()),
+            outcome: OutcomeWatch::new(sc, layout),
             state,
         };
         run.event(0.0, EventKind::Touchdown);
@@ -225,6 +300,10 @@ where
             self.sample_controllers();
         }
         let (next, out) = self.integrate();
+        if self.k.is_multiple_of(self.ctrl_steps) && self.check_outcome(&out)? {
+            // A terminal outcome ends the run at this state (see `stop_reason`).
+            return Ok(());
+        }
         self.observe(&out);
         if self.rec_steps.is_some_and(|n| self.k.is_multiple_of(n)) {
             self.record(&out);
@@ -324,6 +403,58 @@ where
             self.flags.standby = true;
             self.event(t, EventKind::StandbyActivated);
         }
+    }
+
+    /// Once per controller period: the energy audit (an error if the books do not close) and
+    /// the outcome monitor. Returns whether a terminal outcome ends the run here.
+    fn check_outcome(&mut self, out: &ModelOutputs) -> Result<bool, SimError> {
+        let t = self.time_s();
+        let energy_j = self.vehicle.mechanical_energy_j(&self.state);
+        let e0 = *self.metrics.initial_energy.get_or_insert(energy_j);
+        audit_energy(t, e0, energy_j, &self.state.work)?;
+        if self.outcome.terminal.is_some() {
+            return Ok(false);
+        }
+        let contacts: Vec<ContactSnapshot<'_>> = self
+            .outcome
+            .legs
+            .iter()
+            .enumerate()
+            .map(|(i, leg)| {
+                let c = &out.contacts[i];
+                ContactSnapshot {
+                    name: &leg.name,
+                    main_gear: leg.main_gear,
+                    lateral_runway_m: c.contact_runway_m.y,
+                    load_n: c.load_n,
+                    stroke_m: c.stroke_m,
+                    max_stroke_m: leg.max_stroke_m,
+                    limit_load_n: leg.limit_load_n,
+                }
+            })
+            .collect();
+        let body = &self.state.body;
+        let snapshot = OutcomeSnapshot {
+            time_s: t,
+            heading_rad: body.euler_rad.z,
+            bank_rad: body.euler_rad.x,
+            contacts: &contacts,
+        };
+        let tripped = self.outcome.monitor.update(&snapshot);
+        drop(contacts);
+        let Some(e) = tripped else {
+            return Ok(false);
+        };
+        self.event(
+            t,
+            EventKind::TerminalOutcome {
+                outcome: e.outcome,
+                value: e.detail.value,
+                threshold: e.detail.threshold,
+            },
+        );
+        self.outcome.terminal = Some(e);
+        Ok(self.outcome.ends_run)
     }
 
     /// One loop step of the integrator from the current state under the held commands: the
@@ -483,7 +614,9 @@ where
 
     /// Why the run ends at the current state, if it does.
     pub(crate) fn stop_reason(&self) -> Option<StopReason> {
-        if self.state.body.ground_speed_m_s() < self.sc.stop.speed_m_s {
+        if self.outcome.ends_run && self.outcome.terminal.is_some() {
+            Some(StopReason::TerminalOutcome)
+        } else if self.state.body.ground_speed_m_s() < self.sc.stop.speed_m_s {
             Some(StopReason::TaxiSpeed)
         } else if self.time_s() >= self.sc.stop.time_cap_s - 0.5 * self.h {
             Some(StopReason::TimeCap)
@@ -494,9 +627,15 @@ where
 
     /// The final instant (metrics, last sample, stop event) and the summary; returns it with
     /// the final state.
-    pub(crate) fn finish(mut self, reason: StopReason) -> (Summary, AircraftState) {
+    pub(crate) fn finish(
+        mut self,
+        reason: StopReason,
+    ) -> Result<(Summary, AircraftState), SimError> {
         let t_end = self.time_s();
         let (_, out) = self.vehicle.derivative(t_end, &self.state, &self.ctl.held);
+        let energy_j = self.vehicle.mechanical_energy_j(&self.state);
+        let e0 = *self.metrics.initial_energy.get_or_insert(energy_j);
+        audit_energy(t_end, e0, energy_j, &self.state.work)?;
         let y = self.state.body.position_runway_m.y;
         let m = &mut self.metrics;
         m.max_yaw = m.max_yaw.max(self.state.body.euler_rad.z.abs());
@@ -506,7 +645,37 @@ where
         }
         self.event(t_end, EventKind::Stop { reason });
         let summary = self.summary(reason);
-        (summary, self.state)
+        Ok((summary, self.state))
+    }
+
+    /// The run's outcome: the first terminal one, else `stopped` or `time-cap` at the end.
+    fn final_outcome(&self, reason: StopReason) -> OutcomeEvent {
+        if let Some(e) = &self.outcome.terminal {
+            return e.clone();
+        }
+        let t_end = self.time_s();
+        match reason {
+            StopReason::TimeCap => OutcomeEvent {
+                outcome: Outcome::TimeCap,
+                time_s: t_end,
+                detail: OutcomeDetail {
+                    quantity: "time".to_owned(),
+                    value: t_end,
+                    threshold: self.sc.stop.time_cap_s,
+                    unit: "s",
+                },
+            },
+            StopReason::TaxiSpeed | StopReason::TerminalOutcome => OutcomeEvent {
+                outcome: Outcome::Stopped,
+                time_s: t_end,
+                detail: OutcomeDetail {
+                    quantity: "ground speed".to_owned(),
+                    value: self.state.body.ground_speed_m_s(),
+                    threshold: self.sc.stop.speed_m_s,
+                    unit: "m/s",
+                },
+            },
+        }
     }
 
     fn summary(&self, reason: StopReason) -> Summary {
@@ -523,6 +692,7 @@ where
             right: f(&m.wheels[RIGHT_MAIN]),
         };
         let locked = per_wheel(|w| w.locked_time_s);
+        let outcome = self.final_outcome(reason);
         Summary {
             scenario: sc.name.clone(),
             max_yaw_deg: m.max_yaw.to_degrees(),
@@ -530,6 +700,9 @@ where
             path_m: state.body.position_runway_m.x,
             time_s: self.time_s(),
             stop_reason: reason,
+            outcome: outcome.outcome,
+            outcome_time_s: outcome.time_s,
+            outcome_detail: outcome.detail,
             final_speed_m_s: state.body.ground_speed_m_s(),
             final_lateral_m: state.body.position_runway_m.y,
             max_locked_wheel_time_s: locked.max(),

@@ -161,7 +161,7 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
     loop {
         run.step()?;
         if let Some(reason) = run.stop_reason() {
-            return Ok(run.finish(reason));
+            return run.finish(reason);
         }
     }
 }
@@ -431,6 +431,9 @@ pub(crate) fn make_sample(
         stroke_right_m: r.stroke_m,
         half_track_left_m: l.half_track_m,
         half_track_right_m: r.half_track_m,
+        contact_y_nose_m: n.contact_runway_m.y,
+        contact_y_left_m: l.contact_runway_m.y,
+        contact_y_right_m: r.contact_runway_m.y,
         thrust_n: o.thrust_n,
         yaw_moment_rudder_nm: o.aero.rudder_yaw_moment_nm,
         yaw_moment_steering_nm: o.steering_yaw_moment_nm,

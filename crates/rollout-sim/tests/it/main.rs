@@ -8,6 +8,7 @@ mod fast;
 mod fuzz;
 mod gust;
 mod integrator;
+mod outcome;
 mod physics;
 mod rigid_body;
 mod run;

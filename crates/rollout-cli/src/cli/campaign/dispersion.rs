@@ -10,6 +10,7 @@
 //! a chunk (or in a finished `samples.csv`), so a pre-empted job just restarts.
 
 use super::samples_file;
+use crate::cli::data::{Cell, DataTable};
 use crate::cli::output::{pretty_json, OutputDir};
 use crate::cli::plot::{bar_panels_svg, panels_svg, BarChart, LineChart, Series};
 use crate::cli::progress::Progress;
@@ -315,7 +316,7 @@ fn write_outputs(
     )?;
     dir.write("summary.json", pretty_json(&summary)?)?;
     let curve = convergence(spec, rows, CONVERGENCE_POINTS);
-    let mut csv = Table::new([
+    let mut csv = DataTable::new([
         "sweep_value",
         "samples",
         "estimate",
@@ -323,15 +324,15 @@ fn write_outputs(
         "ci95_high",
     ]);
     for p in &curve {
-        csv.push([
-            p.sweep_value.map_or(String::new(), |v| v.to_string()),
-            p.samples.to_string(),
-            p.probability.estimate.to_string(),
-            p.probability.ci95_low.to_string(),
-            p.probability.ci95_high.to_string(),
+        csv.push(vec![
+            Cell::from(p.sweep_value),
+            Cell::from(p.samples),
+            Cell::from(p.probability.estimate),
+            Cell::from(p.probability.ci95_low),
+            Cell::from(p.probability.ci95_high),
         ]);
     }
-    dir.write("convergence.csv", csv.to_csv())?;
+    dir.write("convergence.csv", csv.to_csv()?)?;
     for (name, svg) in plots(spec, &summary, &curve)? {
         dir.write(&name, svg)?;
     }

@@ -8,7 +8,7 @@
 //! and zoomed), worn-volume histories and wear rates; plus a bar chart of the worn volume.
 
 use super::Context;
-use crate::cli::data::{Cell, DataTable};
+use crate::cli::data::{enum_name, Cell, DataTable};
 use crate::cli::output::OutputDir;
 use crate::cli::plot::{bar_panels_svg, panels_svg, BarChart, LineChart, Series};
 use crate::cli::progress::Progress;
@@ -32,10 +32,11 @@ const FULL_EARLY_SPACING_S: f64 = 1e-3;
 
 /// The full CSV table (every column of [`WearRow::COLUMNS`]).
 fn csv_table(rows: &[WearRow]) -> DataTable {
-    let mut t = DataTable::new(WearRow::COLUMNS);
+    let mut t = DataTable::new(WearRow::COLUMNS.iter().copied().chain(["outcome"]));
     for r in rows {
         let mut cells: Vec<Cell> = r.labels().iter().map(|&s| Cell::from(s)).collect();
         cells.extend(r.values().iter().map(|&v| Cell::from(v)));
+        cells.push(enum_name(&r.outcome));
         t.push(cells);
     }
     t
@@ -54,19 +55,29 @@ fn report_table(rows: &[WearRow]) -> Table {
         "heat in [kJ]",
         "slid [m]",
         "locked [s]",
+        "outcome",
     ]);
     for r in rows {
+        // docs/campaigns.md: a terminal run's figures are marked (they end at the event).
+        let m = |v: String| {
+            if r.outcome.is_terminal() {
+                format!("{v} †")
+            } else {
+                v
+            }
+        };
         t.push([
             r.runway.to_owned(),
             r.scenario.to_owned(),
             r.tire.to_owned(),
-            format!("{:.3}", r.worn_volume_cm3),
-            format!("{:.1}", r.peak_temperature_c),
-            format!("{:.3}", r.peak_time_s),
-            format!("{:.4}", r.flat_spot_depth_mm),
-            format!("{:.1}", r.heat_into_tire_kj),
-            format!("{:.1}", r.sliding_distance_m),
-            format!("{:.3}", r.locked_time_s),
+            m(format!("{:.3}", r.worn_volume_cm3)),
+            m(format!("{:.1}", r.peak_temperature_c)),
+            m(format!("{:.3}", r.peak_time_s)),
+            m(format!("{:.4}", r.flat_spot_depth_mm)),
+            m(format!("{:.1}", r.heat_into_tire_kj)),
+            m(format!("{:.1}", r.sliding_distance_m)),
+            m(format!("{:.3}", r.locked_time_s)),
+            r.outcome.to_string(),
         ]);
     }
     t

@@ -657,11 +657,18 @@ impl Outcome {
 /// The outcome of a completed run and its time, s: the adapter between the simulator's
 /// summary and the campaign's outcome vocabulary.
 pub fn outcome_of(summary: &Summary) -> (Outcome, f64) {
-    let outcome = match summary.stop_reason {
-        crate::events::StopReason::TaxiSpeed => Outcome::Stopped,
-        crate::events::StopReason::TimeCap => Outcome::TimeCap,
+    use crate::outcome::Outcome as Run;
+    let outcome = match summary.outcome {
+        Run::Stopped => Outcome::Stopped,
+        Run::TimeCap => Outcome::TimeCap,
+        Run::RunwayExcursion => Outcome::RunwayExcursion,
+        Run::GroundLoop => Outcome::GroundLoop,
+        Run::WingtipStrike => Outcome::WingtipStrike,
+        Run::LiftOff => Outcome::LiftOff,
+        Run::GearOverload => Outcome::GearOverload,
+        Run::Failed => Outcome::Failed,
     };
-    (outcome, summary.time_s)
+    (outcome, summary.outcome_time_s)
 }
 
 /// One run of the study: the sample, the swept value, the inputs used and what came out.
