@@ -173,6 +173,8 @@ fn campaign_phm_writes_the_c6_table_of_every_c5_scenario() {
     for f in ["phm.md", "phm.svg"] {
         assert!(dir.join("phm").join(f).is_file(), "{f} missing");
     }
+    // Data-file conventions (name_unit headers, full precision, empty cells, JSON enum names).
+    assert_eq!(crate::common::check_csv_files(&dir), 1);
 }
 
 #[test]
@@ -198,6 +200,9 @@ fn campaign_life_writes_the_c7_figures() {
         .expect("rul_band_coverage");
     assert!((0.8..=0.97).contains(&coverage), "coverage {coverage}");
     assert!(life["coverage"]["histories"].as_u64().unwrap() >= 100);
+    // conditions, rul, checks, worn_volume and coverage: every one follows the data-file
+    // conventions of the other CSVs.
+    assert_eq!(crate::common::check_csv_files(&dir), 5);
     let width = life["rul_band_mean_width_landings"].as_f64().unwrap();
     assert!(width > 0.0 && width < 400.0, "mean band width {width}");
     for f in [
