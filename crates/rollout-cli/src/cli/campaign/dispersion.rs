@@ -71,9 +71,10 @@ struct Meta {
 
 const ASSIGNMENT: &str = "i mod N == K";
 
-fn io_read(path: &Path) -> Result<String, CliError> {
-    fs::read_to_string(path)
-        .map_err(|e| CliError::input(format!("cannot read {}: {e}", path.display())))
+/// Reads a spec, scenario or metadata file through the CLI's bounded reader (an error beyond
+/// the input size limit, without reading further).
+fn io_read(path: &Path, what: &str) -> Result<String, CliError> {
+    crate::cli::input::read_input(path, what)
 }
 
 /// Writes `contents` to `dir/name` atomically (temporary file, then rename).
@@ -89,7 +90,7 @@ fn load_spec(args: &DispersionArgs) -> Result<(DispersionSpec, Scenario), CliErr
     let (mut spec, dir) = match &args.spec {
         None => (DispersionSpec::default_study(), PathBuf::from(".")),
         Some(path) => {
-            let text = io_read(path)?;
+            let text = io_read(path, "dispersion spec")?;
             let spec = DispersionSpec::from_ron(&text)
                 .map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
             let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
@@ -108,7 +109,7 @@ fn load_spec(args: &DispersionArgs) -> Result<(DispersionSpec, Scenario), CliErr
         BaseScenario::Default => Scenario::default_scenario(),
         BaseScenario::File(name) => {
             let path = dir.join(name);
-            Scenario::from_ron(&io_read(&path)?)
+            Scenario::from_ron(&io_read(&path, "scenario")?)
                 .map_err(|e| CliError::input(format!("base scenario {}: {e}", path.display())))?
         }
     };
@@ -123,7 +124,7 @@ fn spec_text(spec: &DispersionSpec) -> String {
 }
 
 fn read_meta(path: &Path) -> Result<Meta, CliError> {
-    serde_json::from_str(&io_read(path)?).map_err(|e| {
+    serde_json::from_str(&io_read(path, "shard metadata")?).map_err(|e| {
         CliError::input(format!(
             "{}: not a dispersion run's meta.json: {e}",
             path.display()
@@ -266,9 +267,9 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<(), CliError> {
         }
     }
     let spec_path = dirs[0].join("spec.ron");
-    let spec = DispersionSpec::from_ron(&io_read(&spec_path)?)
+    let spec = DispersionSpec::from_ron(&io_read(&spec_path, "dispersion spec")?)
         .map_err(|e| CliError::input(format!("{}: {e}", spec_path.display())))?;
-    let base_text = io_read(&dirs[0].join("base_scenario.ron"))?;
+    let base_text = io_read(&dirs[0].join("base_scenario.ron"), "scenario")?;
     let mut rows = Vec::new();
     for d in dirs {
         rows.extend(samples_file::read_csv(&d.join("samples.csv"))?);
