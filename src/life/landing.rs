@@ -4,7 +4,7 @@
 use super::recorder::{FlightDataRecorder, LEFT, RIGHT};
 use super::LifeError;
 use crate::phm::{LandingCondition, PhmModel, TireEstimate};
-use crate::sim::{simulate_observed, PerWheel, RunOutput, Scenario};
+use crate::sim::{simulate_scenario_observed, PerWheel, RunOutput, Scenario};
 use serde::Serialize;
 
 /// What one simulated landing gives the jet life.
@@ -77,15 +77,12 @@ pub fn simulate_landing(
         super::FLIGHT_DATA_RATE_HZ,
         f64::MAX,
     )?;
-    let main = scenario.tires.main.main_gear_preset();
-    let nose = scenario.tires.nose.nose_gear_preset();
     let runway = match scenario.runway.surface().condition {
         crate::tire::SurfaceCondition::Dry => crate::phm::RunwayCondition::Dry,
         crate::tire::SurfaceCondition::Wet => crate::phm::RunwayCondition::Wet,
     };
     let mut fdr = FlightDataRecorder::new(runway, 1.0 / scenario.recorder.rate_hz);
-    let (summary, final_state) =
-        simulate_observed(scenario, &*main, &*nose, &mut fdr).map_err(sim_err)?;
+    let (summary, final_state) = simulate_scenario_observed(scenario, &mut fdr).map_err(sim_err)?;
     let events = fdr.take_events();
     let record = fdr.into_record(scenario.brakes.main_wheel.rolling_radius_m);
     let estimate = phm.estimate(&record)?;

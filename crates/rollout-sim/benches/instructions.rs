@@ -56,8 +56,8 @@ fn main() {
     scenario.recorder.rate_hz = 0.0; // the campaigns' setting: summary only
     let scenario = scenario.with_integrator(method);
     if count {
-        let main = scenario.tires.main.main_gear_preset();
-        let nose = scenario.tires.nose.nose_gear_preset();
+        let main = rollout_tire::TireModelKind::MagicFormula.main_gear_preset();
+        let nose = rollout_tire::TireModelKind::NoseCornering.nose_gear_preset();
         let counting = Counting {
             inner: &*nose,
             calls: AtomicU64::new(0),

@@ -40,8 +40,8 @@ fn scenario(method: IntegrationMethod) -> Scenario {
 
 /// Derivative evaluations and summary of one run.
 fn counted(s: &Scenario) -> (u64, Summary) {
-    let main = s.tires.main.main_gear_preset();
-    let nose = s.tires.nose.nose_gear_preset();
+    let main = rollout_tire::TireModelKind::MagicFormula.main_gear_preset();
+    let nose = rollout_tire::TireModelKind::NoseCornering.nose_gear_preset();
     let counting = Counting {
         inner: &*nose,
         calls: AtomicU64::new(0),

@@ -1,10 +1,12 @@
 //! Airframe parameters of the reference aircraft (MODEL.md §2, §5) and the environment.
 //!
-//! The gear geometry (attachment points, struts, tires) lives in the gear-leg parameters of
-//! the scenario; this module holds what belongs to the rigid airframe: mass, inertia,
-//! reference areas and the ground-roll aerodynamic coefficients.
+//! The airframe (mass, inertia, reference areas, ground-roll aerodynamic coefficients) and
+//! its landing gear as data (the legs and brake channels, `crate::gear`).
 
 use crate::error::{check_range, check_range_open_min, ScenarioError};
+use crate::gear::{
+    reference_brake_channels, reference_tricycle, validate_gear, BrakeChannelSettings, GearLeg,
+};
 use serde::{Deserialize, Serialize};
 
 /// Sea-level ISA air density, kg/m³ \[S\].
@@ -172,6 +174,13 @@ pub struct AircraftParams {
     pub mean_chord_m: f64,
     /// Ground-roll aerodynamic coefficients.
     pub aero: AeroCoefficients,
+    /// The gear legs, 3 to [`MAX_GEAR_LEGS`](crate::MAX_GEAR_LEGS), at least three of them not
+    /// on one line. Default the reference tricycle `nose`, `left`, `right`
+    /// ([`reference_tricycle`](crate::reference_tricycle)) \[T\]\[D\].
+    pub gear: Vec<GearLeg>,
+    /// The brake channels the legs' `brake` names, 0 to [`MAX_CHANNELS`](crate::MAX_CHANNELS),
+    /// at least one per side when any. Default `left`, `right`.
+    pub brake_channels: Vec<BrakeChannelSettings>,
 }
 
 impl AircraftParams {
@@ -193,6 +202,8 @@ impl AircraftParams {
             span_m: 10.4,
             mean_chord_m: 2.14,
             aero: AeroCoefficients::business_jet_a(),
+            gear: reference_tricycle(),
+            brake_channels: reference_brake_channels(),
         }
     }
 
@@ -228,7 +239,19 @@ impl AircraftParams {
             0.5,
             10.0,
         )?;
-        self.aero.validate(&format!("{path}.aero"))
+        self.aero.validate(&format!("{path}.aero"))?;
+        validate_gear(path, &self.gear, &self.brake_channels)?;
+        let unsprung: f64 = self.gear.iter().map(|l| l.params.unsprung_mass_kg).sum();
+        if unsprung >= 0.5 * self.mass_kg {
+            return Err(ScenarioError::invalid(
+                format!("{path}.mass_kg"),
+                format!(
+                    "{} kg must exceed twice the unsprung gear mass {unsprung} kg",
+                    self.mass_kg
+                ),
+            ));
+        }
+        Ok(())
     }
 }
 

@@ -5,17 +5,19 @@
 //! The simulator's state, outputs and loops are indexed by the legs' and channels' positions
 //! here ([`crate::PerLeg`], [`crate::PerChannel`]); nothing downstream names a particular leg.
 
+use crate::gear::DifferentialSide;
 use crate::scenario::Scenario;
 use crate::state::{MAX_BRAKE_CHANNELS, MAX_LEGS};
 use rollout_gear::GearLegParams;
 
-/// Which of the run's two tire models a leg uses: the main-gear one (`tires.main`, or the
-/// first model given to [`crate::simulate_with_tires`]) or the nose-gear one.
+/// Which of the tread settings a leg's tire uses, and which of the two models given to
+/// [`crate::simulate_with_tires`] replaces its scenario model: a braked leg's the main-gear
+/// ones (`tread.main`, the first model), an unbraked leg's the nose-gear ones.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum TireSlot {
-    /// The main-gear model.
+pub(crate) enum TreadSlot {
+    /// Braked leg: the main-gear tread parameters and model.
     Main,
-    /// The nose-gear model.
+    /// Unbraked leg: the nose-gear tread parameters and model.
     Nose,
 }
 
@@ -32,10 +34,10 @@ pub(crate) struct LegModel {
     /// The brake channel that brakes the wheel; `None`: unbraked, rolling freely (its spin is
     /// not a state).
     pub(crate) brake_channel: Option<usize>,
-    /// Tire model.
-    pub(crate) tire: TireSlot,
-    /// The scenario field the leg comes from (for error messages).
-    pub(crate) path: &'static str,
+    /// Tread parameters (and replacement tire model) of the leg.
+    pub(crate) tread: TreadSlot,
+    /// The scenario field the leg comes from (for error messages), `aircraft.gear[i]`.
+    pub(crate) path: String,
 }
 
 /// One brake channel: a hydraulic line with its antiskid, braking the legs that name it.
@@ -72,45 +74,51 @@ pub(crate) const LEFT_CHANNEL: usize = 0;
 pub(crate) const RIGHT_CHANNEL: usize = 1;
 
 impl GearLayout {
-    /// The scenario's tricycle: the nose leg (steered, unbraked, nose tire model), the left
-    /// main leg (the mirror image of `gear.main`) and the right main leg, each main braked by
-    /// its own channel (left, right).
-    pub(crate) fn tricycle(sc: &Scenario) -> Self {
-        let mut right = sc.gear.main.clone();
-        right.attachment_body_m[1] = right.attachment_body_m[1].abs();
-        let left = right.mirrored();
-        let main = |params: GearLegParams, lateral_sign: f64, channel: usize| LegModel {
-            params,
-            lateral_sign,
-            steered: false,
-            brake_channel: Some(channel),
-            tire: TireSlot::Main,
-            path: "gear.main",
+    /// The scenario's layout: `aircraft.gear` in order, braked by `aircraft.brake_channels`
+    /// (the scenario is validated: every brake name is a channel, both sides are present).
+    pub(crate) fn from_scenario(sc: &Scenario) -> Self {
+        let a = &sc.aircraft;
+        let channel_of = |name: &str| a.brake_channels.iter().position(|c| c.name == name);
+        let legs: Vec<LegModel> = a
+            .gear
+            .iter()
+            .enumerate()
+            .map(|(i, g)| {
+                let brake_channel = g.brake.as_deref().and_then(channel_of);
+                LegModel {
+                    params: g.params.clone(),
+                    lateral_sign: g.contact_side.sign(),
+                    steered: g.steers,
+                    brake_channel,
+                    tread: if brake_channel.is_some() {
+                        TreadSlot::Main
+                    } else {
+                        TreadSlot::Nose
+                    },
+                    path: format!("aircraft.gear[{i}]"),
+                }
+            })
+            .collect();
+        let sign = |side| match side {
+            DifferentialSide::Left => -1.0,
+            DifferentialSide::Right => 1.0,
         };
-        let legs = vec![
-            LegModel {
-                params: sc.gear.nose.clone(),
-                lateral_sign: 0.0,
-                steered: true,
-                brake_channel: None,
-                tire: TireSlot::Nose,
-                path: "gear.nose",
-            },
-            main(left, -1.0, LEFT_CHANNEL),
-            main(right, 1.0, RIGHT_CHANNEL),
-        ];
-        let channels = vec![
-            BrakeChannel {
-                differential_sign: -1.0,
-                pair: RIGHT_CHANNEL,
-                legs: vec![LEFT_MAIN],
-            },
-            BrakeChannel {
-                differential_sign: 1.0,
-                pair: LEFT_CHANNEL,
-                legs: vec![RIGHT_MAIN],
-            },
-        ];
+        let channels = a
+            .brake_channels
+            .iter()
+            .enumerate()
+            .map(|(ch, c)| BrakeChannel {
+                differential_sign: sign(c.side),
+                pair: a
+                    .brake_channels
+                    .iter()
+                    .position(|o| o.side != c.side)
+                    .unwrap_or(ch),
+                legs: (0..legs.len())
+                    .filter(|&i| legs[i].brake_channel == Some(ch))
+                    .collect(),
+            })
+            .collect::<Vec<_>>();
         debug_assert!(legs.len() <= MAX_LEGS && channels.len() <= MAX_BRAKE_CHANNELS);
         let caster_leg = legs.iter().position(|l| l.steered);
         Self {

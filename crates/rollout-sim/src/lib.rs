@@ -126,6 +126,7 @@ pub mod campaign;
 mod error;
 mod events;
 mod fast;
+mod gear;
 mod gust;
 mod integrator;
 mod layout;
@@ -151,6 +152,10 @@ pub use calibration::Calibration;
 pub use error::{ScenarioError, SimError};
 pub use events::{Event, EventKind, MainWheel, StopReason};
 pub use fast::{heun_euler_step, FastStats, FastStepper, FAST_COARSEN_BELOW, FAST_MAX_LEVEL};
+pub use gear::{
+    reference_brake_channels, reference_tricycle, BrakeChannelSettings, ContactSide,
+    DifferentialSide, GearLeg, TireModelParams, MAX_CHANNELS, MAX_GEAR_LEGS,
+};
 pub use gust::{
     Gust, GustParams, GustSide, DERIVED_GUST_VELOCITY_M_S, GUST_LENGTH_M, GUST_ONSET_S,
 };
@@ -163,13 +168,16 @@ pub use model::{ContactOutput, HeldCommands, ModelOutputs, Vehicle};
 pub use recorder::{HistoryRecorder, NoObserver, Observer, Sample};
 pub use rigid_body::{rigid_body_derivative, Attitude, MassProperties, RigidBodyState};
 pub use scenario::{
-    BrakeSystem, BrakingSettings, ControlSettings, Failure, GearSettings, InitialConditions,
-    InitialGear, InitialWheelSpin, MetricSettings, NoseWheelMode, RecorderSettings, Runway,
-    Scenario, StopConditions, TireSettings, BRAKES_ON_S, CORRIDOR_HALF_WIDTH_M, FAILURE_TIME_S,
+    BrakeSystem, BrakingSettings, ControlSettings, Failure, InitialConditions, InitialGear,
+    InitialWheelSpin, MetricSettings, NoseWheelMode, RecorderSettings, Runway, Scenario,
+    StopConditions, TireSettings, BRAKES_ON_S, CORRIDOR_HALF_WIDTH_M, FAILURE_TIME_S,
     LOCKED_SLIP_RATIO, RECORDER_RATE_HZ, SLIP_SPEED_FLOOR_M_S, STANDBY_LATENCY_S, STOP_SPEED_M_S,
     TIME_CAP_S, TOUCHDOWN_SPEED_M_S,
 };
-pub use sim::{simulate, simulate_observed, simulate_with_tires, static_wheel_loads_n, RunOutput};
+pub use sim::{
+    simulate, simulate_observed, simulate_scenario_observed, simulate_with_tires,
+    static_wheel_loads_n, RunOutput,
+};
 pub use state::{
     AircraftState, PerChannel, PerLeg, Slots, WorkLedger, MAX_BRAKE_CHANNELS, MAX_LEGS,
 };

@@ -25,13 +25,13 @@
 //!    aerodynamics and thrust);
 //! 9. the tread heat and wear derivative of each tire (`rollout-wear`, see `crate::tread`).
 //!
-//! No allocation, no dynamic dispatch other than the two tire-model calls (static dispatch
-//! when the models are concrete types), no hashing.
+//! No allocation, no dynamic dispatch other than the legs' tire-model calls (static dispatch
+//! when the model type is concrete, as the scenario's built-in models are), no hashing.
 
 use crate::aero::{aero_forces, AeroOutput};
 use crate::aircraft::{AircraftParams, Environment};
 use crate::gust::Gust;
-use crate::layout::{GearLayout, LegModel, TireSlot};
+use crate::layout::{GearLayout, LegModel, TreadSlot};
 use crate::rigid_body::{rigid_body_derivative, Attitude, MassProperties};
 use crate::state::{AircraftState, PerChannel, PerLeg, WorkLedger, MAX_LEGS};
 use crate::thrust::thrust_n;
@@ -134,7 +134,7 @@ pub struct ModelOutputs {
 
 /// The aircraft model of one scenario, with everything precomputed that does not change
 /// during the run. Holds only shared references and plain data: `Send + Sync`.
-pub struct Vehicle<'a, M: ?Sized, N: ?Sized> {
+pub struct Vehicle<'a, T: ?Sized> {
     pub(crate) aircraft: &'a AircraftParams,
     pub(crate) env: &'a Environment,
     pub(crate) gust: &'a Gust,
@@ -145,8 +145,8 @@ pub struct Vehicle<'a, M: ?Sized, N: ?Sized> {
     pub(crate) main_wheel: &'a WheelParams,
     pub(crate) steering: &'a SteeringActuatorParams,
     pub(crate) rudder: &'a RudderActuatorParams,
-    pub(crate) main_tire: &'a M,
-    pub(crate) nose_tire: &'a N,
+    /// Tire model of each leg, in the layout's order (unused slots repeat the first).
+    pub(crate) tires: [&'a T; MAX_LEGS],
     pub(crate) slip_speed_floor_m_s: f64,
     pub(crate) initial_thrust_n: f64,
     pub(crate) thrust_decay_start_s: f64,
@@ -168,7 +168,7 @@ fn vec(a: [f64; 3]) -> Vec3 {
     Vec3::new(a[0], a[1], a[2])
 }
 
-impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
+impl<T: TireModel + ?Sized> Vehicle<'_, T> {
     #[inline]
     fn leg_geometry(
         &self,
@@ -195,9 +195,9 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
     /// braked wheel).
     #[allow(clippy::too_many_arguments)]
     #[inline]
-    fn contact<T: TireModel + ?Sized>(
+    fn contact<Q: TireModel + ?Sized>(
         &self,
-        model: &T,
+        model: &Q,
         att: &Attitude,
         s: &AircraftState,
         v_body: Vec3,
@@ -339,32 +339,18 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
             let wheel = leg.brake_channel.map(|_| (omega[i], re));
             let steer_i = if leg.steered { steer } else { 0.0 };
             let (g_i, s_i, o_i) = (&geo[i], &s.legs[i], &leg_out[i]);
-            (contacts[i], points[i], rolling_moment[i], rolling_force[i]) = match leg.tire {
-                TireSlot::Main => self.contact(
-                    self.main_tire,
-                    &att,
-                    s,
-                    v_body,
-                    g_i,
-                    s_i,
-                    o_i,
-                    leg,
-                    steer_i,
-                    wheel,
-                ),
-                TireSlot::Nose => self.contact(
-                    self.nose_tire,
-                    &att,
-                    s,
-                    v_body,
-                    g_i,
-                    s_i,
-                    o_i,
-                    leg,
-                    steer_i,
-                    wheel,
-                ),
-            };
+            (contacts[i], points[i], rolling_moment[i], rolling_force[i]) = self.contact(
+                self.tires[i],
+                &att,
+                s,
+                v_body,
+                g_i,
+                s_i,
+                o_i,
+                leg,
+                steer_i,
+                wheel,
+            );
             // Gear walk feeds the ground force back into the leg: re-evaluate it.
             if leg.params.gear_walk.is_some() {
                 let kin = LegKinematics {
@@ -407,9 +393,9 @@ impl<M: TireModel + ?Sized, N: TireModel + ?Sized> Vehicle<'_, M, N> {
                     Some(_) => (c.rolling_speed_m_s - omega[i] * re, c.fx_n),
                     None => (0.0, 0.0),
                 };
-                let params = match leg.tire {
-                    TireSlot::Main => tc.main,
-                    TireSlot::Nose => tc.nose,
+                let params = match leg.tread {
+                    TreadSlot::Main => tc.main,
+                    TreadSlot::Nose => tc.nose,
                 };
                 (tread_d[i], tread_rates[i]) = tc.tire(params, &s.tread[i], c, vsx, fx);
             }

@@ -130,9 +130,9 @@ struct EventFlags {
 /// One run in progress (see the module docs). Built by [`RunState::new`] at the touchdown
 /// state; the loop calls [`step`](Self::step) until [`stop_reason`](Self::stop_reason) gives
 /// one, then [`finish`](Self::finish).
-pub(crate) struct RunState<'a, M: ?Sized, N: ?Sized, O: ?Sized> {
+pub(crate) struct RunState<'a, T: ?Sized, O: ?Sized> {
     sc: &'a Scenario,
-    vehicle: Vehicle<'a, M, N>,
+    vehicle: Vehicle<'a, T>,
     observer: &'a mut O,
     method: IntegrationMethod,
     /// Loop step, s (the RK4 step, or one controller period in the fast mode).
@@ -152,17 +152,16 @@ pub(crate) struct RunState<'a, M: ?Sized, N: ?Sized, O: ?Sized> {
     rudder_max_rad: f64,
 }
 
-impl<'a, M, N, O> RunState<'a, M, N, O>
+impl<'a, T, O> RunState<'a, T, O>
 where
-    M: TireModel + ?Sized,
-    N: TireModel + ?Sized,
+    T: TireModel + ?Sized,
     O: Observer + ?Sized,
 {
     /// The run at touchdown (logs the touchdown event).
     pub(crate) fn new(
         sc: &'a Scenario,
         layout: &GearLayout,
-        mut vehicle: Vehicle<'a, M, N>,
+        mut vehicle: Vehicle<'a, T>,
         observer: &'a mut O,
     ) -> Result<Self, ScenarioError> {
         // The fast mode's macro step is one controller period (sub-steps are its own business).

@@ -18,8 +18,7 @@ use rollout_brakes::{BrakeParams, WheelParams};
 use rollout_control::{
     ControllerParams, EnabledAxes, FailureSchedule, Reconfiguration, SteeringFailureMode,
 };
-use rollout_gear::GearLegParams;
-use rollout_tire::{Surface, SurfaceCondition, TireModelKind};
+use rollout_tire::{Surface, SurfaceCondition};
 use serde::{Deserialize, Serialize};
 
 /// Brakes-on time t_b, s \[T\].
@@ -211,14 +210,11 @@ impl Default for ControlSettings {
     }
 }
 
-/// Tire-force models per gear, and the slip-ratio regularisation.
+/// The slip-ratio regularisation of every tire (the tire models themselves are the legs',
+/// `aircraft.gear[i].tire_model`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct TireSettings {
-    /// Main-gear model. Default `magic-formula` \[T\].
-    pub main: TireModelKind,
-    /// Nose-gear model. Default `nose-cornering` \[T\].
-    pub nose: TireModelKind,
     /// Speed floor V_ε of the slip-ratio denominator λ = (Vx − ωRe)/max(|Vx|, V_ε), m/s.
     /// Default 0.5 \[E\] (below the 1 m/s stop speed). Allowed 0.05–5.
     pub slip_speed_floor_m_s: f64,
@@ -227,28 +223,7 @@ pub struct TireSettings {
 impl Default for TireSettings {
     fn default() -> Self {
         Self {
-            main: TireModelKind::MagicFormula,
-            nose: TireModelKind::NoseCornering,
             slip_speed_floor_m_s: SLIP_SPEED_FLOOR_M_S,
-        }
-    }
-}
-
-/// Landing-gear legs.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct GearSettings {
-    /// Right main leg; the left one is its mirror image (body y negated).
-    pub main: GearLegParams,
-    /// Nose leg.
-    pub nose: GearLegParams,
-}
-
-impl Default for GearSettings {
-    fn default() -> Self {
-        Self {
-            main: GearLegParams::reference_main(),
-            nose: GearLegParams::reference_nose(),
         }
     }
 }
@@ -372,10 +347,8 @@ pub struct Scenario {
     pub braking: BrakingSettings,
     /// Directional control (axes, nose-wheel mode, failure, gains).
     pub control: ControlSettings,
-    /// Tire models per gear.
+    /// Slip-ratio regularisation of the tires.
     pub tires: TireSettings,
-    /// Gear legs.
-    pub gear: GearSettings,
     /// Brakes, wheels, antiskid.
     pub brakes: BrakeSystem,
     /// Integration step and controller rate.
@@ -416,7 +389,6 @@ impl Scenario {
             braking: BrakingSettings::default(),
             control: ControlSettings::default(),
             tires: TireSettings::default(),
-            gear: GearSettings::default(),
             brakes: BrakeSystem::default(),
             integrator: IntegratorSettings::default(),
             stop: StopConditions::default(),
@@ -515,31 +487,6 @@ impl Scenario {
             0.05,
             5.0,
         )?;
-        self.gear
-            .main
-            .validate()
-            .map_err(|e| component("gear.main", e))?;
-        self.gear
-            .nose
-            .validate()
-            .map_err(|e| component("gear.nose", e))?;
-        let unsprung = 2.0 * self.gear.main.unsprung_mass_kg + self.gear.nose.unsprung_mass_kg;
-        if unsprung >= 0.5 * self.aircraft.mass_kg {
-            return Err(ScenarioError::invalid(
-                "aircraft.mass_kg",
-                format!(
-                    "{} kg must exceed twice the unsprung gear mass {unsprung} kg",
-                    self.aircraft.mass_kg
-                ),
-            ));
-        }
-        if self.gear.nose.attachment_body_m[0] <= self.gear.main.attachment_body_m[0] {
-            return Err(ScenarioError::invalid(
-                "gear.nose.attachment_body_m",
-                "the nose gear must be ahead of the main gear",
-            ));
-        }
-
         let b = &self.brakes;
         b.brake
             .validate()

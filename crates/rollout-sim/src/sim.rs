@@ -5,8 +5,9 @@
 use crate::aero::{aero_forces, rudder_authority_nm};
 use crate::error::{ScenarioError, SimError};
 use crate::events::Event;
+use crate::gear::TireModelParams;
 use crate::layout::{
-    GearLayout, LegModel, LEFT_CHANNEL, LEFT_MAIN, NOSE, RIGHT_CHANNEL, RIGHT_MAIN,
+    GearLayout, LegModel, TreadSlot, LEFT_CHANNEL, LEFT_MAIN, NOSE, RIGHT_CHANNEL, RIGHT_MAIN,
 };
 use crate::metrics::{Authorities, Summary};
 use crate::model::{HeldCommands, ModelOutputs, Vehicle};
@@ -14,7 +15,7 @@ use crate::recorder::{HistoryRecorder, Observer, Sample};
 use crate::rigid_body::{Attitude, MassProperties, RigidBodyState};
 use crate::run_state::RunState;
 use crate::scenario::{InitialGear, InitialWheelSpin, Scenario};
-use crate::state::{AircraftState, PerChannel, PerLeg, WorkLedger, MAX_BRAKE_CHANNELS};
+use crate::state::{AircraftState, PerChannel, PerLeg, WorkLedger, MAX_BRAKE_CHANNELS, MAX_LEGS};
 use crate::statics::{static_leg_loads_n, StaticsError};
 use crate::thrust::ThrustLevel;
 use crate::tread::{TreadCoupling, CM3_PER_M3, KELVIN_AT_0_C};
@@ -53,15 +54,37 @@ pub struct RunOutput {
 /// assert!(out.summary.path_m > 20.0 && out.summary.path_m < 26.0); // ≈ 50 m/s for 0.5 s
 /// ```
 pub fn simulate(scenario: &Scenario) -> Result<RunOutput, SimError> {
-    scenario.validate()?;
-    let main = scenario.tires.main.main_gear_preset();
-    let nose = scenario.tires.nose.nose_gear_preset();
-    simulate_with_tires(scenario, &*main, &*nose)
+    let mut rec = HistoryRecorder::default();
+    let (summary, final_state) = simulate_scenario_observed(scenario, &mut rec)?;
+    Ok(RunOutput {
+        summary,
+        events: rec.events,
+        history: rec.samples,
+        final_state,
+    })
 }
 
-/// Simulates a scenario with caller-supplied tire models for the main and nose gears (the
-/// scenario's `tires.main`/`tires.nose` are then ignored): any [`TireModel`], including a
-/// user's own, without touching this crate.
+/// Simulates a scenario with its own tire models (`aircraft.gear[i].tire_model`), streaming
+/// samples and events to `observer`; returns the summary and the final state.
+pub fn simulate_scenario_observed<O: Observer + ?Sized>(
+    scenario: &Scenario,
+    observer: &mut O,
+) -> Result<(Summary, AircraftState), SimError> {
+    scenario.validate()?;
+    let layout = GearLayout::from_scenario(scenario);
+    let models: Vec<&TireModelParams> = scenario
+        .aircraft
+        .gear
+        .iter()
+        .map(|l| &l.tire_model)
+        .collect();
+    run_layout(scenario, &layout, &models, observer)
+}
+
+/// Simulates a scenario with caller-supplied tire models (the scenario's
+/// `aircraft.gear[i].tire_model` are then ignored): `main_tire` on every braked leg,
+/// `nose_tire` on every unbraked one — any [`TireModel`], including a user's own, without
+/// touching this crate.
 pub fn simulate_with_tires<M: TireModel + ?Sized, N: TireModel + ?Sized>(
     scenario: &Scenario,
     main_tire: &M,
@@ -77,17 +100,19 @@ pub fn simulate_with_tires<M: TireModel + ?Sized, N: TireModel + ?Sized>(
     })
 }
 
-/// Static wheel loads from the gear geometry: (nose, each main), N.
+/// Static wheel loads from the gear geometry, per leg of `aircraft.gear` in order, N
+/// ([`static_leg_loads_n`]: exact for three legs, equally stiff legs beyond). A geometry that
+/// cannot stand (a leg would have to pull, the legs on one line) is refused naming the field.
 ///
-/// The tricycle's case of [`static_leg_loads_n`]: the lever rule between the nose and the
-/// main legs, W·(−x_main)/(x_nose − x_main) on the nose and half the rest on each main leg.
-/// A geometry that cannot stand (the CG outside the legs) gives negative loads here;
-/// [`simulate`] rejects it.
-pub fn static_wheel_loads_n(scenario: &Scenario) -> (f64, f64) {
-    let w = scenario.aircraft.mass_kg * scenario.environment.gravity_m_s2;
-    let xn = scenario.gear.nose.attachment_body_m[0];
-    let xm = scenario.gear.main.attachment_body_m[0];
-    (w * -xm / (xn - xm), 0.5 * w * xn / (xn - xm))
+/// ```
+/// use rollout_sim::{static_wheel_loads_n, Scenario};
+/// let s = Scenario::default_scenario();
+/// let loads = static_wheel_loads_n(&s).unwrap();
+/// let w = s.aircraft.mass_kg * s.environment.gravity_m_s2;
+/// assert!((loads.iter().sum::<f64>() - w).abs() < 1e-9 * w);
+/// ```
+pub fn static_wheel_loads_n(scenario: &Scenario) -> Result<Vec<f64>, ScenarioError> {
+    layout_static_loads_n(scenario, &GearLayout::from_scenario(scenario))
 }
 
 /// The static load on each leg of the layout, N (`crate::statics`).
@@ -103,8 +128,8 @@ pub(crate) fn layout_static_loads_n(
         .collect();
     static_leg_loads_n(w, &xy).map_err(|e| {
         let path = match e {
-            StaticsError::LegPulls { leg, .. } => layout.legs()[leg].path,
-            _ => "gear",
+            StaticsError::LegPulls { leg, .. } => layout.legs()[leg].path.clone(),
+            _ => "aircraft.gear".to_owned(),
         };
         ScenarioError::invalid(path, e.to_string())
     })
@@ -155,9 +180,27 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
     observer: &mut O,
 ) -> Result<(Summary, AircraftState), SimError> {
     scenario.validate()?;
-    let layout = GearLayout::tricycle(scenario);
-    let vehicle = build_vehicle(scenario, &layout, main_tire, nose_tire);
-    let mut run = RunState::new(scenario, &layout, vehicle, observer)?;
+    let layout = GearLayout::from_scenario(scenario);
+    let models: Vec<&dyn TireModel> = layout
+        .legs()
+        .iter()
+        .map(|l| match l.tread {
+            TreadSlot::Main => &main_tire as &dyn TireModel,
+            TreadSlot::Nose => &nose_tire as &dyn TireModel,
+        })
+        .collect();
+    run_layout(scenario, &layout, &models, observer)
+}
+
+/// The run loop over a layout whose legs use `models[i]`.
+fn run_layout<T: TireModel + ?Sized, O: Observer + ?Sized>(
+    scenario: &Scenario,
+    layout: &GearLayout,
+    models: &[&T],
+    observer: &mut O,
+) -> Result<(Summary, AircraftState), SimError> {
+    let vehicle = build_vehicle(scenario, layout, models);
+    let mut run = RunState::new(scenario, layout, vehicle, observer)?;
     loop {
         run.step()?;
         if let Some(reason) = run.stop_reason() {
@@ -167,12 +210,13 @@ pub fn simulate_observed<M: TireModel + ?Sized, N: TireModel + ?Sized, O: Observ
 }
 
 /// The aircraft model of the scenario (thrust at touchdown still 0: see [`initial_thrust_n`]).
-fn build_vehicle<'a, M: TireModel + ?Sized, N: TireModel + ?Sized>(
+fn build_vehicle<'a, T: TireModel + ?Sized>(
     sc: &'a Scenario,
     layout: &'a GearLayout,
-    main_tire: &'a M,
-    nose_tire: &'a N,
-) -> Vehicle<'a, M, N> {
+    models: &[&'a T],
+) -> Vehicle<'a, T> {
+    let mut tires = [models[0]; MAX_LEGS];
+    tires[..models.len()].copy_from_slice(models);
     let unsprung: f64 = layout
         .legs()
         .iter()
@@ -199,8 +243,7 @@ fn build_vehicle<'a, M: TireModel + ?Sized, N: TireModel + ?Sized>(
         main_wheel: &sc.brakes.main_wheel,
         steering: &ctrl.steering_actuator,
         rudder: &ctrl.rudder_actuator,
-        main_tire,
-        nose_tire,
+        tires,
         slip_speed_floor_m_s: sc.tires.slip_speed_floor_m_s,
         initial_thrust_n: 0.0,
         thrust_decay_start_s: sc.braking.brakes_on_s,
@@ -344,8 +387,8 @@ fn sum_from_first(mut terms: impl Iterator<Item = f64>) -> f64 {
 /// The state after an accepted step or sub-step brought back inside its physical limits:
 /// wheel spins ≥ 0, brake pressures in their range, actuators within their travel (and the
 /// steering actuator following its mode).
-pub(crate) fn project_state<M: ?Sized, N: ?Sized>(
-    vehicle: &Vehicle<'_, M, N>,
+pub(crate) fn project_state<T: ?Sized>(
+    vehicle: &Vehicle<'_, T>,
     mode: ActuatorMode,
     mut s: AircraftState,
 ) -> AircraftState {

@@ -199,3 +199,24 @@ fn a_closed_stdout_ends_the_run_quietly() {
     // The outputs were written before the printing.
     assert!(dir.join("run/summary.json").is_file());
 }
+
+/// The shipped example layouts run from the command line: four main wheels, and the
+/// differential-brakes-only vehicle, each stopping at taxi speed inside the 1 m corridor.
+#[test]
+fn example_layouts_run_with_json() {
+    let dir = temp_dir("run-layouts");
+    for name in ["four-main-wheels", "uav-differential-brakes"] {
+        let file = crate::common::repo_root().join(format!("examples/scenarios/{name}.ron"));
+        let out = dir.join(name);
+        let v = json_run(&[
+            "run",
+            file.to_str().unwrap(),
+            "--json",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(v["scenario"], name, "{v}");
+        assert_eq!(v["stop_reason"], "taxi-speed", "{v}");
+        assert!(v["max_lateral_m"].as_f64().unwrap() < 1.0, "{v}");
+    }
+}

@@ -23,7 +23,10 @@ fn check_rejects_bad_files_with_the_field_named() {
     let dir = temp_dir("scenario-check");
     let cases = [
         ("(initial: (speed_m_s: -5.0))", "initial.speed_m_s"),
-        ("(tires: (main: r#brush))", "brush"),
+        (
+            "(aircraft: (gear: [(name: \"nose\", tire_model: r#brush)]))",
+            "brush",
+        ),
         ("(runway: Dry,", "line 1"),
     ];
     for (i, (text, needle)) in cases.iter().enumerate() {

@@ -550,8 +550,9 @@ pub fn sensitivity_parameters() -> Vec<SensitivityParameter> {
                 // The CG height is set by the extended strut lengths (rollout-gear); move both
                 // legs by the same height change.
                 let dh = (f - 1.0) * rollout_gear::CG_HEIGHT_STRUTS_EXTENDED_M;
-                s.gear.main.extended_length_m += dh;
-                s.gear.nose.extended_length_m += dh;
+                for leg in &mut s.aircraft.gear {
+                    leg.params.extended_length_m += dh;
+                }
             },
         },
         SensitivityParameter {

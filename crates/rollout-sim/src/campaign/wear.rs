@@ -28,7 +28,7 @@ use crate::events::Event;
 use crate::metrics::Summary;
 use crate::recorder::{Observer, Sample};
 use crate::scenario::{Failure, Scenario, FAILURE_TIME_S};
-use crate::sim::simulate_observed;
+use crate::sim::simulate_scenario_observed;
 use crate::tread::{PerTire, TireWear, CM3_PER_M3};
 use rollout_control::{FailureSchedule, Reconfiguration, SteeringFailureMode};
 
@@ -257,10 +257,8 @@ pub struct WearRun {
 /// Runs one C5 case.
 pub fn run_case(base: &Scenario, case: WearCase) -> Result<WearRun, SimError> {
     let s = scenario(base, case);
-    let main = s.tires.main.main_gear_preset();
-    let nose = s.tires.nose.nose_gear_preset();
     let mut rec = TwoRateRecorder::new(FINE_WINDOW_S, COARSE_RATE_HZ);
-    let (summary, _) = simulate_observed(&s, &*main, &*nose, &mut rec)?;
+    let (summary, _) = simulate_scenario_observed(&s, &mut rec)?;
     // The scenario has the tread model on, so the summary has its tire metrics.
     let tires = summary.tires.unwrap_or_default();
     Ok(WearRun {

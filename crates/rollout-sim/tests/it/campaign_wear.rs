@@ -30,7 +30,7 @@ fn scenarios_change_only_runway_gust_and_failure() {
         assert_eq!(s.runway, case.runway.runway());
         assert!(s.tread.enabled);
         assert_eq!(s.control.axes, base.control.axes);
-        assert_eq!(s.gear, base.gear);
+        assert_eq!(s.aircraft.gear, base.aircraft.gear);
         match case.scenario {
             WearScenario::SymmetricBraking => assert_eq!(s.gust, Gust::None),
             WearScenario::BumpGust => assert!(matches!(s.gust, Gust::Bump(_))),

@@ -6,6 +6,7 @@ mod directional;
 mod fast;
 mod gust;
 mod integrator;
+mod layouts;
 mod physics;
 mod rigid_body;
 mod run;

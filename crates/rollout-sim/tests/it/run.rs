@@ -165,8 +165,9 @@ fn static_start_carries_the_hand_computed_leg_loads() {
     let (x_nose, x_main) = (4.19, -0.740); // attachment x of the reference nose and main legs
     let same = |a: f64, b: f64| (a - b).abs() < 1e-12;
     assert!(same(s.aircraft.mass_kg, 4536.0));
-    assert!(same(s.gear.nose.attachment_body_m[0], x_nose));
-    assert!(same(s.gear.main.attachment_body_m[0], x_main));
+    assert!(same(s.aircraft.gear[0].params.attachment_body_m[0], x_nose));
+    assert!(same(s.aircraft.gear[1].params.attachment_body_m[0], x_main));
+    assert!(same(s.aircraft.gear[2].params.attachment_body_m[0], x_main));
     let nose = w * -x_main / (x_nose - x_main); // ≈ 6,677 N
     let main = 0.5 * w * x_nose / (x_nose - x_main); // ≈ 18,903 N
     let out = simulate(&s).unwrap();
@@ -194,13 +195,14 @@ fn static_start_carries_the_hand_computed_leg_loads() {
 #[test]
 fn cg_behind_the_main_gear_is_refused_naming_the_leg() {
     let mut s = short_default(0.01);
-    s.gear.main.attachment_body_m[0] = 0.5;
+    s.aircraft.gear[1].params.attachment_body_m[0] = 0.5;
+    s.aircraft.gear[2].params.attachment_body_m[0] = 0.5;
     let r = simulate(&s);
     assert!(
         matches!(
             &r,
             Err(SimError::Scenario(rollout_sim::ScenarioError::Invalid { path, .. }))
-                if path == "gear.nose"
+                if path == "aircraft.gear[0]"
         ),
         "{r:?}"
     );
