@@ -1,9 +1,9 @@
 //! `rollout tire`: the thesis's tire-curve comparisons (CSV + SVG) or one force evaluation.
 
 use super::args::{ModelArg, SurfaceArg};
+use super::data::DataTable;
 use super::output::OutputDir;
 use super::plot::{panels_svg, LineChart, Series};
-use super::table::Table;
 use super::CliError;
 use crate::cli::stdout::outln;
 use rollout::tire::{
@@ -12,9 +12,9 @@ use rollout::tire::{
 };
 use std::path::PathBuf;
 
-/// Static load on each main wheel, N [T] (MODEL.md §2): the load of the main-gear curves.
+/// Static load on each main wheel, N [T] (docs/model.md §2): the load of the main-gear curves.
 const MAIN_STATIC_LOAD_N: f64 = 18_909.0;
-/// Static load on the nose wheel, N [T] (MODEL.md §2): the load of the nose curves.
+/// Static load on the nose wheel, N [T] (docs/model.md §2): the load of the nose curves.
 const NOSE_STATIC_LOAD_N: f64 = 6_679.0;
 /// Default contact speed of a point evaluation, m/s: the touchdown speed, 50 m/s [T].
 const DEFAULT_SPEED_M_S: f64 = 50.0;
@@ -275,16 +275,13 @@ struct Family {
 }
 
 impl Family {
-    fn table(&self) -> Table {
-        let mut t = Table::new(
+    fn table(&self) -> DataTable {
+        let mut t = DataTable::new(
             std::iter::once(self.x_column.to_owned())
                 .chain(self.columns.iter().map(|c| c.0.clone())),
         );
-        for (i, x) in self.x.iter().enumerate() {
-            t.push(
-                std::iter::once(format!("{x:.4}"))
-                    .chain(self.columns.iter().map(|c| format!("{:.6}", c.2[i]))),
-            );
+        for (i, &x) in self.x.iter().enumerate() {
+            t.push(std::iter::once(x).chain(self.columns.iter().map(|c| c.2[i])));
         }
         t
     }
@@ -500,7 +497,7 @@ fn curves(args: &Args) -> Result<(), CliError> {
 
     let mut out = OutputDir::create(&args.out)?;
     for (name, family, charts) in &figures {
-        out.write(&format!("{name}.csv"), family.table().to_csv())?;
+        out.write(&format!("{name}.csv"), family.table().to_csv()?)?;
         out.write(&format!("{name}.svg"), panels_svg(charts, 2)?)?;
     }
     let written = out.commit()?;
