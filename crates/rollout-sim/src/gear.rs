@@ -229,15 +229,6 @@ pub(crate) fn validate_gear(
                 format!("{:?} must be unique, 1 to 32 of a-z, 0-9, _", ch.name),
             ));
         }
-        if !legs
-            .iter()
-            .any(|l| l.brake.as_deref() == Some(ch.name.as_str()))
-        {
-            return Err(ScenarioError::invalid(
-                p,
-                format!("no leg is braked by channel {:?}", ch.name),
-            ));
-        }
     }
     let has = |side| channels.iter().any(|c| c.side == side);
     let both_sides = has(DifferentialSide::Left) && has(DifferentialSide::Right);
@@ -266,6 +257,14 @@ pub(crate) fn validate_gear(
                     format!("{b:?} is not a channel of {path}.brake_channels"),
                 ));
             }
+        }
+    }
+    for (i, ch) in channels.iter().enumerate() {
+        if !legs.iter().any(|l| l.brake.as_ref() == Some(&ch.name)) {
+            return Err(ScenarioError::invalid(
+                format!("{path}.brake_channels[{i}].name"),
+                format!("no leg is braked by channel {:?}", ch.name),
+            ));
         }
     }
     Ok(())

@@ -83,8 +83,14 @@ pub fn run(args: Args) -> Result<(), CliError> {
         "time_history.csv",
         history_csv(&out.history, scenario.tread.enabled),
     )?;
-    dir.write("summary.json", format!("{}
-", pretty_json(&summary)?))?;
+    dir.write(
+        "summary.json",
+        format!(
+            "{}
+",
+            pretty_json(&summary)?
+        ),
+    )?;
     dir.write("events.txt", event_log(&out))?;
     dir.write("scenario.ron", scenario_ron)?;
     for (name, svg) in plots(
