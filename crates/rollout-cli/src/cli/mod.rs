@@ -6,6 +6,8 @@
 pub mod args;
 pub mod data;
 pub mod error;
+pub mod input;
+pub mod interrupt;
 pub mod output;
 pub mod plot;
 pub mod progress;
