@@ -121,8 +121,7 @@ pub fn simulate_landing(
         sensors.models,
         sensors.seed,
     );
-    let (summary, final_state) =
-        simulate_scenario_observed(scenario, &mut fdr).map_err(sim_err)?;
+    let (summary, final_state) = simulate_scenario_observed(scenario, &mut fdr).map_err(sim_err)?;
     let events = fdr.take_events();
     let record = fdr.into_record(&main_gear_geometry(scenario));
     let estimate = phm.estimate(&record)?;

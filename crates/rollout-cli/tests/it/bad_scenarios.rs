@@ -92,20 +92,20 @@ fn absurd_brake_and_wheel_values_are_refused_by_their_own_field() {
 fn absurd_gear_and_airframe_values_are_refused_by_their_own_field() {
     assert_refused(
         "tire-stiffness",
-        &with("gear: ( > tire: (", "stiffness_n_m", "1e-300"),
-        "gear.main.tire.stiffness_n_m",
+        &with("name: \"right\" > tire: (", "stiffness_n_m", "1e-300"),
+        "aircraft.gear[2].params",
         "1e-300",
     );
     assert_refused(
         "tire-radius",
-        &with("gear: ( > tire: (", "unloaded_radius_m", "1e-300"),
-        "gear.main.tire.unloaded_radius_m",
+        &with("name: \"right\" > tire: (", "unloaded_radius_m", "1e-300"),
+        "aircraft.gear[2].params",
         "1e-300",
     );
     assert_refused(
         "unsprung-mass",
-        &with("gear: (", "unsprung_mass_kg", "1e300"),
-        "gear.main.unsprung_mass_kg",
+        &with("name: \"right\"", "unsprung_mass_kg", "1e300"),
+        "aircraft.gear[2].params",
         "1e300",
     );
     assert_refused(
@@ -120,12 +120,12 @@ fn absurd_gear_and_airframe_values_are_refused_by_their_own_field() {
 fn gear_geometry_without_authority_is_refused() {
     // The nose gear at the CG carries the whole weight: no braking authority, no statics.
     let text = default_ron();
-    let nose = text.find("nose: (\n            strut").unwrap();
+    let nose = text.find("name: \"nose\"").unwrap();
     let at = nose + text[nose..].find("attachment_body_m: (").unwrap();
     let start = at + text[at..].find('(').unwrap() + 1;
     let end = start + text[start..].find(',').unwrap();
     let at_cg = format!("{}0.0{}", &text[..start], &text[end..]);
-    assert_refused("nose-at-cg", &at_cg, "gear.main", "0 N at rest");
+    assert_refused("nose-at-cg", &at_cg, "aircraft.gear[1]", "0 N at rest");
 }
 
 #[test]
