@@ -4,7 +4,9 @@
 use super::recorder::{FlightDataRecorder, MainGearGeometry, SensorModels, LEFT, RIGHT};
 use super::LifeError;
 use crate::phm::{LandingCondition, PhmModel, TireEstimate};
-use crate::sim::{simulate_observed, Outcome, OutcomeDetail, PerWheel, RunOutput, Scenario};
+use crate::sim::{
+    simulate_scenario_observed, Outcome, OutcomeDetail, PerWheel, RunOutput, Scenario,
+};
 use serde::Serialize;
 
 /// What one simulated landing gives the jet life.
@@ -82,10 +84,18 @@ pub struct LandingSensors {
 }
 
 /// The main-gear geometry of a scenario as the PHM model knows it: the documented position of
-/// the main legs (attachment x and the extended half-track, `gear.main`) and the main wheels'
+/// the main legs (attachment x and the extended half-track of the first braked leg of
+/// `aircraft.gear`) and the main wheels'
 /// rolling radius — aircraft data, not simulator state.
 pub fn main_gear_geometry(scenario: &Scenario) -> MainGearGeometry {
-    let [x_m, half_track_m, _] = scenario.gear.main.attachment_body_m;
+    let main = scenario
+        .aircraft
+        .gear
+        .iter()
+        .find(|l| l.brake.is_some())
+        .unwrap_or(&scenario.aircraft.gear[0]);
+    let [x_m, y_m, _] = main.params.attachment_body_m;
+    let half_track_m = y_m.abs();
     MainGearGeometry {
         x_m,
         half_track_m,
@@ -115,8 +125,6 @@ pub fn simulate_landing(
         super::FLIGHT_DATA_RATE_HZ,
         f64::MAX,
     )?;
-    let main = scenario.tires.main.main_gear_preset();
-    let nose = scenario.tires.nose.nose_gear_preset();
     let runway = match scenario.runway.surface().condition {
         crate::tire::SurfaceCondition::Dry => crate::phm::RunwayCondition::Dry,
         crate::tire::SurfaceCondition::Wet => crate::phm::RunwayCondition::Wet,
@@ -127,8 +135,7 @@ pub fn simulate_landing(
         sensors.models,
         sensors.seed,
     );
-    let (summary, final_state) =
-        simulate_observed(scenario, &*main, &*nose, &mut fdr).map_err(sim_err)?;
+    let (summary, final_state) = simulate_scenario_observed(scenario, &mut fdr).map_err(sim_err)?;
     let events = fdr.take_events();
     let record = fdr.into_record(&main_gear_geometry(scenario));
     let estimate = phm.estimate(&record)?;

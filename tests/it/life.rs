@@ -238,13 +238,11 @@ fn condition_simulations_do_not_depend_on_the_thread_count() {
 fn phm_result_is_unchanged_when_the_simulator_internals_are_withheld() {
     use rollout::life::{main_gear_geometry, FlightDataRecorder, SensorModels};
     use rollout::phm::{PhmModel, RunwayCondition};
-    use rollout::sim::{simulate_observed, HistoryRecorder, Observer, Sample};
+    use rollout::sim::{HistoryRecorder, Observer, Sample};
 
     let scenario = condition_scenario(LandingCondition::DRY_CONSTANT);
-    let main = scenario.tires.main.main_gear_preset();
-    let nose = scenario.tires.nose.nose_gear_preset();
     let mut history = HistoryRecorder::default();
-    simulate_observed(&scenario, &*main, &*nose, &mut history).expect("landing");
+    rollout::sim::simulate_scenario_observed(&scenario, &mut history).expect("landing");
     // What an aircraft measures: time, position (GNSS), ground speed, heading, yaw rate,
     // attitude, nose-wheel angle, main-wheel speeds, brake pressures, normal-load estimate.
     let withheld = |s: &Sample| Sample {

@@ -19,8 +19,7 @@ use rollout_brakes::{BrakeParams, WheelParams};
 use rollout_control::{
     ControllerParams, EnabledAxes, FailureSchedule, Reconfiguration, SteeringFailureMode,
 };
-use rollout_gear::GearLegParams;
-use rollout_tire::{Surface, SurfaceCondition, TireModelKind};
+use rollout_tire::{Surface, SurfaceCondition};
 use serde::{Deserialize, Serialize};
 
 /// Brakes-on time t_b, s \[T\].
@@ -212,14 +211,11 @@ impl Default for ControlSettings {
     }
 }
 
-/// Tire-force models per gear, and the slip-ratio regularisation.
+/// The slip-ratio regularisation of every tire (the tire models themselves are the legs',
+/// `aircraft.gear[i].tire_model`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct TireSettings {
-    /// Main-gear model. Default `magic-formula` \[T\].
-    pub main: TireModelKind,
-    /// Nose-gear model. Default `nose-cornering` \[T\].
-    pub nose: TireModelKind,
     /// Speed floor V_ε of the slip-ratio denominator λ = (Vx − ωRe)/max(|Vx|, V_ε), m/s.
     /// Default 0.5 \[E\] (below the 1 m/s stop speed). Allowed 0.05–5.
     pub slip_speed_floor_m_s: f64,
@@ -228,28 +224,7 @@ pub struct TireSettings {
 impl Default for TireSettings {
     fn default() -> Self {
         Self {
-            main: TireModelKind::MagicFormula,
-            nose: TireModelKind::NoseCornering,
             slip_speed_floor_m_s: SLIP_SPEED_FLOOR_M_S,
-        }
-    }
-}
-
-/// Landing-gear legs.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct GearSettings {
-    /// Right main leg; the left one is its mirror image (body y negated).
-    pub main: GearLegParams,
-    /// Nose leg.
-    pub nose: GearLegParams,
-}
-
-impl Default for GearSettings {
-    fn default() -> Self {
-        Self {
-            main: GearLegParams::reference_main(),
-            nose: GearLegParams::reference_nose(),
         }
     }
 }
@@ -373,10 +348,8 @@ pub struct Scenario {
     pub braking: BrakingSettings,
     /// Directional control (axes, nose-wheel mode, failure, gains).
     pub control: ControlSettings,
-    /// Tire models per gear.
+    /// Slip-ratio regularisation of the tires.
     pub tires: TireSettings,
-    /// Gear legs.
-    pub gear: GearSettings,
     /// Brakes, wheels, antiskid.
     pub brakes: BrakeSystem,
     /// Integration step and controller rate.
@@ -420,7 +393,6 @@ impl Scenario {
             braking: BrakingSettings::default(),
             control: ControlSettings::default(),
             tires: TireSettings::default(),
-            gear: GearSettings::default(),
             brakes: BrakeSystem::default(),
             integrator: IntegratorSettings::default(),
             stop: StopConditions::default(),
@@ -516,14 +488,6 @@ impl Scenario {
 
         // Components, each against its own crate's ranges.
         self.validate_control()?;
-        self.gear
-            .main
-            .validate()
-            .map_err(|e| component("gear.main", e))?;
-        self.gear
-            .nose
-            .validate()
-            .map_err(|e| component("gear.nose", e))?;
         let b = &self.brakes;
         b.brake
             .validate()
@@ -618,40 +582,19 @@ impl Scenario {
         })
     }
 
-    /// Gear geometry and statics: the nose gear ahead of the main gear, the CG between them
-    /// with each gear carrying at least [`MIN_STATIC_LOAD_SHARE`](crate::limits::MIN_STATIC_LOAD_SHARE)
+    /// Gear geometry and statics: the CG inside the legs, each leg carrying at least [`MIN_STATIC_LOAD_SHARE`](crate::limits::MIN_STATIC_LOAD_SHARE)
     /// of the weight, a main track the differential brakes can act on, and an unsprung mass
     /// well below the aircraft's.
     fn validate_geometry(&self) -> Result<(), ScenarioError> {
         use crate::limits as l;
-        let unsprung = 2.0 * self.gear.main.unsprung_mass_kg + self.gear.nose.unsprung_mass_kg;
-        if unsprung >= 0.5 * self.aircraft.mass_kg {
-            return Err(ScenarioError::invalid(
-                l::MASS_KG.path("aircraft"),
-                format!(
-                    "{} kg must exceed twice the unsprung gear mass {} kg",
-                    Readable(self.aircraft.mass_kg),
-                    Readable(unsprung)
-                ),
-            ));
-        }
-        let xn = self.gear.nose.attachment_body_m[0];
-        let xm = self.gear.main.attachment_body_m[0];
-        let attachment = rollout_gear::limits::ATTACHMENT_BODY_M.field;
-        if xn <= xm {
-            return Err(ScenarioError::invalid(
-                format!("gear.nose.{attachment}"),
-                "the nose gear must be ahead of the main gear",
-            ));
-        }
         // Every leg carries a share of the weight at rest (the statics the run solves).
-        let layout = crate::layout::GearLayout::tricycle(self);
+        let layout = crate::layout::GearLayout::from_scenario(self);
         let loads = crate::sim::layout_static_loads_n(self, &layout)?;
         let weight_n = self.aircraft.mass_kg * self.environment.gravity_m_s2;
         for (leg, load_n) in layout.legs().iter().zip(&loads) {
             if *load_n < l::MIN_STATIC_LOAD_SHARE * weight_n {
                 return Err(ScenarioError::invalid(
-                    leg.path,
+                    leg.path.clone(),
                     format!(
                         "carries {} N at rest, less than {} % of the weight {} N: the CG must lie well inside the gear legs",
                         Readable(*load_n),
@@ -661,17 +604,21 @@ impl Scenario {
                 ));
             }
         }
-        let main = &self.gear.main;
-        let half_track = main.half_track_m(main.strut.max_stroke_m);
-        if half_track < l::MIN_HALF_TRACK_M {
-            return Err(ScenarioError::invalid(
-                "gear.main.track",
-                format!(
-                    "the half-track at full stroke, {} m, must be at least {} m (the differential brakes' arm)",
-                    Readable(half_track),
-                    Readable(l::MIN_HALF_TRACK_M)
-                ),
-            ));
+        for (leg, g) in layout.legs().iter().zip(&self.aircraft.gear) {
+            if leg.brake_channel.is_none() || leg.lateral_sign == 0.0 {
+                continue;
+            }
+            let half_track = g.params.half_track_m(g.params.strut.max_stroke_m);
+            if half_track < l::MIN_HALF_TRACK_M {
+                return Err(ScenarioError::invalid(
+                    format!("{}.params.track", leg.path),
+                    format!(
+                        "the half-track at full stroke, {} m, must be at least {} m (the differential brakes' arm)",
+                        Readable(half_track),
+                        Readable(l::MIN_HALF_TRACK_M)
+                    ),
+                ));
+            }
         }
         Ok(())
     }
