@@ -8,7 +8,7 @@ use crate::error::{ScenarioError, SimError};
 use crate::events::{Event, EventKind, MainWheel, StopReason};
 use crate::fast::{aircraft_error_norm, FastStepper};
 use crate::integrator::{rk4_step_split, steps_per_period, IntegrationMethod};
-use crate::layout::{GearLayout, TireSlot, LEFT_MAIN, RIGHT_MAIN};
+use crate::layout::{GearLayout, TreadSlot, LEFT_MAIN, RIGHT_MAIN};
 use crate::metrics::{Authorities, AxisMoments, AxisRatios, PerWheel, Summary, Work};
 use crate::model::{ContactOutput, HeldCommands, ModelOutputs, Vehicle};
 use crate::outcome::{
@@ -182,7 +182,7 @@ impl OutcomeWatch {
             .legs()
             .iter()
             .map(|leg| {
-                let main_gear = leg.tire == TireSlot::Main;
+                let main_gear = leg.tread == TreadSlot::Main;
                 let side = if leg.lateral_sign < 0.0 {
                     "left "
                 } else if leg.lateral_sign > 0.0 {

@@ -10,7 +10,7 @@ use rollout_sim::{simulate, IntegrationMethod, Scenario, ScenarioError};
 /// Number of mutants validated.
 const MUTANTS: usize = 12_000;
 /// One accepted mutant in this many is simulated (the rest are only validated).
-const RUN_EVERY: usize = 150;
+const RUN_EVERY: usize = 100;
 /// Time cap of the simulated mutants, s (the touchdown, spin-up, brakes-on and gust onset).
 const RUN_TIME_CAP_S: f64 = 4.0;
 /// Largest energy-audit residual of a run, as a fraction of the touchdown energy (the run

@@ -78,8 +78,9 @@ fn runaway_on_wet_leaves_the_runway_when_a_main_contact_crosses_the_edge() {
     );
     // The CG stops inside the edge, a wheel track (plus the main gear's lever arm when
     // yawed) from it: max |y| is that of a run stopped at the edge, not of the spin after it.
-    let ht_max = sc.gear.main.half_track_m(sc.gear.main.strut.max_stroke_m);
-    let arm = ht_max + sc.gear.main.attachment_body_m[0].abs();
+    let main = &sc.aircraft.gear[1].params;
+    let ht_max = main.half_track_m(main.strut.max_stroke_m);
+    let arm = ht_max + main.attachment_body_m[0].abs();
     assert!(
         s.max_lateral_m < edge && s.max_lateral_m > edge - arm,
         "max |y| {} m against the edge at {edge} m",
@@ -172,7 +173,7 @@ fn a_three_point_touchdown_at_three_metres_per_second_overloads_the_nose_gear() 
     let s = &out.summary;
     assert_eq!(s.outcome, Outcome::GearOverload, "{s:?}");
     ends_at_outcome(&out);
-    let max_stroke = sc.gear.nose.strut.max_stroke_m;
+    let max_stroke = sc.aircraft.gear[0].params.strut.max_stroke_m;
     let limit = sc.outcomes.nose_gear_limit_load_n;
     assert_eq!(
         limit.to_bits(),
