@@ -26,7 +26,8 @@ pub struct LandingOutcome {
     pub phm_left: TireEstimate,
     /// On-board PHM estimate of the right main tire.
     pub phm_right: TireEstimate,
-    /// The run ended normally, below the taxi speed (not at the time cap).
+    /// The run ended `stopped` (docs/model.md §9.1): below the taxi speed, with no terminal
+    /// outcome and not at the time cap.
     pub stopped: bool,
     /// Roll-out time to taxi speed, s.
     pub time_s: f64,
@@ -165,7 +166,7 @@ pub fn simulate_landing(
         physical_worn_m3,
         phm_left,
         phm_right,
-        stopped: run.summary.stop_reason == crate::sim::StopReason::TaxiSpeed,
+        stopped: run.summary.outcome == Outcome::Stopped,
         time_s: run.summary.time_s,
         path_m: run.summary.path_m,
         outcome: run.summary.outcome,
