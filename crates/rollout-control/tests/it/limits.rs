@@ -165,10 +165,20 @@ fn outside(l: &Limit, pick: usize, t: f64) -> f64 {
 fn assert_readable(msg: &str) {
     let longest = msg
         .split(|c: char| !(c.is_ascii_digit() || c == '.'))
-        .map(str::len)
+        .map(number_width)
         .max()
         .unwrap_or(0);
     assert!(longest <= 20, "unreadable number in: {msg}");
+}
+
+/// Characters of a number as printed, not counting the leading "0.", "0.0", "0.00" or "0.000"
+/// of a value in [1e-4, 1) (the readable form switches to scientific only below 1e-4).
+fn number_width(s: &str) -> usize {
+    let lead = ["0.000", "0.00", "0.0", "0."]
+        .iter()
+        .find(|p| s.starts_with(**p))
+        .map_or(0, |p| p.len());
+    s.len() - lead
 }
 
 fn named(err: &ControlError) -> Option<&'static str> {
