@@ -22,7 +22,7 @@
 //!
 //! | model | equations | default for |
 //! |---|---|---|
-//! | [`MagicFormula`] | y = D·sin(C·atan(Bx − E(Bx − atan Bx))), Table 2.1 of the thesis \[T\]; combined slip by normalised similarity with a monotone secant ([`magic_formula`]) | main gear |
+//! | [`MagicFormula`] | y = D·sin(C·atan(Bx − E(Bx − atan Bx))), Table 2.1 of the thesis \[T\]; slips combined by the thesis's independent pure-slip curves or by normalised similarity with a monotone secant ([`SlipCombination`], [`magic_formula`]) | main gear |
 //! | [`NoseCornering`] | Fy = −μFz·tanh(Cα(Fz)·α/(μFz)), Cα = −p1·Fz0·sin(p3·atan(Fz/(p2·Fz0))) \[T\] ([`nose`]) | nose gear |
 //! | [`Dugoff`] | Dugoff's closed form with friction reduction ε_r \[T\] ([`dugoff`]) | alternative |
 //!
@@ -66,6 +66,9 @@
 //!
 //! # Design notes (where docs/model.md was silent)
 //!
+//! - **Slip combination** (Magic Formula) is a parameter: `Independent` (the thesis's pure-slip
+//!   curves, each axis bounded by its own peak, `peak_friction` k·√(D_x² + D_y²)) or
+//!   `Combined` (default).
 //! - **Combined slip** (Magic Formula): normalised similarity (Pacejka & Bakker) with slips
 //!   normalised by the stiffness factors (w = B·slip) and the secant min(G(own slip),
 //!   G(combined slip)); reduces exactly to pure slip, bounded by max(D_x, D_y), monotone as §6.1
@@ -107,7 +110,7 @@ pub use contact::{
 };
 pub use dugoff::{Dugoff, DugoffStiffness};
 pub use error::{Readable, TireError};
-pub use magic_formula::{MagicFormula, MfCoefficients, MfCurves};
+pub use magic_formula::{MagicFormula, MfCoefficients, MfCurves, SlipCombination};
 pub use model::{TireModel, TireModelKind};
 pub use nose::{CorneringStiffness, NoseCornering};
 pub use surface::{

@@ -1,4 +1,5 @@
-//! The simplified Pacejka Magic Formula of the thesis (Table 2.1) with a combined-slip method.
+//! The simplified Pacejka Magic Formula of the thesis (Table 2.1) with two slip-combination
+//! methods: the thesis's independent pure-slip curves and a combined-slip method.
 //!
 //! # Pure slip
 //!
@@ -12,6 +13,17 @@
 //! each curve is scaled by k = μ/μ_ref as Pacejka's λμ scaling does (MF 6.1): D → k·D with the
 //! slip stiffness B·C·D kept, i.e. B → B/k. The friction level moves the peak, never the slip
 //! stiffness (a carcass property). On the thesis surfaces k = 1 and Table 2.1 is used as is.
+//!
+//! # Slip combination: a parameter of the model
+//!
+//! [`SlipCombination`] says how a braked and cornering tire shares its friction:
+//!
+//! - [`SlipCombination::Independent`] — the thesis's own structure \[T\]: Fx = −μx(λ)·Fz and
+//!   Fy = −μy(α)·Fz, each from its pure-slip curve, so a braked (even locked) wheel keeps its
+//!   full side force. Each axis is bounded by its own peak (|μx| ≤ D_x, |μy| ≤ D_y), so the
+//!   resultant is bounded by √(D_x² + D_y²), the model's `peak_friction` with this method.
+//! - [`SlipCombination::Combined`] (the default) — the physical answer \[E\]: braking takes
+//!   side force and cornering takes braking force, by the method below.
 //!
 //! # Combined slip: normalised similarity with a monotone secant
 //!
@@ -235,7 +247,29 @@ pub struct MfCurves {
     pub lateral: MfCoefficients,
 }
 
-/// The combined-slip Magic Formula of the main-gear tire (the default main-gear model).
+/// How the longitudinal and lateral slips share the tire's friction (docs/model.md §6.1).
+///
+/// ```
+/// use rollout_tire::{MagicFormula, SlipCombination, Surface};
+/// let thesis = MagicFormula::thesis_main_gear().with_combination(SlipCombination::Independent);
+/// let a = 5_f64.to_radians();
+/// // A locked wheel keeps its full pure-slip side force under the thesis's structure.
+/// assert_eq!(thesis.friction_coefficients(Surface::dry(), 1.0, a).1,
+///            thesis.friction_coefficients(Surface::dry(), 0.0, a).1);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum SlipCombination {
+    /// Each force from its own pure-slip curve, whatever the other slip \[T\] (the thesis's
+    /// structure; the `thesis` model set).
+    Independent,
+    /// Normalised similarity with a monotone secant (Pacejka & Bakker) \[E\]: the combined-slip
+    /// method of the module docs (the `physical` model set). Default.
+    #[default]
+    Combined,
+}
+
+/// The Magic Formula of the main-gear tire (the default main-gear model), with its slip
+/// combination method.
 ///
 /// ```
 /// use rollout_tire::{ContactInput, MagicFormula, Surface, TireModel};
@@ -256,10 +290,16 @@ pub struct MagicFormula {
     /// Rolling-resistance coefficient c_rr, [-]; default 0.02 \[E\]; allowed
     /// `[0, MAX_ROLLING_RESISTANCE]`.
     pub rolling_resistance: f64,
+    /// How braking and cornering share the friction; default
+    /// [`SlipCombination::Combined`] \[E\] (the thesis's structure is `Independent` \[T\]).
+    #[serde(default)]
+    pub combination: SlipCombination,
 }
 
 impl MagicFormula {
-    /// The thesis's main-gear tire: Table 2.1 coefficients on both surfaces \[T\], c_rr 0.02 \[E\].
+    /// The thesis's main-gear tire: Table 2.1 coefficients on both surfaces \[T\], c_rr 0.02 \[E\],
+    /// with the crate's default [`SlipCombination::Combined`]; the thesis's own structure is
+    /// `.with_combination(SlipCombination::Independent)`.
     ///
     /// ```
     /// use rollout_tire::MagicFormula;
@@ -277,7 +317,15 @@ impl MagicFormula {
                 lateral: MfCoefficients::thesis_wet_lateral(),
             },
             rolling_resistance: DEFAULT_ROLLING_RESISTANCE,
+            combination: SlipCombination::Combined,
         }
+    }
+
+    /// The same tire with another slip-combination method.
+    #[must_use]
+    pub fn with_combination(mut self, combination: SlipCombination) -> Self {
+        self.combination = combination;
+        self
     }
 
     /// Checks every coefficient and the rolling-resistance coefficient.
@@ -317,9 +365,9 @@ impl MagicFormula {
         }
     }
 
-    /// The combined-slip friction coefficients (μx, μy), signed like the slips (positive for
-    /// braking slip and positive slip angle): Fx = −μx·Fz, Fy = −μy·Fz. The slips are used as
-    /// given (no clamping); `forces` clamps them first.
+    /// The friction coefficients (μx, μy) by the model's [`SlipCombination`], signed like the
+    /// slips (positive for braking slip and positive slip angle): Fx = −μx·Fz, Fy = −μy·Fz. The
+    /// slips are used as given (no clamping); `forces` clamps them first.
     ///
     /// ```
     /// use rollout_tire::{MagicFormula, Surface};
@@ -339,12 +387,11 @@ impl MagicFormula {
             return (0.0, 0.0);
         }
         let curves = self.curves(surface.condition);
-        combined(
-            &curves.longitudinal.scaled(k),
-            &curves.lateral.scaled(k),
-            slip_ratio,
-            slip_angle_rad,
-        )
+        let (lon, lat) = (curves.longitudinal.scaled(k), curves.lateral.scaled(k));
+        match self.combination {
+            SlipCombination::Independent => (lon.value(slip_ratio), lat.value(slip_angle_rad)),
+            SlipCombination::Combined => combined(&lon, &lat, slip_ratio, slip_angle_rad),
+        }
     }
 }
 
@@ -406,7 +453,12 @@ impl TireModel for MagicFormula {
     fn peak_friction(&self, surface: Surface) -> f64 {
         let k = surface.friction.max(0.0) / surface.condition.reference_friction();
         let curves = self.curves(surface.condition);
-        k * curves.longitudinal.d.max(curves.lateral.d)
+        let (dx, dy) = (curves.longitudinal.d, curves.lateral.d);
+        match self.combination {
+            // Each axis up to its own peak: the resultant up to √(D_x² + D_y²).
+            SlipCombination::Independent => k * dx.hypot(dy),
+            SlipCombination::Combined => k * dx.max(dy),
+        }
     }
 
     fn name(&self) -> &str {

@@ -2,8 +2,8 @@
 
 use rollout_tire::conformance::{self, Property};
 use rollout_tire::{
-    ContactInput, Dugoff, MagicFormula, NoseCornering, Surface, TireForces, TireModel,
-    TireModelKind,
+    ContactInput, Dugoff, MagicFormula, NoseCornering, SlipCombination, Surface, TireForces,
+    TireModel, TireModelKind,
 };
 
 #[test]
@@ -17,6 +17,10 @@ fn built_in_models_pass() {
         Ok(())
     );
     assert_eq!(conformance::check(&Dugoff::thesis_main_gear()), Ok(()));
+    // The thesis's independent pure-slip structure passes with its own resultant bound.
+    let independent =
+        MagicFormula::thesis_main_gear().with_combination(SlipCombination::Independent);
+    assert_eq!(conformance::check(&independent), Ok(()));
     // Also through the blanket impls, as the simulator holds them.
     for kind in TireModelKind::ALL {
         let boxed: Box<dyn TireModel> = kind.main_gear_preset();

@@ -2,7 +2,7 @@
 
 use crate::*;
 use approx::{assert_abs_diff_eq, assert_relative_eq};
-use rollout_tire::{MagicFormula, Surface, SurfaceCondition, TireModel};
+use rollout_tire::{MagicFormula, SlipCombination, Surface, SurfaceCondition, TireModel};
 
 #[test]
 fn pure_slip_matches_table_2_1_formula_on_both_surfaces() {
@@ -65,6 +65,41 @@ fn braking_reduces_side_force_and_cornering_reduces_braking_force() {
     // A locked wheel keeps little side force: at λ = 1 and α = 5°, μy < 0.1.
     let (_, my_locked) = mf.friction_coefficients(Surface::dry(), 1.0, a);
     assert!(my_locked < 0.1, "{my_locked}");
+}
+
+#[test]
+fn independent_combination_keeps_the_side_force_of_a_locked_wheel() {
+    // The thesis's structure [T] (docs/model.md §6.1): a locked wheel (λ = 1) at α = 5° on dry
+    // keeps the pure-slip side force μy(5°) of Table 2.1's dry lateral curve, evaluated here
+    // from the formula by hand, and its braking force is the pure μx(1) = 0.757 [D].
+    let mf = MagicFormula::thesis_main_gear().with_combination(SlipCombination::Independent);
+    let a = 5_f64.to_radians();
+    let (by, cy, dy, ey) = DRY_LATERAL;
+    let x = by * a;
+    let my_hand = dy * (cy * (x - ey * (x - x.atan())).atan()).sin();
+    let (mx, my) = mf.friction_coefficients(Surface::dry(), 1.0, a);
+    assert_relative_eq!(my, my_hand, max_relative = 1e-12);
+    assert_abs_diff_eq!(mx, 0.757, epsilon = 5e-4);
+    // The default combination is the physical one, which takes most of that side force away.
+    let (_, my_combined) =
+        MagicFormula::thesis_main_gear().friction_coefficients(Surface::dry(), 1.0, a);
+    assert!(my_combined < 0.5 * my, "{my_combined} vs {my}");
+}
+
+#[test]
+fn slip_combination_reads_from_ron_and_defaults_to_combined() {
+    let mf: MagicFormula = ron::from_str(
+        "(dry: (longitudinal: (b: 6.5, c: 1.346, d: 0.86, e: -4.0), lateral: (b: 10.3, c: 1.324, d: 0.457, e: -1.347)), \
+          wet: (longitudinal: (b: 10.5, c: 1.323, d: 0.43, e: -1.2), lateral: (b: 12.4, c: 1.312, d: 0.229, e: 0.126)), \
+          rolling_resistance: 0.02, combination: Independent)",
+    )
+    .unwrap();
+    assert_eq!(mf.combination, SlipCombination::Independent);
+    let text = ron::to_string(&MagicFormula::thesis_main_gear()).unwrap();
+    let without = text.replace(",combination:Combined", "");
+    assert_ne!(text, without, "{text}");
+    let parsed: MagicFormula = ron::from_str(&without).unwrap();
+    assert_eq!(parsed.combination, SlipCombination::Combined);
 }
 
 #[test]

@@ -2,7 +2,8 @@
 
 use proptest::prelude::*;
 use rollout_tire::{
-    ContactInput, Dugoff, MagicFormula, NoseCornering, Surface, TireModel, TireModelKind,
+    ContactInput, Dugoff, MagicFormula, NoseCornering, SlipCombination, Surface, TireModel,
+    TireModelKind,
 };
 
 /// Largest load of the property tests, N (twice the static main-wheel load).
@@ -105,6 +106,37 @@ proptest! {
             let b = m.forces(&input(f2, l, deg, surface));
             prop_assert!((a.fx_n / f1 - b.fx_n / f2).abs() <= 1e-12);
             prop_assert!((a.fy_n / f1 - b.fy_n / f2).abs() <= 1e-12);
+        }
+    }
+
+    #[test]
+    fn independent_combination_is_the_pure_slip_curves_each_bounded_by_its_peak(
+        surface in surface(), load in 0.0..=MAX_LOAD_N, l in slip_ratio(), deg in slip_angle_deg(),
+    ) {
+        // docs/model.md §6.1, thesis structure: Fx = −μx(λ)·Fz and Fy = −μy(α)·Fz whatever the
+        // other slip, so each axis stays within its own peak D·Fz and the resultant within
+        // √(D_x² + D_y²)·Fz. The oracle is the pure curve evaluated on its own.
+        let mf = MagicFormula::thesis_main_gear().with_combination(SlipCombination::Independent);
+        let curves = mf.curves(surface.condition);
+        let f = mf.forces(&input(load, l, deg, surface));
+        prop_assert_eq!(f.fx_n, -curves.longitudinal.value(l) * load);
+        prop_assert_eq!(f.fy_n, -curves.lateral.value(deg.to_radians()) * load);
+        prop_assert!(f.fx_n.abs() <= curves.longitudinal.d * load + TOL_N);
+        prop_assert!(f.fy_n.abs() <= curves.lateral.d * load + TOL_N);
+        let resultant = curves.longitudinal.d.hypot(curves.lateral.d);
+        prop_assert!((mf.peak_friction(surface) - resultant).abs() <= 1e-15);
+        prop_assert!(f.tangential_n() <= resultant * load * (1.0 + 1e-12) + TOL_N);
+    }
+
+    #[test]
+    fn both_combinations_agree_in_pure_slip(
+        surface in surface(), load in 0.0..=MAX_LOAD_N, l in slip_ratio(), deg in slip_angle_deg(),
+    ) {
+        // With the other slip exactly zero both methods are the pure-slip curve, bit for bit.
+        let combined = MagicFormula::thesis_main_gear();
+        let independent = combined.clone().with_combination(SlipCombination::Independent);
+        for i in [input(load, l, 0.0, surface), input(load, 0.0, deg, surface)] {
+            prop_assert_eq!(combined.forces(&i), independent.forces(&i));
         }
     }
 
