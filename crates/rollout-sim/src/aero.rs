@@ -7,15 +7,20 @@
 //!   Y = q·S·(CYβ·sin β + CYδr·δr),
 //!   L = q·S·b·(Clβ·sin β + Clδr·δr + Clp·p·b/(2|V_a|)),
 //!   N = q·S·b·(Cnβ·sin β + Cnδr·δr + Cnr·r·b/(2|V_a|));
-//! - longitudinal (design choice, the spec is silent): lift, drag and Cm0 act on the flow in
-//!   the plane of symmetry, V_l² = V_a,x² + V_a,z², with drag along −(V_a,x, V_a,z) and lift
-//!   perpendicular to it in that plane, q_l = ½ρ·V_l². A wing in a pure cross-flow makes no
-//!   lift; at β ≈ 0 this is the usual q·S·CL, q·S·CD. The cross-flow force is the side force.
+//! - longitudinal: lift and drag act in the plane of symmetry, drag along −(V_a,x, V_a,z) and
+//!   lift perpendicular to it in that plane (V_l² = V_a,x² + V_a,z²), with magnitudes q·S·CL,
+//!   q·S·CD and the pitching moment q·S·c̄·Cm0. By default q is the total dynamic pressure
+//!   ½ρ|V_a|² (docs/model.md §5, [`LiftDragPressure::Total`]): a crosswind adds lift and unloads
+//!   the wheels. The option [`LiftDragPressure::SymmetricPlane`] uses q_l = ½ρ·V_l² instead
+//!   (a wing in a pure cross-flow makes no lift). At β ≈ 0 both are the usual q·S·CL, q·S·CD.
+//!   The cross-flow force is the side force.
 //!
-//! Every product is written without dividing by |V_a| (q·sin β = ½ρ|V_a|·V_a,y), so the model
-//! is finite at zero airspeed. Forces and moments are about the CG, body axes.
+//! Every product is written without dividing by |V_a| (q·sin β = ½ρ|V_a|·V_a,y), and the total
+//! pressure's in-plane direction divides by V_l only where V_l > 0 (a pure cross-flow has no
+//! in-plane direction: lift and drag are then zero), so the model is finite at zero airspeed.
+//! Forces and moments are about the CG, body axes.
 
-use crate::aircraft::{AircraftParams, Environment};
+use crate::aircraft::{AircraftParams, Environment, LiftDragPressure};
 use crate::vec3::Vec3;
 
 /// Aerodynamic forces and moments of one evaluation.
@@ -71,11 +76,16 @@ pub fn aero_forces(
     let va_mag = va2.sqrt();
     let vl = (va.x * va.x + va.z * va.z).sqrt();
 
-    // Longitudinal: drag along −(Va,x, Va,z), lift ⟂ to it in the plane of symmetry.
-    let kl = half_rho * s * vl;
+    // Longitudinal: drag along −(Va,x, Va,z), lift ⟂ to it in the plane of symmetry, both of
+    // magnitude q_ld·S·C with q_ld the chosen dynamic pressure: kl·(Va,x, Va,z) = q_ld·S·(unit).
+    let (kl, q_ld) = match c.lift_drag_pressure {
+        LiftDragPressure::Total if vl > 0.0 => (half_rho * s * va2 / vl, half_rho * va2),
+        LiftDragPressure::Total => (0.0, half_rho * va2),
+        LiftDragPressure::SymmetricPlane => (half_rho * s * vl, half_rho * vl * vl),
+    };
     let fx = kl * (-c.c_drag * va.x + c.c_lift * va.z);
     let fz = kl * (-c.c_drag * va.z - c.c_lift * va.x);
-    let pitch = half_rho * s * aircraft.mean_chord_m * c.c_m0 * vl * vl;
+    let pitch = q_ld * s * aircraft.mean_chord_m * c.c_m0;
 
     // Lateral-directional: q·sinβ = ½ρ|Va|·Va,y; q·r̂ = ½ρ|Va|·r·b/2.
     let q = half_rho * va2;

@@ -51,6 +51,19 @@ impl Default for Environment {
     }
 }
 
+/// Which dynamic pressure lift, drag and the pitching moment multiply (docs/model.md §5).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum LiftDragPressure {
+    /// The total dynamic pressure ½ρ|V_a|² \[S\] (the flight-simulation convention: JSBSim's
+    /// `qbar` is built from the total airspeed), so a crosswind adds lift and unloads the
+    /// wheels. Default.
+    #[default]
+    Total,
+    /// The symmetric-plane dynamic pressure ½ρ(V_a,x² + V_a,z²): a wing in a pure cross-flow
+    /// makes no lift \[E\] (a documented option).
+    SymmetricPlane,
+}
+
 /// Ground-roll aerodynamic coefficients, landing configuration (docs/model.md §5).
 ///
 /// Naming: `c_lift`, `c_drag` lift and drag; `c_y_*` side force, `c_l_*` rolling moment,
@@ -87,6 +100,8 @@ pub struct AeroCoefficients {
     pub c_l_p: f64,
     /// Cm0 at the ground attitude. Default −0.048 \[S\]\[D\]; allowed −0.5–0.5.
     pub c_m0: f64,
+    /// The dynamic pressure of lift, drag and Cm0. Default [`LiftDragPressure::Total`] \[S\].
+    pub lift_drag_pressure: LiftDragPressure,
 }
 
 impl AeroCoefficients {
@@ -110,6 +125,7 @@ impl AeroCoefficients {
             c_n_r: -0.13,
             c_l_p: -0.81,
             c_m0: -0.048,
+            lift_drag_pressure: LiftDragPressure::Total,
         }
     }
 

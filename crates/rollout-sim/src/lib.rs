@@ -127,6 +127,8 @@ mod error;
 mod events;
 mod fast;
 mod gear;
+#[cfg(test)]
+mod geometry_tests;
 mod gust;
 mod integrator;
 mod layout;
@@ -148,7 +150,8 @@ mod vec3;
 
 pub use aero::{aero_forces, rudder_authority_nm, AeroOutput};
 pub use aircraft::{
-    AeroCoefficients, AircraftParams, Environment, SEA_LEVEL_DENSITY_KG_M3, STANDARD_GRAVITY_M_S2,
+    AeroCoefficients, AircraftParams, Environment, LiftDragPressure, SEA_LEVEL_DENSITY_KG_M3,
+    STANDARD_GRAVITY_M_S2,
 };
 pub use calibration::Calibration;
 pub use error::{ComponentError, Readable, ScenarioError, SimError};

@@ -46,7 +46,7 @@ use rollout_control::{
     rudder_derivative, steering_derivative, ActuatorMode, RudderActuatorParams,
     SteeringActuatorParams,
 };
-use rollout_gear::{leg_dynamics, GearLegOutput, GearLegParams, GearLegState, LegKinematics};
+use rollout_gear::{leg_dynamics, GearLegOutput, GearLegState, LegKinematics};
 use rollout_tire::{velocity_angle_rad, ContactInput, Surface, TireModel};
 use rollout_wear::TreadState;
 
@@ -168,15 +168,15 @@ fn vec(a: [f64; 3]) -> Vec3 {
 }
 
 impl<T: TireModel + ?Sized> Vehicle<'_, T> {
+    /// Height and vertical velocity of the airframe point `r` (body axes from the CG).
     #[inline]
-    fn leg_geometry(
+    fn point_geometry(
         &self,
         att: &Attitude,
         s: &AircraftState,
         v_body: Vec3,
-        params: &GearLegParams,
+        r: Vec3,
     ) -> LegGeometry {
-        let r = vec(params.attachment_body_m);
         let pos = s.body.position_runway_m + att.body_to_runway(r);
         let vel_body = v_body + s.body.rates_body_rad_s.cross(r);
         let vel = att.body_to_runway(vel_body);
@@ -185,6 +185,35 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
             height_m: -pos.z,
             up_velocity_m_s: -vel.z,
         }
+    }
+
+    /// The contact column of a leg: the airframe point at the attachment's body x and z and at
+    /// the contact's lateral position — the attachment's own on a centre leg, the current
+    /// half-track (from the stroke at the attachment, one explicit pass: the half-track's
+    /// change with the column's own height is of order (dht/ds)·sin φ, below 0.03 at 1° of
+    /// bank) on a main leg. The leg model is fed that point's height and vertical velocity, and
+    /// its force acts on the airframe along the same line, at the contact point, so the power
+    /// and the moment arm stay consistent (docs/model.md §9): a main wheel's normal load has
+    /// the current track as its rolling arm, which a rolled airframe does not shorten.
+    #[inline]
+    fn leg_geometry(
+        &self,
+        att: &Attitude,
+        s: &AircraftState,
+        v_body: Vec3,
+        leg: &LegModel,
+        state: &GearLegState,
+    ) -> LegGeometry {
+        let r = vec(leg.params.attachment_body_m);
+        let at_attachment = self.point_geometry(att, s, v_body, r);
+        if leg.lateral_sign == 0.0 {
+            return at_attachment;
+        }
+        let stroke = leg
+            .params
+            .stroke_m(at_attachment.height_m, state.axle_height_m);
+        let column = Vec3::new(r.x, leg.lateral_sign * leg.params.half_track_m(stroke), r.z);
+        self.point_geometry(att, s, v_body, column)
     }
 
     /// The tangential contact of one tire: leg `leg` of the layout, with its wheel's spin
@@ -213,10 +242,6 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
         contact.z += geo.height_m / cos_tilt;
         let mut centre = geo.attachment_body;
         centre.z += (geo.height_m - state.axle_height_m) / cos_tilt;
-        if leg.lateral_sign != 0.0 {
-            contact.y = leg.lateral_sign * out.half_track_m;
-            centre.y = contact.y;
-        }
         let w = s.body.rates_body_rad_s;
         let mut v_centre_body = v_body + w.cross(centre);
         v_centre_body.x += out.walk_velocity_m_s;
@@ -327,8 +352,8 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
         let mut rolling_moment = [0.0; MAX_LEGS];
         let mut rolling_force = [0.0; MAX_LEGS];
         for (i, leg) in legs.iter().enumerate() {
-            // Gear leg (vertical).
-            geo[i] = self.leg_geometry(&att, s, v_body, &leg.params);
+            // Gear leg (vertical), along the vertical through its contact column.
+            geo[i] = self.leg_geometry(&att, s, v_body, leg, &s.legs[i]);
             let kin = LegKinematics {
                 attachment_height_m: geo[i].height_m,
                 attachment_velocity_m_s: geo[i].up_velocity_m_s,
@@ -431,7 +456,9 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
             let o = &leg_out[i];
             let strut = Vec3::new(0.0, 0.0, -o.strut_force_n);
             force_runway = force_runway + strut;
-            moment = moment + geo[i].attachment_body.cross(att.runway_to_body(strut));
+            // The strut carries the vertical force to the airframe; its line of action passes
+            // through the contact point (docs/model.md §9).
+            moment = moment + points[i].cross(att.runway_to_body(strut));
             gear_dissipation += o.orifice_power_w
                 + o.friction_power_w
                 + o.tire_damping_power_w
@@ -526,7 +553,7 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
         let legs = self.layout.legs();
         let mut leg_energy = 0.0;
         for (i, leg) in legs.iter().enumerate() {
-            let geo = self.leg_geometry(&att, s, v_body, &leg.params);
+            let geo = self.leg_geometry(&att, s, v_body, leg, &s.legs[i]);
             let stroke = leg.params.stroke_m(geo.height_m, s.legs[i].axle_height_m);
             let m_u = leg.params.unsprung_mass_kg;
             let v_u = s.legs[i].axle_velocity_m_s;

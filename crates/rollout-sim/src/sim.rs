@@ -210,7 +210,7 @@ fn run_layout<T: TireModel + ?Sized, O: Observer + ?Sized>(
 }
 
 /// The aircraft model of the scenario (thrust at touchdown still 0: see [`initial_thrust_n`]).
-fn build_vehicle<'a, T: TireModel + ?Sized>(
+pub(crate) fn build_vehicle<'a, T: TireModel + ?Sized>(
     sc: &'a Scenario,
     layout: &'a GearLayout,
     models: &[&'a T],

@@ -195,6 +195,8 @@ fn assert_names_a_field(err: &ScenarioError, mutant: &str, default: &str, what: 
                         || has_field(default, name)
                         || mutant.contains(name)
                         || name.starts_with(|c: char| c.is_ascii_uppercase())
+                        // A syntax error names the token it expected (`[`, `(`, `:`).
+                        || !name.chars().any(|c| c.is_alphanumeric())
                 });
                 assert!(known, "{what}: {names:?} are in neither file: {message}");
             }
