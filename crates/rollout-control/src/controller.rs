@@ -25,8 +25,8 @@ pub struct Measurements {
     pub heading_rad: f64,
     /// Yaw rate ψ̇, rad/s (positive nose right).
     pub yaw_rate_rad_s: f64,
-    /// Ground speed, m/s (not used by the reference laws, whose gains are fixed; available to
-    /// gain-scheduled variants).
+    /// Ground speed, m/s (the variable of the gain schedule,
+    /// [`ControllerParams::schedule`]).
     pub ground_speed_m_s: f64,
     /// Airspeed |V_a|, m/s (sets the rudder effectiveness through q = ½ρV_a²).
     pub airspeed_m_s: f64,
@@ -60,10 +60,14 @@ pub struct Commands {
 /// Per sample (call [`update`](Self::update) once every `sample_time_s`):
 ///
 /// ```text
-/// ψcmd = sat(−(ky·y + kv·ẏ), ±ψmax)                  ground-path loop
-/// N    = sat(kp·wrap(ψcmd − ψ) − kd·ψ̇, ±Nmax)        heading loop
+/// ψcmd = sat(−p(V)·(ky·y + kv·ẏ), ±ψmax)             ground-path loop
+/// N    = sat(h(V)·(kp·wrap(ψcmd − ψ) − kd·ψ̇), ±Nmax)   heading loop
 /// (δr, δn, Δλ) = allocate(N, active axes, V_a)       allocation
 /// ```
+///
+/// with h(V), p(V) the multipliers of the ground-speed [`GainSchedule`](crate::GainSchedule)
+/// at the measured ground speed V (1 for the default constant schedule; the multiplied gains
+/// are formed first, `(ky·p)·y`, so a multiplier of 1 changes no bit).
 ///
 /// Reconfiguration (only when steering is enabled and a [`Reconfiguration`] is given):
 /// with a fixed latency the stand-by becomes active at the first sample at or after
@@ -292,22 +296,26 @@ impl DirectionalController {
             active.differential_brakes = true;
         }
 
+        // Gain schedule: the multipliers are exactly 1 for the constant schedule, and x·1 = x
+        // in floating point, so the unscheduled law is reproduced bit for bit.
+        let k = self.params.schedule.multipliers(m.ground_speed_m_s);
+
         let path = &self.params.path;
         let psi_limit = path.heading_command_limit_rad;
+        let ky = path.ky_rad_per_m * k.path;
+        let kv = path.kv_rad_s_per_m * k.path;
         let psi_cmd = finite_or(
-            -(path.ky_rad_per_m * m.lateral_offset_m
-                + path.kv_rad_s_per_m * m.lateral_velocity_m_s),
+            -(ky * m.lateral_offset_m + kv * m.lateral_velocity_m_s),
             0.0,
         );
         let psi_cmd = clamp(psi_cmd, -psi_limit, psi_limit);
 
         let heading = &self.params.heading;
         let n_limit = heading.yaw_moment_limit_nm;
+        let kp = heading.kp_nm_per_rad * k.heading;
+        let kd = heading.kd_nm_s_per_rad * k.heading;
         let error_rad = wrap_angle(psi_cmd - m.heading_rad);
-        let demand = finite_or(
-            heading.kp_nm_per_rad * error_rad - heading.kd_nm_s_per_rad * m.yaw_rate_rad_s,
-            0.0,
-        );
+        let demand = finite_or(kp * error_rad - kd * m.yaw_rate_rad_s, 0.0);
         let demand = clamp(demand, -n_limit, n_limit);
 
         let axis = allocate(&self.params, active, demand, m.airspeed_m_s);

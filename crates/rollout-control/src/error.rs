@@ -47,6 +47,17 @@ pub enum ControlError {
         /// The upper limit given.
         upper: f64,
     },
+    /// A breakpoint's coordinate is not strictly above the previous breakpoint's (a gain
+    /// schedule's speeds must increase).
+    #[error("{name} = {value} must be above the previous breakpoint's {previous}", value = num(.value), previous = num(.previous))]
+    NotIncreasing {
+        /// Field path of the breakpoint's coordinate.
+        name: &'static str,
+        /// The rejected value.
+        value: f64,
+        /// The previous breakpoint's value, which `value` must exceed.
+        previous: f64,
+    },
     /// A priority order names the same axis twice (so it misses another one).
     #[error("allocation priority order lists axis {axis:?} more than once")]
     DuplicateAxis {

@@ -36,6 +36,15 @@
 //! 1 kHz the sample-and-hold adds a delay of T/2 = 0.5 ms, a phase loss of ωn·T/2 = 0.001 rad at
 //! the heading bandwidth: negligible (the tests account for it by a 10 % tolerance only).
 //!
+//! **Gain schedule** ([`GainSchedule`], `ControllerParams::schedule`, docs/model.md §8): the
+//! plant changes several-fold over a roll-out, so kp, kd may be multiplied by h(V) and ky, kv
+//! by p(V), both interpolated linearly in the measured ground speed V between at most
+//! [`MAX_SCHEDULE_BREAKPOINTS`] breakpoints and held beyond the ends. The default (no
+//! breakpoint) is the constant schedule and reproduces the unscheduled law bit for bit.
+//! [`GainSchedule::two_point`] is the few-number form a calibration tunes; evaluating the
+//! schedule allocates nothing. Ranges: speeds in [0, 150] m/s, strictly increasing;
+//! multipliers in [0.05, 20] \[E\].
+//!
 //! **Allocation** ([`allocate`]): each active axis's command is its share of N divided by a
 //! nominal effectiveness ([`AllocationParams`]), then clamped to the axis's travel:
 //! rudder `q·S·b·Cnδr` with q = max(½ρV_a², q_min) (q_min = 61.25 Pa, q at 10 m/s \[E\], so the
@@ -117,8 +126,8 @@
 //! - Heading loop PD with rate feedback on the measured yaw rate (no derivative kick, no
 //!   closed-loop zero); no integral terms (the thesis's loops are PD; a steady crosswind leaves
 //!   a small offset — calibration can add authority through the gains).
-//! - Path gains fixed at the 50 m/s design speed (the path loop slows with V; ground speed is in
-//!   [`Measurements`] for gain-scheduled variants).
+//! - Path gains designed at the 50 m/s design speed (the path loop slows with V); the
+//!   [`GainSchedule`] on ground speed compensates, constant by default.
 //! - Heading error wrapped to [−π, π].
 //! - Differential-brake effectiveness uses the one-wheel slope (see [`AllocationParams`]).
 //! - Equal shares by default; the rudder's share is lost at low speed when it saturates (use
@@ -141,6 +150,7 @@ mod error;
 mod failure;
 pub mod limits;
 mod params;
+mod schedule;
 
 pub use actuator::{
     project_rudder, project_steering, rudder_derivative, steering_derivative, step_rudder,
@@ -160,6 +170,9 @@ pub use params::{
     REFERENCE_IZZ_KG_M2, REFERENCE_MAIN_LOAD_N, REFERENCE_NOSE_ARM_M,
     REFERENCE_NOSE_CORNERING_PER_RAD, REFERENCE_NOSE_LOAD_N, REFERENCE_SLIP_FORCE_SLOPE,
     REFERENCE_SPAN_M, REFERENCE_WING_AREA_M2, SEA_LEVEL_AIR_DENSITY_KG_M3, STEERING_AUTHORITY_NM,
+};
+pub use schedule::{
+    GainSchedule, ScheduleBreakpoint, ScheduleMultipliers, MAX_SCHEDULE_BREAKPOINTS,
 };
 
 /// The example of this crate's README.md, compiled and run as a doctest.

@@ -172,6 +172,25 @@ pub const DESIGN_HEADING_NATURAL_FREQUENCY_RAD_S: Limit =
 pub const DESIGN_SPEED_M_S: Limit = Limit::new("design.design_speed_m_s", 0.1, 150.0);
 /// Design path pole, rad/s: [1e-4, 100] \[E\]; it must also keep kv ≥ 0.
 pub const DESIGN_PATH_POLE_RAD_S: Limit = Limit::new("design.path_pole_rad_s", 1e-4, 100.0);
+/// Number of gain-schedule breakpoints, –: [0, 8] \[E\] (0 is the constant schedule; the
+/// capacity [`MAX_SCHEDULE_BREAKPOINTS`](crate::MAX_SCHEDULE_BREAKPOINTS) keeps the schedule
+/// a few numbers to calibrate).
+pub const SCHEDULE_BREAKPOINT_COUNT: Limit = Limit::new(
+    "schedule.breakpoints",
+    0.0,
+    crate::schedule::MAX_SCHEDULE_BREAKPOINTS as f64,
+);
+/// Gain-schedule breakpoint ground speed, m/s: [0, 150] \[E\] (as the design speed); the
+/// speeds must also increase strictly. Reported per element (`schedule.breakpoints[i].…`).
+pub const SCHEDULE_GROUND_SPEED_M_S: Limit =
+    Limit::new("schedule.breakpoints.ground_speed_m_s", 0.0, 150.0);
+/// Gain-schedule heading-gain multiplier (on kp, kd), –: [0.05, 20] \[E\] (a twentieth to
+/// twenty times the designed gains, the calibration's 0.25–10 × with room).
+pub const SCHEDULE_HEADING_MULTIPLIER: Limit =
+    Limit::new("schedule.breakpoints.heading_multiplier", 0.05, 20.0);
+/// Gain-schedule path-gain multiplier (on ky, kv), –: [0.05, 20] \[E\] (as the heading one).
+pub const SCHEDULE_PATH_MULTIPLIER: Limit =
+    Limit::new("schedule.breakpoints.path_multiplier", 0.05, 20.0);
 
 /// Every limit of the crate.
 pub const ALL: &[Limit] = &[
@@ -216,4 +235,8 @@ pub const ALL: &[Limit] = &[
     DESIGN_HEADING_NATURAL_FREQUENCY_RAD_S,
     DESIGN_SPEED_M_S,
     DESIGN_PATH_POLE_RAD_S,
+    SCHEDULE_BREAKPOINT_COUNT,
+    SCHEDULE_GROUND_SPEED_M_S,
+    SCHEDULE_HEADING_MULTIPLIER,
+    SCHEDULE_PATH_MULTIPLIER,
 ];

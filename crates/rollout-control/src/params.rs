@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::actuator::{RudderActuatorParams, SteeringActuatorParams};
 use crate::error::{self, ControlError};
+use crate::schedule::GainSchedule;
 
 /// Reference aircraft yaw inertia Izz, kg·m² (docs/model.md §2, Stengel's Business Jet A) \[S\].
 pub const REFERENCE_IZZ_KG_M2: f64 = 67_085.5;
@@ -434,12 +435,17 @@ pub struct ControllerParams {
     pub steering_actuator: SteeringActuatorParams,
     /// Rudder actuator (travel limits). Default [`RudderActuatorParams::reference`].
     pub rudder_actuator: RudderActuatorParams,
+    /// Ground-speed schedule of the heading and path gains (multipliers on `heading` and
+    /// `path`). Default the constant schedule (no breakpoint: the gains as given) \[E\].
+    #[serde(default)]
+    pub schedule: GainSchedule,
 }
 
 impl ControllerParams {
     /// The reference controller: 1 kHz, gains from [`LoopDesign::reference`]
     /// (kp = 268,342 N·m/rad, kd = 214,674 N·m·s/rad, ky = 7.119e-3 rad/m,
-    /// kv = 9.883e-4 rad·s/m), equal-share allocation, reference actuators.
+    /// kv = 9.883e-4 rad·s/m), equal-share allocation, reference actuators, the constant gain
+    /// schedule.
     ///
     /// ```
     /// use rollout_control::ControllerParams;
@@ -461,6 +467,7 @@ impl ControllerParams {
             allocation: AllocationParams::reference(),
             steering_actuator: SteeringActuatorParams::reference(),
             rudder_actuator: RudderActuatorParams::reference(),
+            schedule: GainSchedule::constant(),
         }
     }
 
@@ -477,7 +484,8 @@ impl ControllerParams {
         self.path.validate()?;
         self.allocation.validate()?;
         self.steering_actuator.validate()?;
-        self.rudder_actuator.validate()
+        self.rudder_actuator.validate()?;
+        self.schedule.validate()
     }
 }
 

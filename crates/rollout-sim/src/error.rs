@@ -50,7 +50,8 @@ impl ComponentError {
             Self::Control(
                 C::OutOfRange { name, .. }
                 | C::NotPositive { name, .. }
-                | C::NotFinite { name, .. },
+                | C::NotFinite { name, .. }
+                | C::NotIncreasing { name, .. },
             ) => Some(name),
             // An unordered pair is named `lower/upper`: the lower limit is the field to fix.
             Self::Control(C::Unordered { name, .. }) => name.split('/').next(),

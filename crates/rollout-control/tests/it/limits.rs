@@ -5,8 +5,8 @@
 use proptest::prelude::*;
 use rollout_control::limits::{self, Limit};
 use rollout_control::{
-    ControlError, ControllerParams, DirectionalController, FailureSchedule, LoopDesign,
-    Reconfiguration, SteeringFailureMode,
+    ControlError, ControllerParams, DirectionalController, FailureSchedule, GainSchedule,
+    LoopDesign, Reconfiguration, ScheduleBreakpoint, SteeringFailureMode,
 };
 
 /// Everything one configuration check sees.
@@ -131,7 +131,36 @@ fn fields() -> Vec<(Limit, Set)> {
                 switch_delay_s: v,
             }
         }),
+        // Gain-schedule breakpoints are reported per element.
+        (
+            Limit {
+                field: "schedule.breakpoints[0].ground_speed_m_s",
+                ..SCHEDULE_GROUND_SPEED_M_S
+            },
+            |c, v| c.params.schedule = one_breakpoint(v, 1.0, 1.0),
+        ),
+        (
+            Limit {
+                field: "schedule.breakpoints[0].heading_multiplier",
+                ..SCHEDULE_HEADING_MULTIPLIER
+            },
+            |c, v| c.params.schedule = one_breakpoint(30.0, v, 1.0),
+        ),
+        (
+            Limit {
+                field: "schedule.breakpoints[0].path_multiplier",
+                ..SCHEDULE_PATH_MULTIPLIER
+            },
+            |c, v| c.params.schedule = one_breakpoint(30.0, 1.0, v),
+        ),
     ]
+}
+
+/// A one-breakpoint gain schedule, not validated.
+fn one_breakpoint(v: f64, heading: f64, path: f64) -> GainSchedule {
+    GainSchedule {
+        breakpoints: vec![ScheduleBreakpoint::new(v, heading, path)],
+    }
 }
 
 /// A value inside `[min, max]` at fraction `t` (log-spaced over wide positive ranges).
@@ -194,7 +223,7 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
 
     #[test]
-    fn values_in_range_are_accepted(t in 0.0..=1.0f64, i in 0usize..30) {
+    fn values_in_range_are_accepted(t in 0.0..=1.0f64, i in 0usize..40) {
         let fields = fields();
         let (limit, set) = fields[i % fields.len()];
         let mut c = Config::reference();
@@ -205,7 +234,7 @@ proptest! {
 
     #[test]
     fn values_out_of_range_are_refused_naming_the_field(
-        t in 0.0..=1.0f64, pick in 0usize..8, i in 0usize..30,
+        t in 0.0..=1.0f64, pick in 0usize..8, i in 0usize..40,
     ) {
         let fields = fields();
         let (limit, set) = fields[i % fields.len()];

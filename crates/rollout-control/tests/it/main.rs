@@ -6,5 +6,6 @@ mod common;
 mod failures;
 mod limits;
 mod properties;
+mod schedule;
 mod symmetry;
 mod validation;

@@ -2,6 +2,7 @@
 
 mod aero;
 mod campaign_wear;
+mod control_schedule;
 mod directional;
 mod dispersion;
 mod fast;
