@@ -152,10 +152,11 @@ impl AeroCoefficients {
 }
 
 impl Default for AeroCoefficients {
-    /// The reference set: Stengel's with CL, CD, CYβ, Cnβ calibrated to thesis Table 3.1
-    /// dry/bump \[D\] ([`Calibration::reference`](crate::Calibration::reference)).
+    /// The calibrated set of the model set being read (`thesis` by default): Stengel's with
+    /// CL, CD, CYβ, Cnβ, Clβ calibrated to thesis Table 3.1 dry/bump \[D\]
+    /// ([`ModelSet::calibration`](crate::calibration::ModelSet::calibration)).
     fn default() -> Self {
-        crate::calibration::Calibration::reference().aero()
+        crate::scenario::defaults_set().calibration().aero()
     }
 }
 
@@ -256,11 +257,19 @@ impl AircraftParams {
 }
 
 impl Default for AircraftParams {
-    /// Business Jet A with the calibrated reference aerodynamics ([`AeroCoefficients::default`]).
+    /// Business Jet A with the calibrated aerodynamics ([`AeroCoefficients::default`]) and
+    /// the main-gear slip combination of the model set being read.
     fn default() -> Self {
-        Self {
+        let set = crate::scenario::defaults_set();
+        let mut a = Self {
             aero: AeroCoefficients::default(),
             ..Self::business_jet_a()
+        };
+        for leg in &mut a.gear {
+            if let crate::gear::TireModelParams::MagicFormula(mf) = &mut leg.tire_model {
+                mf.combination = set.combination();
+            }
         }
+        a
     }
 }

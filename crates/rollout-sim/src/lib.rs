@@ -153,7 +153,7 @@ pub use aircraft::{
     AeroCoefficients, AircraftParams, Environment, LiftDragPressure, SEA_LEVEL_DENSITY_KG_M3,
     STANDARD_GRAVITY_M_S2,
 };
-pub use calibration::Calibration;
+pub use calibration::{Calibration, ModelSet};
 pub use error::{ComponentError, Readable, ScenarioError, SimError};
 pub use events::{Event, EventKind, MainWheel, StopReason};
 pub use fast::{heun_euler_step, FastStats, FastStepper, FAST_COARSEN_BELOW, FAST_MAX_LEVEL};

@@ -3,11 +3,20 @@
 //!
 //! Every struct defaults field by field (`#[serde(default)]`), so a RON file may give only
 //! what it changes from the embedded default ([`Scenario::default_scenario`]); `()` is the
-//! default scenario itself. Parameter structs of the focused crates (gear legs, brakes,
+//! default scenario itself.
+//!
+//! **Model set.** The top-level `model_set` (`Thesis`, the default, or `Physical`; see
+//! [`ModelSet`]) chooses the defaults of the calibrated quantities — lift, drag and the
+//! lateral-directional derivatives, the brake demand, the controller gains and their
+//! schedule, the nose-wheel mode with steering off, and the main-gear tires' slip
+//! combination. A file is read in two passes: the first finds `model_set`, the second reads
+//! the whole file with that set's values as the defaults, so `(model_set: Physical)` is the
+//! physical set's default scenario and any field the file gives overrides the set's value. Parameter structs of the focused crates (gear legs, brakes,
 //! antiskid, controller) are embedded as they are and validated by their own crates; a
 //! rejection names the scenario path of the struct and the crate's message names the field.
 
 use crate::aircraft::{AircraftParams, Environment};
+use crate::calibration::ModelSet;
 use crate::error::{Readable, ScenarioError};
 use crate::gust::Gust;
 use crate::integrator::{steps_per_period, IntegrationMethod, IntegratorSettings};
@@ -141,7 +150,7 @@ impl Default for BrakingSettings {
     fn default() -> Self {
         Self {
             brakes_on_s: BRAKES_ON_S,
-            demand_pa: crate::calibration::Calibration::reference().brake_demand_pa,
+            demand_pa: defaults_set().calibration().brake_demand_pa,
         }
     }
 }
@@ -196,7 +205,7 @@ impl Default for ControlSettings {
                 steering: true,
                 differential_brakes: false,
             },
-            nose_wheel: crate::calibration::Calibration::reference().nose_wheel,
+            nose_wheel: defaults_set().calibration().nose_wheel,
             failure: Failure::Steering {
                 schedule: FailureSchedule {
                     time_s: FAILURE_TIME_S,
@@ -206,7 +215,7 @@ impl Default for ControlSettings {
                     latency_s: STANDBY_LATENCY_S,
                 }),
             },
-            controller: crate::calibration::Calibration::reference().controller(),
+            controller: defaults_set().calibration().controller(),
         }
     }
 }
@@ -332,6 +341,9 @@ impl Default for MetricSettings {
 pub struct Scenario {
     /// A short name for tables and file names. Default `default`.
     pub name: String,
+    /// The model set whose calibrated values are this scenario's defaults (see the module
+    /// docs). Default `Thesis`.
+    pub model_set: ModelSet,
     /// Airframe mass, inertia, geometry and aerodynamics. Default Business Jet A \[S\].
     pub aircraft: AircraftParams,
     /// Air density and gravity. Default sea-level ISA.
@@ -368,9 +380,41 @@ pub struct Scenario {
 }
 
 impl Default for Scenario {
+    /// The default scenario of the model set being read (`Thesis` outside
+    /// [`Scenario::from_ron`]).
     fn default() -> Self {
-        Self::default_scenario()
+        Self::for_model_set(defaults_set())
     }
+}
+
+thread_local! {
+    /// The model set whose values the `Default` impls of a scenario's sections give: `Thesis`,
+    /// except while [`Scenario::from_ron`] reads a file naming another set.
+    static DEFAULTS_SET: std::cell::Cell<ModelSet> = const { std::cell::Cell::new(ModelSet::Thesis) };
+}
+
+/// The model set of the defaults being built (see [`DEFAULTS_SET`]).
+pub(crate) fn defaults_set() -> ModelSet {
+    DEFAULTS_SET.with(std::cell::Cell::get)
+}
+
+/// Runs `f` with `set` as the defaults' model set, restoring the previous one afterwards.
+fn with_defaults_set<R>(set: ModelSet, f: impl FnOnce() -> R) -> R {
+    struct Restore(ModelSet);
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            DEFAULTS_SET.with(|c| c.set(self.0));
+        }
+    }
+    let _restore = Restore(DEFAULTS_SET.with(|c| c.replace(set)));
+    f()
+}
+
+/// The first pass of [`Scenario::from_ron`]: only the model set (every other field ignored).
+#[derive(Deserialize)]
+struct ModelSetProbe {
+    #[serde(default)]
+    model_set: ModelSet,
 }
 
 fn component(path: &str, e: impl Into<crate::error::ComponentError>) -> ScenarioError {
@@ -382,8 +426,28 @@ impl Scenario {
     /// nose-wheel steering active with the differential brakes as stand-by, steering jam in
     /// place at 5 s, stand-by after a fixed 250 ms latency; every other setting the reference.
     pub fn default_scenario() -> Self {
-        Self {
+        Self::for_model_set(ModelSet::Thesis)
+    }
+
+    /// The default scenario with the calibrated values of model set `set` (docs/validation.md):
+    /// its aerodynamics, brake demand, gains and schedule, nose-wheel mode, and its slip
+    /// combination on the main-gear tires.
+    ///
+    /// ```
+    /// use rollout_sim::{calibration::ModelSet, Scenario};
+    /// let s = Scenario::for_model_set(ModelSet::Physical);
+    /// assert_eq!(s.model_set, ModelSet::Physical);
+    /// assert_eq!(Scenario::from_ron("(model_set: Physical)").unwrap(), s);
+    /// ```
+    pub fn for_model_set(set: ModelSet) -> Self {
+        with_defaults_set(set, Self::build_default)
+    }
+
+    fn build_default() -> Self {
+        let set = defaults_set();
+        let mut s = Self {
             name: "default".to_owned(),
+            model_set: set,
             aircraft: AircraftParams::default(),
             environment: Environment::default(),
             runway: Runway::Dry,
@@ -400,7 +464,9 @@ impl Scenario {
             metrics: MetricSettings::default(),
             tread: TreadSettings::default(),
             outcomes: OutcomeParams::default(),
-        }
+        };
+        set.calibration().apply(&mut s, set);
+        s
     }
 
     /// The same scenario with another integration method (campaigns and `rollout life` use
@@ -423,11 +489,18 @@ impl Scenario {
     /// [`ScenarioError::Parse`] with the line and column; out-of-range values as
     /// [`ScenarioError::OutOfRange`] naming the field path.
     pub fn from_ron(text: &str) -> Result<Self, ScenarioError> {
-        let scenario: Self = ron::from_str(text).map_err(|e| ScenarioError::Parse {
+        let parse_error = |e: ron::error::SpannedError| ScenarioError::Parse {
             line: e.position.line,
             column: e.position.col,
             message: e.code.to_string(),
-        })?;
+        };
+        // Pass 1 finds the model set; a file that does not parse fails in pass 2 with the
+        // full parser's message, so pass 1's error is not reported.
+        let set = ron::from_str::<ModelSetProbe>(text)
+            .map(|p| p.model_set)
+            .unwrap_or_default();
+        let scenario: Self =
+            with_defaults_set(set, || ron::from_str(text)).map_err(parse_error)?;
         scenario.validate()?;
         Ok(scenario)
     }

@@ -4,6 +4,7 @@
 //! campaign C8 (`dispersion`, `merge`) writes into its run folder (`--out`, default
 //! `<out>/dispersion`).
 
+mod calibrate;
 mod directional;
 mod dispersion;
 mod prognostics;
@@ -40,6 +41,10 @@ pub enum Which {
     Dispersion,
     /// Merges dispersion shard folders (`rollout campaign merge DIR... --out DIR`).
     Merge,
+    /// Identifies a model set's parameters against thesis Table 3.1 dry/bump by a multi-start
+    /// Nelder–Mead search (`--model-set`, `--seed`, `--starts`, `--iterations`,
+    /// `--polish-iterations`); writes the set file and a report.
+    Calibrate,
 }
 
 /// Arguments of `rollout campaign`.
@@ -65,9 +70,24 @@ pub struct Args {
     /// `dispersion`: number of samples (overrides the spec).
     #[arg(long)]
     pub samples: Option<u64>,
-    /// `dispersion`: seed of the random streams (overrides the spec).
+    /// `dispersion`: seed of the random streams (overrides the spec). `calibrate`: seed of
+    /// the start points (default 1).
     #[arg(long)]
     pub seed: Option<u64>,
+    /// Model set of every run: `thesis` (independent pure-slip main-gear tire, the default of
+    /// the directional campaigns) or `physical` (combined slip); see docs/validation.md.
+    /// `calibrate`: the set to calibrate (required).
+    #[arg(long, value_name = "SET")]
+    pub model_set: Option<rollout_sim::calibration::ModelSet>,
+    /// `calibrate`: number of starts of the multi-start search.
+    #[arg(long, default_value_t = calibrate::DEFAULT_STARTS)]
+    pub starts: usize,
+    /// `calibrate`: Nelder–Mead iterations per start.
+    #[arg(long, default_value_t = calibrate::DEFAULT_ITERATIONS)]
+    pub iterations: u64,
+    /// `calibrate`: Nelder–Mead iterations polishing the best start.
+    #[arg(long, default_value_t = calibrate::DEFAULT_POLISH_ITERATIONS)]
+    pub polish_iterations: u64,
     /// `dispersion`: run only shard K of N, the samples i with i mod N = K.
     #[arg(long, value_name = "K/N")]
     pub shard: Option<rollout_sim::campaign::dispersion::Shard>,
@@ -91,6 +111,8 @@ pub struct Context {
     pub out: PathBuf,
     /// Integration mode of every run.
     pub integrator: IntegrationMethod,
+    /// Model set of every run.
+    pub model_set: rollout_sim::calibration::ModelSet,
 }
 
 impl Context {
@@ -99,10 +121,10 @@ impl Context {
         self.out.join(name)
     }
 
-    /// The scenario every campaign starts from: the calibrated default with the chosen
-    /// integration mode.
+    /// The scenario every campaign starts from: the default scenario of the chosen model set
+    /// with the chosen integration mode.
     pub fn base_scenario(&self) -> Scenario {
-        Scenario::default_scenario().with_integrator(self.integrator)
+        Scenario::for_model_set(self.model_set).with_integrator(self.integrator)
     }
 }
 
@@ -117,13 +139,25 @@ pub fn run(args: Args) -> Result<(), CliError> {
         dispersion::print_spec();
         return Ok(());
     }
-    let dispersion_only = args.spec.is_some()
-        || args.samples.is_some()
-        || args.seed.is_some()
-        || args.shard.is_some();
+    let dispersion_only = args.spec.is_some() || args.samples.is_some() || args.shard.is_some();
     if dispersion_only && args.campaign != Which::Dispersion {
         return Err(CliError::input(
-            "--spec, --samples, --seed and --shard go with `campaign dispersion`",
+            "--spec, --samples and --shard go with `campaign dispersion`",
+        ));
+    }
+    if args.seed.is_some() && !matches!(args.campaign, Which::Dispersion | Which::Calibrate) {
+        return Err(CliError::input(
+            "--seed goes with `campaign dispersion` or `campaign calibrate`",
+        ));
+    }
+    if args.model_set.is_some()
+        && matches!(
+            args.campaign,
+            Which::Dispersion | Which::Merge | Which::Wear | Which::Phm | Which::Life | Which::All
+        )
+    {
+        return Err(CliError::input(
+            "--model-set goes with `campaign authority`, `commands`, `latency`, `latency-requirement` and `calibrate`",
         ));
     }
     if !args.dirs.is_empty() && args.campaign != Which::Merge {
@@ -165,7 +199,23 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let ctx = Context {
         out: root,
         integrator: args.integrator.method(),
+        model_set: args.model_set.unwrap_or_default(),
     };
+    if args.campaign == Which::Calibrate {
+        let set = args.model_set.ok_or_else(|| {
+            CliError::input("campaign calibrate needs --model-set thesis or --model-set physical")
+        })?;
+        return calibrate::calibrate(
+            &ctx,
+            calibrate::Settings {
+                set,
+                seed: args.seed.unwrap_or(calibrate::DEFAULT_SEED),
+                starts: args.starts,
+                iterations: args.iterations,
+                polish_iterations: args.polish_iterations,
+            },
+        );
+    }
     let order: &[Which] = match args.campaign {
         Which::All => &[
             Which::Authority,
@@ -184,7 +234,9 @@ pub fn run(args: Args) -> Result<(), CliError> {
             Which::Wear => &Which::Wear,
             Which::Phm => &Which::Phm,
             Which::Life => &Which::Life,
-            Which::All | Which::Dispersion | Which::Merge => unreachable!("handled above"),
+            Which::All | Which::Dispersion | Which::Merge | Which::Calibrate => {
+                unreachable!("handled above")
+            }
         }),
     };
     for which in order {
@@ -196,7 +248,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
             Which::Wear => wear::wear(&ctx)?,
             Which::Phm => prognostics::phm(&ctx)?,
             Which::Life => prognostics::life(&ctx)?,
-            Which::All | Which::Dispersion | Which::Merge => {}
+            Which::All | Which::Dispersion | Which::Merge | Which::Calibrate => {}
         }
     }
     Ok(())

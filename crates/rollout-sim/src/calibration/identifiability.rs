@@ -216,3 +216,69 @@ pub fn identifiability(
         correlation,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn jacobi_eigen_of_a_known_matrix() {
+        // [[2, 1], [1, 2]] has eigenvalues 1 and 3 with eigenvectors (1, −1)/√2, (1, 1)/√2.
+        let (mut values, vectors) = symmetric_eigen(&[vec![2.0, 1.0], vec![1.0, 2.0]]);
+        let order: Vec<usize> = if values[0] < values[1] { vec![0, 1] } else { vec![1, 0] };
+        values = order.iter().map(|&i| values[i]).collect();
+        assert!((values[0] - 1.0).abs() < 1e-12 && (values[1] - 3.0).abs() < 1e-12);
+        let v3 = [vectors[0][order[1]], vectors[1][order[1]]];
+        assert!((v3[0].abs() - 0.5_f64.sqrt()).abs() < 1e-12);
+        assert!((v3[0] - v3[1]).abs() < 1e-12);
+        // A diagonal 3×3 with a repeated value.
+        let (d, _) = symmetric_eigen(&[
+            vec![5.0, 0.0, 0.0],
+            vec![0.0, 5.0, 0.0],
+            vec![0.0, 0.0, 1.0],
+        ]);
+        let mut d = d;
+        d.sort_by(f64::total_cmp);
+        assert_eq!(d, vec![1.0, 5.0, 5.0]);
+    }
+
+    #[test]
+    fn pseudo_inverse_inverts_the_determined_part_and_flags_the_rest() {
+        // diag(4, 1, 0): the inverse on the first two axes, the third undetermined.
+        let a = vec![
+            vec![4.0, 0.0, 0.0],
+            vec![0.0, 1.0, 0.0],
+            vec![0.0, 0.0, 0.0],
+        ];
+        let (inv, undetermined) = pseudo_inverse(&a);
+        assert!((inv[0][0] - 0.25).abs() < 1e-12 && (inv[1][1] - 1.0).abs() < 1e-12);
+        assert_eq!(inv[2][2], 0.0);
+        assert_eq!(undetermined, vec![false, false, true]);
+        // A full-rank 2×2: A·A⁻¹ = I.
+        let b = vec![vec![3.0, 1.0], vec![1.0, 2.0]];
+        let (inv, und) = pseudo_inverse(&b);
+        assert_eq!(und, vec![false, false]);
+        for i in 0..2 {
+            for j in 0..2 {
+                let p: f64 = (0..2).map(|k| b[i][k] * inv[k][j]).sum();
+                assert!((p - if i == j { 1.0 } else { 0.0 }).abs() < 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn two_parameters_seen_only_through_their_sum_are_perfectly_correlated() {
+        // Residuals r = (x + y, x + y): JᵀJ = [[2, 2], [2, 2]] is singular — the data see the
+        // sum only; with a small independent term the correlation is close to −1 (for x + y
+        // fixed, x up means y down).
+        let eps = 1e-3;
+        let j = [[1.0, 1.0], [1.0, 1.0], [eps, 0.0]];
+        let jtj: Vec<Vec<f64>> = (0..2)
+            .map(|a| (0..2).map(|b| j.iter().map(|r| r[a] * r[b]).sum()).collect())
+            .collect();
+        let (cov, und) = pseudo_inverse(&jtj);
+        assert_eq!(und, vec![false, false]);
+        let rho = cov[0][1] / (cov[0][0] * cov[1][1]).sqrt();
+        assert!(rho < -0.99, "{rho}");
+    }
+}

@@ -20,8 +20,8 @@
 //!
 //! [`evaluate`] runs the five configurations of the calibration condition (the fit) and the
 //! constraint runs (the thesis's qualitative findings: steering alone and differential brakes
-//! alone never end in a terminal outcome in any of the four conditions; the rudder alone
-//! leaves the corridor on dry/constant). The fit cost weighs the path (primary, ±5 %) against
+//! alone never end in a terminal outcome in any of the four conditions, nor does any
+//! configuration under the bump gust; the rudder alone leaves the corridor on dry/constant). The fit cost weighs the path (primary, ±5 %) against
 //! yaw and lateral displacement (±25 %); a violated constraint adds [`VIOLATION_BASE`], more
 //! than any fit cost can reach, so a violating set is never better than a complying one.
 //! The optimiser that drives it lives in the CLI (`rollout campaign calibrate`); the
@@ -412,6 +412,9 @@ impl Calibration {
             1.0,
             1.0,
         )
+        // Inside RANGES (0.25–4) the two points always validate; an out-of-range set (never
+        // accepted by `validate`) gets the constant schedule.
+        .unwrap_or_default()
     }
 
     /// The controller: rollout-control's reference with the loop gains scaled and scheduled.
@@ -529,13 +532,19 @@ impl Requirement {
     }
 }
 
-/// The constraint runs: S and DB in every condition, R on dry/constant.
+/// The constraint runs: S and DB in every condition and every configuration under the bump
+/// gust (thesis Table 3.1 reports them all as roll-outs) with no terminal outcome; R on
+/// dry/constant leaving the corridor.
 pub fn constraint_jobs() -> Vec<(Condition, AxisConfig, Requirement)> {
     let mut jobs: Vec<_> = Condition::ALL
         .iter()
         .flat_map(|&c| {
-            [AxisConfig::S, AxisConfig::Db]
-                .map(|k| (c, k, Requirement::NoTerminalOutcome))
+            AxisConfig::ALL
+                .into_iter()
+                .filter(move |&k| {
+                    c.gust == GustCase::Bump || matches!(k, AxisConfig::S | AxisConfig::Db)
+                })
+                .map(move |k| (c, k, Requirement::NoTerminalOutcome))
         })
         .collect();
     jobs.push((
@@ -830,4 +839,94 @@ pub fn parameters_markdown(sets: &[(ModelSet, Calibration)]) -> String {
     }
     out.push_str(" HeldStraight, FreeCaster | docs/model.md §8 |\n");
     out
+}
+
+/// The report's residual section of an evaluation (Markdown, rounded like the other generated
+/// tables): each configuration of the calibration condition with its relative residuals.
+pub fn residuals_markdown(e: &Evaluation) -> String {
+    use std::fmt::Write as _;
+    let mut o = String::new();
+    let _ = writeln!(o, "## Residuals (dry runway, bump gust)\n");
+    let _ = writeln!(
+        o,
+        "Tolerances: path ±{:.0} %, max yaw and max lateral displacement ±{:.0} %.\n",
+        100.0 * PATH_TOLERANCE,
+        100.0 * LATERAL_TOLERANCE
+    );
+    let _ = writeln!(
+        o,
+        "| config | max yaw [deg] | Δ | max lateral [m] | Δ | path [m] | Δ | time [s] | Δ | outcome |\n|---|---|---|---|---|---|---|---|---|---|"
+    );
+    for (t, r) in TABLE_3_1_DRY_BUMP.iter().zip(&e.fit_runs) {
+        match &r.summary {
+            Ok(s) => {
+                let [y, l, p, tm] = residuals(t, s);
+                let _ = writeln!(
+                    o,
+                    "| {} | {:.2} | {:+.0} % | {:.2} | {:+.0} % | {:.0} | {:+.0} % | {:.1} | {:+.0} % | {} |",
+                    t.config,
+                    s.max_yaw_deg,
+                    100.0 * y,
+                    s.max_lateral_m,
+                    100.0 * l,
+                    s.path_m,
+                    100.0 * p,
+                    s.time_s,
+                    100.0 * tm,
+                    s.outcome.name()
+                );
+            }
+            Err(err) => {
+                let _ = writeln!(o, "| {} | failed: {err} | | | | | | | | failed |", t.config);
+            }
+        }
+    }
+    o.push('\n');
+    o
+}
+
+/// The report's constraint section of an evaluation (Markdown): each constraint run, what it
+/// had to show, its outcome, and whether it did.
+pub fn constraints_markdown(e: &Evaluation) -> String {
+    use std::fmt::Write as _;
+    let mut o = String::new();
+    let _ = writeln!(o, "## Constraints (the thesis's findings)\n");
+    let _ = writeln!(
+        o,
+        "| condition | config | requirement | outcome | max lateral [m] | met |\n|---|---|---|---|---|---|"
+    );
+    for (cond, k, req) in constraint_jobs() {
+        let Some(run) = e
+            .fit_runs
+            .iter()
+            .chain(&e.constraint_runs)
+            .find(|r| r.condition == cond && r.config == k)
+        else {
+            continue;
+        };
+        let violated = e.violations.iter().find(|v| v.condition == cond && v.config == k);
+        let (outcome, lateral) = match &run.summary {
+            Ok(s) => (
+                format!("{} ({:.1} s)", s.outcome.name(), s.outcome_time_s),
+                format!("{:.2}", s.max_lateral_m),
+            ),
+            Err(err) => (format!("failed: {err}"), String::new()),
+        };
+        let _ = writeln!(
+            o,
+            "| {} / {} | {} | {} | {} | {} | {} |",
+            cond.runway.name(),
+            cond.gust.name(),
+            k.name(),
+            req.describe(),
+            outcome,
+            lateral,
+            match violated {
+                None => "yes".to_owned(),
+                Some(v) => format!("**no** ({})", v.detail),
+            }
+        );
+    }
+    o.push('\n');
+    o
 }

@@ -9,7 +9,7 @@ use rollout_sim::campaign::directional::{
     commands, commands_in, latency, AxisConfig, CampaignRun, Condition, FailureCase, GustCase,
     RunwayCase,
 };
-use rollout_sim::{IntegrationMethod, Scenario, Summary};
+use rollout_sim::{IntegrationMethod, Outcome, Scenario, Summary};
 use std::sync::OnceLock;
 
 /// The C2 campaign on the reference scenario, run once for every test that needs it (the
@@ -41,18 +41,24 @@ const WET_CONSTANT: Condition = Condition {
 };
 
 #[test]
-fn calibration_condition_lateral_metrics_are_within_tolerance_of_table_3_1() {
-    // Max yaw and max lateral displacement within ±25 % of thesis Table 3.1 (dry,
-    // bump). The path target (±5 %) is NOT reached inside the allowed ranges without losing
-    // the aircraft under the constant gust (docs/validation.md); its residual is checked
-    // against the documented bound below instead of the tolerance.
+fn calibration_condition_meets_the_table_3_1_target() {
+    // docs/campaigns.md "Calibration target", thesis set: path within ±5 %, max yaw and max
+    // lateral displacement within ±25 % of thesis Table 3.1 (dry, bump) for all five
+    // configurations.
     for t in &TABLE_3_1_DRY_BUMP {
         let k = AxisConfig::ALL
             .into_iter()
             .find(|k| k.name() == t.config)
             .unwrap();
         let s = run(Condition::CALIBRATION, k);
-        let [yaw, lat, _, _] = residuals(t, s);
+        let [yaw, lat, path, _] = residuals(t, s);
+        assert!(
+            path.abs() <= PATH_TOLERANCE,
+            "{}: path {} m vs {} m",
+            t.config,
+            s.path_m,
+            t.path_m
+        );
         assert!(
             yaw.abs() <= LATERAL_TOLERANCE,
             "{}: yaw {}° vs {}°",
@@ -71,33 +77,46 @@ fn calibration_condition_lateral_metrics_are_within_tolerance_of_table_3_1() {
 }
 
 #[test]
-fn calibration_condition_path_is_the_antiskid_stopping_distance() {
+fn calibration_condition_path_is_within_the_antiskid_stopping_bounds() {
     // Independent estimate of the path (hand calculation): ≈ 50 m/s for the 2.5 s before
     // brakes-on (125 m), then a deceleration bounded by the antiskid's μ(λ* = 0.05) = 0.393 of
-    // the full weight plus the touchdown drag (0.157·½ρ·50²·21.5 = 5.17 kN, 1.14 m/s²): at most
-    // 0.393·g + 1.14 = 5.0 m/s², so at least 125 + 50²/(2·5.0) = 375 m; and at least the
-    // lift-free deceleration of the lightly loaded wheels, 0.393·g·(1 − CL·q·S/W) ≥ 0.393·g·0.26
-    // = 1.0 m/s² at 50 m/s, so at most 125 + 50²/(2·1.0) = 1,375 m. The thesis's 738 m lies
-    // inside; the model's residual is documented as −25 % (docs/validation.md).
-    let threshold = PATH_TOLERANCE; // the tolerance the path does not meet
-    for t in &TABLE_3_1_DRY_BUMP {
-        let k = AxisConfig::ALL
-            .into_iter()
-            .find(|k| k.name() == t.config)
-            .unwrap();
+    // the full weight plus the touchdown drag (at most 0.30·½ρ·50²·21.5 = 9.9 kN, 2.2 m/s²): at
+    // most 0.393·g + 2.2 = 6.1 m/s², so at least 125 + 50²/(2·6.1) = 330 m; and at least the
+    // deceleration of wheels unloaded by the largest allowed lift (CL = 1.2 with the 15 m/s
+    // crosswind's total pressure, 37 kN of the 44.5 kN weight at 50 m/s), 0.393·g·0.17 =
+    // 0.65 m/s², so at most 125 + 50²/(2·0.65) = 2,050 m.
+    for k in AxisConfig::ALL {
         let s = run(Condition::CALIBRATION, k);
-        assert!(
-            s.path_m > 375.0 && s.path_m < 1_375.0,
-            "{}: {}",
-            t.config,
-            s.path_m
-        );
-        let r = residuals(t, s)[2];
-        assert!(
-            r < -threshold && r > -0.30,
-            "{}: documented path residual −25 %, got {r}",
-            t.config
-        );
+        assert!(s.path_m > 330.0 && s.path_m < 2_050.0, "{}: {}", k.name(), s.path_m);
+    }
+}
+
+#[test]
+fn steering_alone_and_differential_brakes_alone_never_lose_the_aircraft() {
+    // Thesis finding (docs/campaigns.md C2): neither single axis loses the aircraft in any of
+    // the four conditions — both end as roll-outs stopped at taxi speed.
+    for c in Condition::ALL {
+        for k in [AxisConfig::S, AxisConfig::Db] {
+            let s = run(c, k);
+            assert_eq!(s.outcome, Outcome::Stopped, "{}: {c:?}: {s:?}", k.name());
+        }
+    }
+}
+
+#[test]
+fn every_bump_gust_run_is_a_roll_out() {
+    // The bump gust is the mild case: every configuration stops at taxi speed on both runways,
+    // the rudder-only runs at their 20 s cap (docs/campaigns.md C2).
+    for c in Condition::ALL.into_iter().filter(|c| c.gust == GustCase::Bump) {
+        for k in AxisConfig::ALL {
+            let s = run(c, k);
+            let expected = if k == AxisConfig::R {
+                Outcome::TimeCap
+            } else {
+                Outcome::Stopped
+            };
+            assert_eq!(s.outcome, expected, "{}: {c:?}", k.name());
+        }
     }
 }
 
@@ -268,5 +287,29 @@ fn docs_validation_calibration_table_matches_a_fresh_run() {
             "docs/validation.md calibration table differs from a fresh run \
              (set ROLLOUT_BLESS=1 to regenerate)\n--- docs/validation.md\n{stored}\n--- fresh run\n{fresh}"
         );
+    }
+}
+
+#[test]
+fn committed_calibration_reports_match_a_fresh_evaluation_of_the_embedded_sets() {
+    // `rollout campaign calibrate` writes the set file and the report together; the repository
+    // carries both (crates/rollout-sim/model-sets/, docs/calibration/). The report's residual
+    // and constraint sections depend only on the set, so a fresh evaluation of the embedded
+    // set must reproduce them, and the objective the set file's header records.
+    use rollout_sim::calibration::{constraints_markdown, evaluate, residuals_markdown, ModelSet};
+    let docs = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/calibration");
+    for set in ModelSet::ALL {
+        let path = docs.join(format!("{set}-report.md"));
+        let report = std::fs::read_to_string(&path).expect("report exists");
+        let e = evaluate(&set.calibration(), set, &|| {});
+        for section in [residuals_markdown(&e), constraints_markdown(&e)] {
+            assert!(
+                report.contains(&section),
+                "{} differs from a fresh evaluation:\n{section}",
+                path.display()
+            );
+        }
+        let objective = format!("Objective {:.6} (", e.cost());
+        assert!(set.file_text().contains(&objective), "{set}: {objective}");
     }
 }

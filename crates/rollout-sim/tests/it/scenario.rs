@@ -119,3 +119,81 @@ fn component_crate_rejections_name_the_struct() {
         }
     ));
 }
+
+/// The slip combination of every Magic Formula tire of a scenario.
+fn combinations(s: &Scenario) -> Vec<rollout_tire::SlipCombination> {
+    s.aircraft
+        .gear
+        .iter()
+        .filter_map(|l| match &l.tire_model {
+            rollout_sim::TireModelParams::MagicFormula(m) => Some(m.combination),
+            _ => None,
+        })
+        .collect()
+}
+
+#[test]
+fn model_sets_give_their_calibrated_values_and_slip_combination() {
+    use rollout_sim::calibration::{ModelSet, STENGEL_C_L_BETA, STENGEL_C_N_BETA};
+    use rollout_tire::SlipCombination;
+    for set in ModelSet::ALL {
+        let c = set.calibration();
+        let s = Scenario::for_model_set(set);
+        assert_eq!(s.model_set, set);
+        // docs/model.md §6.1: the thesis's structure is the independent pure-slip curves, the
+        // physical set's the combined-slip method; both main legs carry it.
+        let expected = match set {
+            ModelSet::Thesis => SlipCombination::Independent,
+            ModelSet::Physical => SlipCombination::Combined,
+        };
+        assert_eq!(combinations(&s), vec![expected; 2], "{set}");
+        assert_eq!(s.aircraft.aero.c_lift, c.c_lift);
+        assert_eq!(s.aircraft.aero.c_n_beta, c.c_n_beta_scale * STENGEL_C_N_BETA);
+        assert_eq!(s.aircraft.aero.c_l_beta, c.c_l_beta_scale * STENGEL_C_L_BETA);
+        assert_eq!(s.braking.demand_pa, c.brake_demand_pa);
+        assert_eq!(s.control.nose_wheel, c.nose_wheel);
+        assert_eq!(s.control.controller, c.controller());
+        // A file naming the set reads as that set's default scenario, round trip included.
+        let named = format!("(model_set: {set:?})");
+        assert_eq!(Scenario::from_ron(&named).unwrap(), s);
+        assert_eq!(Scenario::from_ron(&s.to_ron()).unwrap(), s);
+    }
+    assert_eq!(Scenario::default_scenario().model_set, ModelSet::Thesis);
+}
+
+#[test]
+fn a_field_given_in_the_file_overrides_the_model_set_value() {
+    use rollout_sim::calibration::ModelSet;
+    let s = Scenario::from_ron("(model_set: Physical, aircraft: (aero: (c_lift: 0.9)), braking: (demand_pa: 5e6))")
+        .unwrap();
+    let physical = Scenario::for_model_set(ModelSet::Physical);
+    assert_eq!(s.aircraft.aero.c_lift, 0.9);
+    assert_eq!(s.braking.demand_pa, 5e6);
+    // Everything not given is the physical set's, including the fields next to the one given.
+    assert_eq!(s.aircraft.aero.c_drag, physical.aircraft.aero.c_drag);
+    assert_eq!(s.aircraft.aero.c_y_beta, physical.aircraft.aero.c_y_beta);
+    assert_eq!(s.control, physical.control);
+    assert_eq!(s.aircraft.gear, physical.aircraft.gear);
+    // Reading a file leaves no trace: the next default is the thesis set again.
+    assert_eq!(Scenario::default(), Scenario::default_scenario());
+    let err = Scenario::from_ron("(model_set: Dynamic)").unwrap_err();
+    assert!(err.to_string().contains("Dynamic"), "{err}");
+}
+
+#[test]
+fn embedded_set_files_parse_validate_and_round_trip() {
+    use rollout_sim::calibration::{Calibration, ModelSet};
+    for set in ModelSet::ALL {
+        let c = Calibration::from_ron(set.file_text()).unwrap();
+        assert_eq!(c, set.calibration());
+        let again = Calibration::from_ron(&c.to_ron_file(&["a header".to_owned()])).unwrap();
+        assert_eq!(again, c);
+    }
+    // An out-of-range value in a set file is named.
+    let mut text = ModelSet::Thesis.file_text().to_owned();
+    let start = text.find("c_lift:").unwrap();
+    let end = start + text[start..].find(',').unwrap();
+    text.replace_range(start..end, "c_lift: 1.5");
+    let err = Calibration::from_ron(&text).unwrap_err();
+    assert!(err.to_string().contains("calibration.c_lift"), "{err}");
+}

@@ -401,7 +401,9 @@ pub fn commands(ctx: &Context) -> Result<(), CliError> {
     out.write("calibration.md", &cal)?;
     out.write(
         "calibration_parameters.md",
-        rollout_sim::calibration::parameters_markdown(&rollout_sim::Calibration::reference()),
+        rollout_sim::calibration::parameters_markdown(
+            &rollout_sim::calibration::ModelSet::ALL.map(|set| (set, set.calibration())),
+        ),
     )?;
     out.write("commands_trajectories.svg", panels_svg(&trajectories, 2)?)?;
     out.write("commands_yaw_moment_vs_speed.svg", panels_svg(&moments, 2)?)?;
