@@ -4,8 +4,8 @@
 use divan::{black_box, Bencher};
 use rollout_control::{
     steering_derivative, step_steering, ActuatorMode, ControllerParams, DirectionalController,
-    EnabledAxes, FailureSchedule, Measurements, Reconfiguration, SteeringActuatorParams,
-    SteeringActuatorState,
+    EnabledAxes, FailureSchedule, GainSchedule, Measurements, Reconfiguration, ScheduleBreakpoint,
+    SteeringActuatorParams, SteeringActuatorState, MAX_SCHEDULE_BREAKPOINTS,
 };
 
 fn main() {
@@ -28,14 +28,29 @@ fn measurements(k: usize) -> Measurements {
 }
 
 fn run_controller(bencher: Bencher, axes: EnabledAxes, standby: Reconfiguration) {
+    run_controller_with(bencher, ControllerParams::reference(), axes, standby);
+}
+
+fn run_controller_with(
+    bencher: Bencher,
+    params: ControllerParams,
+    axes: EnabledAxes,
+    standby: Reconfiguration,
+) {
     let mut c = DirectionalController::new(
-        ControllerParams::reference(),
+        params,
         axes,
         Some(FailureSchedule::reference_jam()),
         Some(standby),
     )
     .expect("reference parameters are valid");
-    let inputs: Vec<Measurements> = (0..1024).map(measurements).collect();
+    // The ground speed sweeps 50 → 1 m/s over the inputs, through every schedule segment.
+    let inputs: Vec<Measurements> = (0..1024)
+        .map(|k| Measurements {
+            ground_speed_m_s: 50.0 - 49.0 * k as f64 / 1023.0,
+            ..measurements(k)
+        })
+        .collect();
     let mut k = 0;
     bencher.bench_local(|| {
         k = (k + 1) % inputs.len();
@@ -56,6 +71,26 @@ fn controller_steering_only_fixed_latency(bencher: Bencher) {
 fn controller_all_axes_monitor(bencher: Bencher) {
     run_controller(
         bencher,
+        EnabledAxes::all(),
+        Reconfiguration::reference_monitor(),
+    );
+}
+
+/// The all-axes controller with a full eight-breakpoint gain schedule (its cost over
+/// `controller_all_axes_monitor` is the schedule's evaluation).
+#[divan::bench]
+fn controller_all_axes_monitor_scheduled(bencher: Bencher) {
+    let mut params = ControllerParams::reference();
+    let points: Vec<ScheduleBreakpoint> = (0..MAX_SCHEDULE_BREAKPOINTS)
+        .map(|i| {
+            let v = 2.0 + 6.5 * i as f64;
+            ScheduleBreakpoint::new(v, 3.0 - 0.25 * i as f64, 2.0 - 0.1 * i as f64)
+        })
+        .collect();
+    params.schedule = GainSchedule::new(&points).expect("the bench schedule is valid");
+    run_controller_with(
+        bencher,
+        params,
         EnabledAxes::all(),
         Reconfiguration::reference_monitor(),
     );

@@ -437,7 +437,9 @@ pub struct ControllerParams {
     pub rudder_actuator: RudderActuatorParams,
     /// Ground-speed schedule of the heading and path gains (multipliers on `heading` and
     /// `path`). Default the constant schedule (no breakpoint: the gains as given) \[E\].
-    #[serde(default)]
+    /// Left out when written if constant, so a file (and its hash) without a schedule is
+    /// unchanged.
+    #[serde(default, skip_serializing_if = "GainSchedule::is_constant")]
     pub schedule: GainSchedule,
 }
 

@@ -24,6 +24,7 @@ fn a_schedule_is_read_from_the_scenario_and_a_bad_one_names_its_path() {
         s.control.controller.schedule,
         GainSchedule::two_point(10.0, 2.0, 3.0, 40.0, 1.0, 1.0).unwrap()
     );
+    assert_eq!(Scenario::from_ron(&s.to_ron()).unwrap(), s);
     assert!(Scenario::default_scenario()
         .control
         .controller
