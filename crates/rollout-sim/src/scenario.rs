@@ -499,8 +499,7 @@ impl Scenario {
         let set = ron::from_str::<ModelSetProbe>(text)
             .map(|p| p.model_set)
             .unwrap_or_default();
-        let scenario: Self =
-            with_defaults_set(set, || ron::from_str(text)).map_err(parse_error)?;
+        let scenario: Self = with_defaults_set(set, || ron::from_str(text)).map_err(parse_error)?;
         scenario.validate()?;
         Ok(scenario)
     }

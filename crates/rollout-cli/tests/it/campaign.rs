@@ -214,3 +214,67 @@ fn authority_campaign_csv_is_identical_with_one_and_two_threads() {
     assert_eq!(text.lines().count(), 1 + 4);
     assert!(text.lines().skip(1).all(|l| l.contains(",S+DB+R,")));
 }
+
+#[test]
+fn commands_campaign_runs_with_the_physical_model_set() {
+    // docs/campaigns.md C2: the same campaign with the combined-slip model set; its tables are
+    // in docs/validation.md beside the thesis set's.
+    let root = temp_dir("campaign-commands-physical");
+    let dir = root.join("physical");
+    let out = rollout(&[
+        "campaign",
+        "commands",
+        "--model-set",
+        "physical",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    check_docs_blocks(
+        &root,
+        &[
+            "physical/commands/calibration.md",
+            "physical/commands/commands.md",
+        ],
+    );
+    let (header, rows) = read_csv(&dir.join("commands").join("commands.csv"));
+    assert_eq!(rows.len(), 20);
+    let outcome = column(&header, "outcome");
+    assert!(rows.iter().all(|r| !r[outcome].is_empty()), "{rows:?}");
+}
+
+#[test]
+fn model_set_and_calibrate_flags_are_checked() {
+    let dir = temp_dir("campaign-flags");
+    let d = dir.to_str().unwrap();
+    // Calibrate needs the set it calibrates.
+    let out = rollout(&["campaign", "calibrate", "--out", d]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("--model-set"), "{}", stderr(&out));
+    // An unknown set is named with the allowed ones.
+    let out = rollout(&["campaign", "commands", "--model-set", "dynamic", "--out", d]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("dynamic") && stderr(&out).contains("physical"));
+    // Campaigns that do not take a model set say so.
+    let out = rollout(&["campaign", "wear", "--model-set", "physical", "--out", d]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("--model-set goes with"),
+        "{}",
+        stderr(&out)
+    );
+    // Zero starts is refused with the allowed range, before any run.
+    let out = rollout(&[
+        "campaign",
+        "calibrate",
+        "--model-set",
+        "thesis",
+        "--starts",
+        "0",
+        "--out",
+        d,
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("--starts 0"), "{}", stderr(&out));
+    assert!(!dir.join("calibrate").exists());
+}

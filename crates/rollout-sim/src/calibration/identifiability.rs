@@ -65,7 +65,10 @@ pub fn symmetric_eigen(a: &[Vec<f64>]) -> (Vec<f64>, Vec<Vec<f64>>) {
             .flat_map(|i| (0..n).filter(move |&j| j != i).map(move |j| (i, j)))
             .map(|(i, j)| m[i][j] * m[i][j])
             .sum();
-        let scale: f64 = (0..n).map(|i| m[i][i] * m[i][i]).sum::<f64>().max(f64::MIN_POSITIVE);
+        let scale: f64 = (0..n)
+            .map(|i| m[i][i] * m[i][i])
+            .sum::<f64>()
+            .max(f64::MIN_POSITIVE);
         if off <= 1e-30 * scale {
             break;
         }
@@ -79,13 +82,13 @@ pub fn symmetric_eigen(a: &[Vec<f64>]) -> (Vec<f64>, Vec<Vec<f64>>) {
                 let t = if theta == 0.0 { 1.0 } else { t };
                 let c = 1.0 / (t * t + 1.0).sqrt();
                 let s = t * c;
-                for k in 0..n {
-                    let (mkp, mkq) = (m[k][p], m[k][q]);
-                    m[k][p] = c * mkp - s * mkq;
-                    m[k][q] = s * mkp + c * mkq;
+                for row in m.iter_mut() {
+                    let (mkp, mkq) = (row[p], row[q]);
+                    row[p] = c * mkp - s * mkq;
+                    row[q] = s * mkp + c * mkq;
                 }
-                for k in 0..n {
-                    let (mpk, mqk) = (m[p][k], m[q][k]);
+                let (row_p, row_q) = (m[p].clone(), m[q].clone());
+                for (k, (mpk, mqk)) in row_p.into_iter().zip(row_q).enumerate() {
                     m[p][k] = c * mpk - s * mqk;
                     m[q][k] = s * mpk + c * mqk;
                 }
@@ -156,14 +159,19 @@ pub fn identifiability(
         let (lo, hi) = (&evals[2 * i], &evals[2 * i + 1]);
         let du = hi.0 - lo.0;
         let col: Vec<f64> = (0..m)
-            .map(|k| if du > 0.0 { (hi.1[k] - lo.1[k]) / du } else { 0.0 })
+            .map(|k| {
+                if du > 0.0 {
+                    (hi.1[k] - lo.1[k]) / du
+                } else {
+                    0.0
+                }
+            })
             .collect();
         for k in 0..m {
             jacobian[k][i] = col[k];
         }
-        let mean_of = |offset: usize| {
-            col.iter().skip(offset).step_by(3).sum::<f64>() / (m / 3) as f64
-        };
+        let mean_of =
+            |offset: usize| col.iter().skip(offset).step_by(3).sum::<f64>() / (m / 3) as f64;
         parameters.push(ParameterSensitivity {
             name: RANGES[i].name,
             residual_norm: col.iter().map(|x| x * x).sum::<f64>().sqrt(),
@@ -191,8 +199,7 @@ pub fn identifiability(
         .map(|a| {
             (0..PARAMETER_COUNT)
                 .map(|b| {
-                    if undetermined[a] || undetermined[b] || cov[a][a] <= 0.0 || cov[b][b] <= 0.0
-                    {
+                    if undetermined[a] || undetermined[b] || cov[a][a] <= 0.0 || cov[b][b] <= 0.0 {
                         f64::NAN
                     } else {
                         cov[a][b] / (cov[a][a] * cov[b][b]).sqrt()
@@ -225,7 +232,11 @@ mod tests {
     fn jacobi_eigen_of_a_known_matrix() {
         // [[2, 1], [1, 2]] has eigenvalues 1 and 3 with eigenvectors (1, −1)/√2, (1, 1)/√2.
         let (mut values, vectors) = symmetric_eigen(&[vec![2.0, 1.0], vec![1.0, 2.0]]);
-        let order: Vec<usize> = if values[0] < values[1] { vec![0, 1] } else { vec![1, 0] };
+        let order: Vec<usize> = if values[0] < values[1] {
+            vec![0, 1]
+        } else {
+            vec![1, 0]
+        };
         values = order.iter().map(|&i| values[i]).collect();
         assert!((values[0] - 1.0).abs() < 1e-12 && (values[1] - 3.0).abs() < 1e-12);
         let v3 = [vectors[0][order[1]], vectors[1][order[1]]];
@@ -252,15 +263,19 @@ mod tests {
         ];
         let (inv, undetermined) = pseudo_inverse(&a);
         assert!((inv[0][0] - 0.25).abs() < 1e-12 && (inv[1][1] - 1.0).abs() < 1e-12);
-        assert_eq!(inv[2][2], 0.0);
+        assert!(inv[2][2].abs() < 1e-300);
         assert_eq!(undetermined, vec![false, false, true]);
         // A full-rank 2×2: A·A⁻¹ = I.
         let b = vec![vec![3.0, 1.0], vec![1.0, 2.0]];
         let (inv, und) = pseudo_inverse(&b);
         assert_eq!(und, vec![false, false]);
-        for i in 0..2 {
+        for (i, row) in b.iter().enumerate() {
             for j in 0..2 {
-                let p: f64 = (0..2).map(|k| b[i][k] * inv[k][j]).sum();
+                let p: f64 = row
+                    .iter()
+                    .zip(&inv)
+                    .map(|(bik, inv_k)| bik * inv_k[j])
+                    .sum();
                 assert!((p - if i == j { 1.0 } else { 0.0 }).abs() < 1e-12);
             }
         }
@@ -274,7 +289,11 @@ mod tests {
         let eps = 1e-3;
         let j = [[1.0, 1.0], [1.0, 1.0], [eps, 0.0]];
         let jtj: Vec<Vec<f64>> = (0..2)
-            .map(|a| (0..2).map(|b| j.iter().map(|r| r[a] * r[b]).sum()).collect())
+            .map(|a| {
+                (0..2)
+                    .map(|b| j.iter().map(|r| r[a] * r[b]).sum())
+                    .collect()
+            })
             .collect();
         let (cov, und) = pseudo_inverse(&jtj);
         assert_eq!(und, vec![false, false]);

@@ -32,7 +32,9 @@ mod identifiability;
 pub use identifiability::{identifiability, Identifiability, ParameterSensitivity};
 
 use crate::aircraft::AeroCoefficients;
-use crate::campaign::directional::{scenario, AxisConfig, Condition, FailureCase, GustCase, RunwayCase};
+use crate::campaign::directional::{
+    scenario, AxisConfig, Condition, FailureCase, GustCase, RunwayCase,
+};
 use crate::campaign::par_map;
 use crate::error::{check_range, ScenarioError};
 use crate::gear::TireModelParams;
@@ -208,16 +210,76 @@ pub const PARAMETER_COUNT: usize = 12;
 pub const RANGES: [ParameterRange; PARAMETER_COUNT] = [
     range("c_lift", 0.4, 1.2, false, "docs/model.md §5"),
     range("c_drag", 0.10, 0.30, false, "docs/model.md §5"),
-    range("c_y_beta_scale", 0.25, 1.0, false, "docs/model.md §5 (× Stengel)"),
-    range("c_n_beta_scale", 0.25, 1.0, false, "docs/model.md §5 (× Stengel)"),
-    range("c_l_beta_scale", 0.25, 1.0, false, "docs/model.md §5 (× Stengel)"),
-    range("brake_demand_pa", 0.0, 20.7e6, false, "docs/model.md §7.3 (0–P_max)"),
-    range("heading_kp_scale", 0.25, 10.0, true, "[E] × rollout-control reference"),
-    range("heading_kd_scale", 0.25, 10.0, true, "[E] × rollout-control reference"),
-    range("path_ky_scale", 0.25, 10.0, true, "[E] × rollout-control reference"),
-    range("path_kv_scale", 0.25, 10.0, true, "[E] × rollout-control reference"),
-    range("low_speed_heading_scale", 0.25, 4.0, true, "[E] gain schedule (docs/model.md §8)"),
-    range("low_speed_path_scale", 0.25, 4.0, true, "[E] gain schedule (docs/model.md §8)"),
+    range(
+        "c_y_beta_scale",
+        0.25,
+        1.0,
+        false,
+        "docs/model.md §5 (× Stengel)",
+    ),
+    range(
+        "c_n_beta_scale",
+        0.25,
+        1.0,
+        false,
+        "docs/model.md §5 (× Stengel)",
+    ),
+    range(
+        "c_l_beta_scale",
+        0.25,
+        1.0,
+        false,
+        "docs/model.md §5 (× Stengel)",
+    ),
+    range(
+        "brake_demand_pa",
+        0.0,
+        20.7e6,
+        false,
+        "docs/model.md §7.3 (0–P_max)",
+    ),
+    range(
+        "heading_kp_scale",
+        0.25,
+        10.0,
+        true,
+        "[E] × rollout-control reference",
+    ),
+    range(
+        "heading_kd_scale",
+        0.25,
+        10.0,
+        true,
+        "[E] × rollout-control reference",
+    ),
+    range(
+        "path_ky_scale",
+        0.25,
+        10.0,
+        true,
+        "[E] × rollout-control reference",
+    ),
+    range(
+        "path_kv_scale",
+        0.25,
+        10.0,
+        true,
+        "[E] × rollout-control reference",
+    ),
+    range(
+        "low_speed_heading_scale",
+        0.25,
+        4.0,
+        true,
+        "[E] gain schedule (docs/model.md §8)",
+    ),
+    range(
+        "low_speed_path_scale",
+        0.25,
+        4.0,
+        true,
+        "[E] gain schedule (docs/model.md §8)",
+    ),
 ];
 
 /// The calibrated quantities of a model set (docs/campaigns.md: ground-roll lift and drag, the
@@ -510,7 +572,9 @@ pub fn fit_cost(target: &TargetRow, s: &Summary) -> f64 {
         + y * y
         + l * l
         + BAND_WEIGHT
-            * (beyond(p, PATH_TOLERANCE) + beyond(y, LATERAL_TOLERANCE) + beyond(l, LATERAL_TOLERANCE))
+            * (beyond(p, PATH_TOLERANCE)
+                + beyond(y, LATERAL_TOLERANCE)
+                + beyond(l, LATERAL_TOLERANCE))
 }
 
 /// What a constraint run must show (the thesis's findings, docs/campaigns.md).
@@ -625,7 +689,10 @@ impl Evaluation {
 
     /// The fit summaries (None where a run failed), in [`TABLE_3_1_DRY_BUMP`] order.
     pub fn fit_summaries(&self) -> Vec<Option<&Summary>> {
-        self.fit_runs.iter().map(|r| r.summary.as_ref().ok()).collect()
+        self.fit_runs
+            .iter()
+            .map(|r| r.summary.as_ref().ok())
+            .collect()
     }
 
     /// The relative residual vector of the fit (yaw, lateral, path per configuration, capped
@@ -747,7 +814,9 @@ pub fn evaluate(c: &Calibration, set: ModelSet, progress: &(dyn Fn() + Sync)) ->
         .filter_map(|&(cond, k, req)| {
             let run = find(cond, k)?;
             let cap = if k == AxisConfig::R {
-                base.stop.time_cap_s.min(crate::campaign::directional::RUDDER_ONLY_TIME_CAP_S)
+                base.stop
+                    .time_cap_s
+                    .min(crate::campaign::directional::RUDDER_ONLY_TIME_CAP_S)
             } else {
                 base.stop.time_cap_s
             };
@@ -822,7 +891,11 @@ pub fn parameters_markdown(sets: &[(ModelSet, Calibration)]) -> String {
     }
     out.push_str("---|---|\n");
     for (i, r) in RANGES.iter().enumerate() {
-        out.push_str(&format!("| {} | {} |", r.name, format_value(r.name, u.values()[i])));
+        out.push_str(&format!(
+            "| {} | {} |",
+            r.name,
+            format_value(r.name, u.values()[i])
+        ));
         for (_, c) in sets {
             out.push_str(&format!(" {} |", format_value(r.name, c.values()[i])));
         }
@@ -833,7 +906,10 @@ pub fn parameters_markdown(sets: &[(ModelSet, Calibration)]) -> String {
             r.source
         ));
     }
-    out.push_str(&format!("| nose_wheel (steering off) | {:?} |", u.nose_wheel));
+    out.push_str(&format!(
+        "| nose_wheel (steering off) | {:?} |",
+        u.nose_wheel
+    ));
     for (_, c) in sets {
         out.push_str(&format!(" {:?} |", c.nose_wheel));
     }
@@ -904,7 +980,10 @@ pub fn constraints_markdown(e: &Evaluation) -> String {
         else {
             continue;
         };
-        let violated = e.violations.iter().find(|v| v.condition == cond && v.config == k);
+        let violated = e
+            .violations
+            .iter()
+            .find(|v| v.condition == cond && v.config == k);
         let (outcome, lateral) = match &run.summary {
             Ok(s) => (
                 format!("{} ({:.1} s)", s.outcome.name(), s.outcome_time_s),

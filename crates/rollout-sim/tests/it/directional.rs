@@ -87,7 +87,12 @@ fn calibration_condition_path_is_within_the_antiskid_stopping_bounds() {
     // 0.65 m/s², so at most 125 + 50²/(2·0.65) = 2,050 m.
     for k in AxisConfig::ALL {
         let s = run(Condition::CALIBRATION, k);
-        assert!(s.path_m > 330.0 && s.path_m < 2_050.0, "{}: {}", k.name(), s.path_m);
+        assert!(
+            s.path_m > 330.0 && s.path_m < 2_050.0,
+            "{}: {}",
+            k.name(),
+            s.path_m
+        );
     }
 }
 
@@ -107,7 +112,10 @@ fn steering_alone_and_differential_brakes_alone_never_lose_the_aircraft() {
 fn every_bump_gust_run_is_a_roll_out() {
     // The bump gust is the mild case: every configuration stops at taxi speed on both runways,
     // the rudder-only runs at their 20 s cap (docs/campaigns.md C2).
-    for c in Condition::ALL.into_iter().filter(|c| c.gust == GustCase::Bump) {
+    for c in Condition::ALL
+        .into_iter()
+        .filter(|c| c.gust == GustCase::Bump)
+    {
         for k in AxisConfig::ALL {
             let s = run(c, k);
             let expected = if k == AxisConfig::R {

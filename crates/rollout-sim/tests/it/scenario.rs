@@ -120,6 +120,11 @@ fn component_crate_rejections_name_the_struct() {
     ));
 }
 
+/// Exact equality of copied values (bit for bit).
+fn same(a: f64, b: f64) {
+    assert_eq!(a.to_bits(), b.to_bits(), "{a} vs {b}");
+}
+
 /// The slip combination of every Magic Formula tire of a scenario.
 fn combinations(s: &Scenario) -> Vec<rollout_tire::SlipCombination> {
     s.aircraft
@@ -147,10 +152,16 @@ fn model_sets_give_their_calibrated_values_and_slip_combination() {
             ModelSet::Physical => SlipCombination::Combined,
         };
         assert_eq!(combinations(&s), vec![expected; 2], "{set}");
-        assert_eq!(s.aircraft.aero.c_lift, c.c_lift);
-        assert_eq!(s.aircraft.aero.c_n_beta, c.c_n_beta_scale * STENGEL_C_N_BETA);
-        assert_eq!(s.aircraft.aero.c_l_beta, c.c_l_beta_scale * STENGEL_C_L_BETA);
-        assert_eq!(s.braking.demand_pa, c.brake_demand_pa);
+        same(s.aircraft.aero.c_lift, c.c_lift);
+        same(
+            s.aircraft.aero.c_n_beta,
+            c.c_n_beta_scale * STENGEL_C_N_BETA,
+        );
+        same(
+            s.aircraft.aero.c_l_beta,
+            c.c_l_beta_scale * STENGEL_C_L_BETA,
+        );
+        same(s.braking.demand_pa, c.brake_demand_pa);
         assert_eq!(s.control.nose_wheel, c.nose_wheel);
         assert_eq!(s.control.controller, c.controller());
         // A file naming the set reads as that set's default scenario, round trip included.
@@ -164,14 +175,16 @@ fn model_sets_give_their_calibrated_values_and_slip_combination() {
 #[test]
 fn a_field_given_in_the_file_overrides_the_model_set_value() {
     use rollout_sim::calibration::ModelSet;
-    let s = Scenario::from_ron("(model_set: Physical, aircraft: (aero: (c_lift: 0.9)), braking: (demand_pa: 5e6))")
-        .unwrap();
+    let s = Scenario::from_ron(
+        "(model_set: Physical, aircraft: (aero: (c_lift: 0.9)), braking: (demand_pa: 5e6))",
+    )
+    .unwrap();
     let physical = Scenario::for_model_set(ModelSet::Physical);
-    assert_eq!(s.aircraft.aero.c_lift, 0.9);
-    assert_eq!(s.braking.demand_pa, 5e6);
+    same(s.aircraft.aero.c_lift, 0.9);
+    same(s.braking.demand_pa, 5e6);
     // Everything not given is the physical set's, including the fields next to the one given.
-    assert_eq!(s.aircraft.aero.c_drag, physical.aircraft.aero.c_drag);
-    assert_eq!(s.aircraft.aero.c_y_beta, physical.aircraft.aero.c_y_beta);
+    same(s.aircraft.aero.c_drag, physical.aircraft.aero.c_drag);
+    same(s.aircraft.aero.c_y_beta, physical.aircraft.aero.c_y_beta);
     assert_eq!(s.control, physical.control);
     assert_eq!(s.aircraft.gear, physical.aircraft.gear);
     // Reading a file leaves no trace: the next default is the thesis set again.

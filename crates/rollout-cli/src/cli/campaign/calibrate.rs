@@ -25,8 +25,8 @@ use argmin::solver::neldermead::NelderMead;
 use argmin_math as _;
 use rayon::prelude::*;
 use rollout_sim::calibration::{
-    evaluate, identifiability, Calibration, Evaluation, Identifiability, ModelSet,
-    PARAMETER_COUNT, RANGES,
+    evaluate, identifiability, Calibration, Evaluation, Identifiability, ModelSet, PARAMETER_COUNT,
+    RANGES,
 };
 use rollout_sim::NoseWheelMode;
 use std::fmt::Write as _;
@@ -123,7 +123,7 @@ pub fn start_points(warm: &Calibration, n: usize, seed: u64) -> Vec<Start> {
         point: warm.to_unit(),
         nose_wheel: warm.nose_wheel,
     }];
-    for s in 0..m {
+    for (s, _) in columns[0].iter().enumerate() {
         starts.push(Start {
             point: std::array::from_fn(|i| columns[i][s]),
             nose_wheel: if s % 2 == 0 {
@@ -229,9 +229,7 @@ pub fn nelder_mead(
             .map_err(|e| CliError::failed(format!("calibration start {index}: {e}")))?;
         let state = res.state();
         match state.get_best_param() {
-            Some(p) if state.get_best_cost() <= initial_cost => {
-                (folded(p), state.get_best_cost())
-            }
+            Some(p) if state.get_best_cost() <= initial_cost => (folded(p), state.get_best_cost()),
             _ => (start.point, initial_cost),
         }
     };
@@ -261,7 +259,11 @@ pub fn search(
         .collect::<Result<_, _>>()?;
     let best = results
         .iter()
-        .min_by(|a, b| a.best_cost.total_cmp(&b.best_cost).then(a.index.cmp(&b.index)))
+        .min_by(|a, b| {
+            a.best_cost
+                .total_cmp(&b.best_cost)
+                .then(a.index.cmp(&b.index))
+        })
         .ok_or_else(|| CliError::input("calibration needs at least one start"))?;
     let polished = if polish_iterations == 0 {
         best.clone()
@@ -300,7 +302,8 @@ pub fn calibrate(ctx: &Context, settings: Settings) -> Result<(), CliError> {
             "--starts 0 is outside the allowed range 1 to 1000",
         ));
     }
-    if settings.starts > 1000 || settings.iterations > 10_000 || settings.polish_iterations > 10_000 {
+    if settings.starts > 1000 || settings.iterations > 10_000 || settings.polish_iterations > 10_000
+    {
         return Err(CliError::input(format!(
             "--starts {} / --iterations {} / --polish-iterations {}: allowed up to 1000 starts and 10000 iterations",
             settings.starts, settings.iterations, settings.polish_iterations
@@ -315,7 +318,11 @@ pub fn calibrate(ctx: &Context, settings: Settings) -> Result<(), CliError> {
         + PARAMETER_COUNT as u64
         + 2
         + 2 * settings.polish_iterations;
-    let progress = Progress::new(estimate as usize, &format!("calibrate {set}"), "evaluations");
+    let progress = Progress::new(
+        estimate as usize,
+        &format!("calibrate {set}"),
+        "evaluations",
+    );
     let tick = || progress.inc();
     let objective = SetObjective(set);
     let (results, best) = search(
@@ -347,7 +354,15 @@ pub fn calibrate(ctx: &Context, settings: Settings) -> Result<(), CliError> {
             evaluations
         ),
     ];
-    let report = report_markdown(&settings, &results, &best, &calibration, &final_eval, &ident, evaluations);
+    let report = report_markdown(
+        &settings,
+        &results,
+        &best,
+        &calibration,
+        &final_eval,
+        &ident,
+        evaluations,
+    );
     let mut out = OutputDir::create(&ctx.campaign_dir("calibrate"))?;
     out.write(&format!("{set}.ron"), calibration.to_ron_file(&header))?;
     out.write(&format!("{set}-report.md"), &report)?;
@@ -458,7 +473,10 @@ fn report_markdown(
         best.index, best.initial_cost, best.best_cost, best.evaluations
     );
     let _ = writeln!(o, "## Parameters\n");
-    let _ = writeln!(o, "| parameter | value | range | on the unit scale |\n|---|---|---|---|");
+    let _ = writeln!(
+        o,
+        "| parameter | value | range | on the unit scale |\n|---|---|---|---|"
+    );
     for (i, r) in RANGES.iter().enumerate() {
         let _ = writeln!(
             o,
@@ -470,7 +488,11 @@ fn report_markdown(
             c.to_unit()[i]
         );
     }
-    let _ = writeln!(o, "| nose_wheel | {} | held-straight, free-caster | |\n", nose_name(c.nose_wheel));
+    let _ = writeln!(
+        o,
+        "| nose_wheel | {} | held-straight, free-caster | |\n",
+        nose_name(c.nose_wheel)
+    );
     o.push_str(&rollout_sim::calibration::residuals_markdown(e));
     o.push_str(&rollout_sim::calibration::constraints_markdown(e));
     let _ = writeln!(o, "## Identifiability\n");
@@ -541,7 +563,14 @@ mod tests {
     #[test]
     fn fold_reflects_into_the_unit_interval() {
         // Reflection at 0 and 1: continuous, identity inside.
-        for (x, y) in [(0.3, 0.3), (1.2, 0.8), (-0.25, 0.25), (2.1, 0.1), (3.5, 0.5), (1.0, 1.0)] {
+        for (x, y) in [
+            (0.3, 0.3),
+            (1.2, 0.8),
+            (-0.25, 0.25),
+            (2.1, 0.1),
+            (3.5, 0.5),
+            (1.0, 1.0),
+        ] {
             assert!((fold(x) - y).abs() < 1e-12, "fold({x}) = {}", fold(x));
         }
     }
@@ -551,7 +580,10 @@ mod tests {
         let warm = Calibration::uncalibrated();
         let starts = start_points(&warm, 21, 7);
         assert_eq!(starts.len(), 21);
-        assert_eq!(starts[0].point, warm.to_unit());
+        assert_eq!(
+            starts[0].point.map(f64::to_bits),
+            warm.to_unit().map(f64::to_bits)
+        );
         for i in 0..PARAMETER_COUNT {
             let mut strata: Vec<usize> = starts[1..]
                 .iter()
@@ -561,8 +593,12 @@ mod tests {
             assert_eq!(strata, (0..20).collect::<Vec<_>>(), "parameter {i}");
         }
         // Both nose-wheel modes are explored.
-        assert!(starts.iter().any(|s| s.nose_wheel == NoseWheelMode::FreeCaster));
-        assert!(starts.iter().any(|s| s.nose_wheel == NoseWheelMode::HeldStraight));
+        assert!(starts
+            .iter()
+            .any(|s| s.nose_wheel == NoseWheelMode::FreeCaster));
+        assert!(starts
+            .iter()
+            .any(|s| s.nose_wheel == NoseWheelMode::HeldStraight));
     }
 
     #[test]
