@@ -25,9 +25,9 @@
 //! yaw and lateral displacement (±25 %); a violated constraint adds [`VIOLATION_BASE`], more
 //! than any fit cost can reach, so a violating set is never better than a complying one.
 //! The optimiser that drives it lives in the CLI (`rollout campaign calibrate`); the
-//! identifiability analysis of its result is [`identifiability`].
+//! identifiability analysis of its result is [`mod@identifiability`].
 
-mod identifiability;
+pub mod identifiability;
 
 pub use identifiability::{identifiability, Identifiability, ParameterSensitivity};
 
