@@ -108,8 +108,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ),
         (
             "mean braking slip, left",
-            reference.summary.mean_braking_slip.left,
-            brush.summary.mean_braking_slip.left,
+            reference.summary.mean_braking_slip["left"],
+            brush.summary.mean_braking_slip["left"],
         ),
         (
             "brake energy [MJ]",

@@ -39,6 +39,15 @@ pub enum LifeError {
         /// Scenario name.
         scenario: String,
     },
+    /// A landing's summary has no tire of the jet's main legs (`left`, `right`): its scenario
+    /// is not the reference tricycle.
+    #[error("scenario `{scenario}` has no main-gear leg `{leg}`")]
+    MissingMainLeg {
+        /// Scenario name.
+        scenario: String,
+        /// The leg it lacks.
+        leg: &'static str,
+    },
     /// The PHM estimate lacks a tire of the record (cannot happen with the recorder's records).
     #[error("the PHM estimate has no tire `{tire}`")]
     MissingTire {

@@ -69,9 +69,18 @@ pub fn physical_worn_volume_m3(run: &RunOutput) -> Result<PerWheel, LifeError> {
         .ok_or_else(|| LifeError::TreadModelOff {
             scenario: run.summary.scenario.clone(),
         })?;
+    let worn_m3 = |leg: &'static str| {
+        tires
+            .get(leg)
+            .map(|w| w.worn_volume_m3)
+            .ok_or_else(|| LifeError::MissingMainLeg {
+                scenario: run.summary.scenario.clone(),
+                leg,
+            })
+    };
     Ok(PerWheel {
-        left: tires.left.worn_volume_m3,
-        right: tires.right.worn_volume_m3,
+        left: worn_m3("left")?,
+        right: worn_m3("right")?,
     })
 }
 

@@ -407,13 +407,15 @@ fn normal(rng: &mut ChaCha8Rng) -> f64 {
 
 impl Observer for FlightDataRecorder {
     fn sample(&mut self, s: &Sample) {
+        // The jet is the reference tricycle: legs 1 and 2 are its left and right main legs,
+        // braked by channels 0 and 1.
         self.ground_speed_m_s.push(s.ground_speed_m_s);
-        self.wheel_speed_rad_s[0].push(s.wheel_speed_left_rad_s);
-        self.wheel_speed_rad_s[1].push(s.wheel_speed_right_rad_s);
-        self.brake_pressure_pa[0].push(s.pressure_left_pa);
-        self.brake_pressure_pa[1].push(s.pressure_right_pa);
-        self.normal_load_n[0].push(s.load_left_n);
-        self.normal_load_n[1].push(s.load_right_n);
+        self.wheel_speed_rad_s[0].push(s.legs[1].wheel_speed_rad_s);
+        self.wheel_speed_rad_s[1].push(s.legs[2].wheel_speed_rad_s);
+        self.brake_pressure_pa[0].push(s.channels[0].pressure_pa);
+        self.brake_pressure_pa[1].push(s.channels[1].pressure_pa);
+        self.normal_load_n[0].push(s.legs[1].load_n);
+        self.normal_load_n[1].push(s.legs[2].load_n);
         let tr = &mut self.trajectory;
         tr.time_s.push(s.time_s);
         tr.x_m.push(s.x_m);

@@ -238,7 +238,7 @@ fn condition_simulations_do_not_depend_on_the_thread_count() {
 fn phm_result_is_unchanged_when_the_simulator_internals_are_withheld() {
     use rollout::life::{main_gear_geometry, FlightDataRecorder, SensorModels};
     use rollout::phm::{PhmModel, RunwayCondition};
-    use rollout::sim::{HistoryRecorder, Observer, Sample};
+    use rollout::sim::{ChannelSample, HistoryRecorder, LegSample, Observer, Sample};
 
     let scenario = condition_scenario(LandingCondition::DRY_CONSTANT);
     let mut history = HistoryRecorder::default();
@@ -255,12 +255,23 @@ fn phm_result_is_unchanged_when_the_simulator_internals_are_withheld() {
         roll_deg: s.roll_deg,
         pitch_deg: s.pitch_deg,
         steering_deg: s.steering_deg,
-        wheel_speed_left_rad_s: s.wheel_speed_left_rad_s,
-        wheel_speed_right_rad_s: s.wheel_speed_right_rad_s,
-        pressure_left_pa: s.pressure_left_pa,
-        pressure_right_pa: s.pressure_right_pa,
-        load_left_n: s.load_left_n,
-        load_right_n: s.load_right_n,
+        // Main legs 1 and 2 (left, right): wheel speed and normal load; their channels'
+        // brake pressures.
+        legs: rollout::sim::PerLeg::from_fn(|i| match i {
+            1 | 2 => LegSample {
+                wheel_speed_rad_s: s.legs[i].wheel_speed_rad_s,
+                load_n: s.legs[i].load_n,
+                ..LegSample::default()
+            },
+            _ => LegSample::default(),
+        }),
+        channels: rollout::sim::PerChannel::from_fn(|j| match j {
+            0 | 1 => ChannelSample {
+                pressure_pa: s.channels[j].pressure_pa,
+                ..ChannelSample::default()
+            },
+            _ => ChannelSample::default(),
+        }),
         ..Sample::default()
     };
     let record = |mask: bool| {
@@ -285,7 +296,7 @@ fn phm_result_is_unchanged_when_the_simulator_internals_are_withheld() {
     assert!(history
         .samples
         .iter()
-        .any(|s| s.slip_angle_right_deg.abs() > 1.0 && s.fy_right_n.abs() > 1e3));
+        .any(|s| s.legs[2].slip_angle_deg.abs() > 1.0 && s.legs[2].fy_n.abs() > 1e3));
     assert_eq!(full, masked);
     let phm = PhmModel::reference();
     let (a, b) = (phm.estimate(&full).unwrap(), phm.estimate(&masked).unwrap());

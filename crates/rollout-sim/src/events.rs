@@ -4,22 +4,60 @@ use crate::outcome::Outcome;
 use serde::Serialize;
 use std::fmt;
 
-/// A main wheel.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum MainWheel {
-    /// Left main wheel (y < 0).
-    Left,
-    /// Right main wheel (y > 0).
-    Right,
+/// The name of a gear leg (`aircraft.gear[i].name`: 1 to [`LegName::CAPACITY`] of a-z, 0-9,
+/// `_`), held inline so that an [`Event`] stays `Copy` and logging one does not allocate.
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+pub struct LegName {
+    bytes: [u8; LegName::CAPACITY],
+    len: u8,
 }
 
-impl fmt::Display for MainWheel {
+impl LegName {
+    /// Longest name a leg may have (the scenario's validation refuses longer ones).
+    pub const CAPACITY: usize = 32;
+
+    /// The name `name`, cut to [`CAPACITY`](Self::CAPACITY) bytes at a character boundary.
+    pub fn new(name: &str) -> Self {
+        let mut end = name.len().min(Self::CAPACITY);
+        while !name.is_char_boundary(end) {
+            end -= 1;
+        }
+        let mut bytes = [0; Self::CAPACITY];
+        bytes[..end].copy_from_slice(&name.as_bytes()[..end]);
+        Self {
+            bytes,
+            len: end as u8,
+        }
+    }
+
+    /// The name.
+    pub fn as_str(&self) -> &str {
+        // Built from the prefix of a `str` cut at a character boundary.
+        core::str::from_utf8(&self.bytes[..usize::from(self.len)]).unwrap_or_default()
+    }
+}
+
+impl fmt::Debug for LegName {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Self::Left => "left",
-            Self::Right => "right",
-        })
+        fmt::Debug::fmt(self.as_str(), f)
+    }
+}
+
+impl fmt::Display for LegName {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl Serialize for LegName {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.as_str())
+    }
+}
+
+impl PartialEq<&str> for LegName {
+    fn eq(&self, other: &&str) -> bool {
+        self.as_str() == *other
     }
 }
 
@@ -41,10 +79,10 @@ pub enum StopReason {
 pub enum EventKind {
     /// Start of the run (main-gear touchdown).
     Touchdown,
-    /// A main wheel has spun up: its slip ratio first fell below the spin-up threshold.
+    /// A braked wheel has spun up: its slip ratio first fell below the spin-up threshold.
     SpinUp {
-        /// Which wheel.
-        wheel: MainWheel,
+        /// Which wheel (its gear leg's name).
+        wheel: LegName,
     },
     /// Brakes-on time reached (antiskid braking allowed, thrust decays).
     BrakesOn,
@@ -61,15 +99,16 @@ pub enum EventKind {
     },
     /// |y| came back inside the corridor.
     CorridorReentry,
-    /// A main wheel's slip ratio rose above the locked-wheel threshold (above the counting speed).
+    /// A braked wheel's slip ratio rose above the locked-wheel threshold (above the counting
+    /// speed).
     WheelLocked {
-        /// Which wheel.
-        wheel: MainWheel,
+        /// Which wheel (its gear leg's name).
+        wheel: LegName,
     },
-    /// A locked main wheel's slip ratio fell back below the threshold.
+    /// A locked braked wheel's slip ratio fell back below the threshold.
     WheelUnlocked {
-        /// Which wheel.
-        wheel: MainWheel,
+        /// Which wheel (its gear leg's name).
+        wheel: LegName,
     },
     /// A terminal outcome (docs/model.md §9.1): the landing stopped being a roll-out. Only the
     /// first one is reported.

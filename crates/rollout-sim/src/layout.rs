@@ -24,6 +24,8 @@ pub(crate) enum TreadSlot {
 /// One gear leg of the layout.
 #[derive(Clone, Debug)]
 pub(crate) struct LegModel {
+    /// The leg's name (`aircraft.gear[i].name`), in the outputs' column names and keys.
+    pub(crate) name: String,
     /// Strut, tire vertical model, attachment point (body axes), track, gear walk.
     pub(crate) params: GearLegParams,
     /// Side of the contact's lateral offset: +1 right, −1 left — the contact sits at the
@@ -61,18 +63,6 @@ pub(crate) struct GearLayout {
     caster_leg: Option<usize>,
 }
 
-/// Position of the nose leg in the tricycle layout.
-pub(crate) const NOSE: usize = 0;
-/// Position of the left main leg in the tricycle layout.
-pub(crate) const LEFT_MAIN: usize = 1;
-/// Position of the right main leg in the tricycle layout.
-pub(crate) const RIGHT_MAIN: usize = 2;
-
-/// Position of the left brake channel in the tricycle layout.
-pub(crate) const LEFT_CHANNEL: usize = 0;
-/// Position of the right brake channel in the tricycle layout.
-pub(crate) const RIGHT_CHANNEL: usize = 1;
-
 impl GearLayout {
     /// The scenario's layout: `aircraft.gear` in order, braked by `aircraft.brake_channels`
     /// (the scenario is validated: every brake name is a channel, both sides are present).
@@ -86,6 +76,7 @@ impl GearLayout {
             .map(|(i, g)| {
                 let brake_channel = g.brake.as_deref().and_then(channel_of);
                 LegModel {
+                    name: g.name.clone(),
                     params: g.params.clone(),
                     lateral_sign: g.contact_side.sign(),
                     steered: g.steers,

@@ -152,7 +152,7 @@ pub use aircraft::{
 };
 pub use calibration::Calibration;
 pub use error::{ComponentError, Readable, ScenarioError, SimError};
-pub use events::{Event, EventKind, MainWheel, StopReason};
+pub use events::{Event, EventKind, LegName, StopReason};
 pub use fast::{heun_euler_step, FastStats, FastStepper, FAST_COARSEN_BELOW, FAST_MAX_LEVEL};
 pub use gear::{
     reference_brake_channels, reference_tricycle, BrakeChannelSettings, ContactSide,
@@ -173,7 +173,9 @@ pub use outcome::{
     MAIN_GEAR_LIMIT_LOAD_N, NOSE_GEAR_LIMIT_LOAD_N, RUNWAY_WIDTH_M, WINGTIP_BANK_DEG,
     WINGTIP_CLEARANCE_M,
 };
-pub use recorder::{HistoryRecorder, NoObserver, Observer, Sample};
+pub use recorder::{
+    ChannelSample, HistoryColumns, HistoryRecorder, LegSample, NoObserver, Observer, Sample,
+};
 pub use rigid_body::{rigid_body_derivative, Attitude, MassProperties, RigidBodyState};
 pub use scenario::{
     BrakeSystem, BrakingSettings, ControlSettings, Failure, InitialConditions, InitialGear,

@@ -7,7 +7,8 @@ use crate::state::WorkLedger;
 use crate::tread::{PerTire, TireWear};
 use serde::Serialize;
 
-/// A value per main wheel.
+/// A value per main wheel of the reference tricycle (its `left` and `right` legs): what the
+/// jet life's two main tires need. A run's summary gives its values per leg ([`PerTire`]).
 #[derive(Clone, Copy, Debug, PartialEq, Default, Serialize)]
 pub struct PerWheel {
     /// Left main wheel.
@@ -63,8 +64,10 @@ pub struct Authorities {
 
 /// The summary of one roll-out.
 ///
-/// JSON (`rollout run --json`): `locked_wheel_time_s` is an object `{left, right}` (s) and
-/// `max_locked_wheel_time_s` the larger of the two.
+/// JSON (`rollout run --json`): the per-wheel metrics (`locked_wheel_time_s`,
+/// `peak_brake_pressure_pa`, `mean_braking_slip`) are objects with one key per braked leg
+/// (`{left, right}` on the reference tricycle), `tires` one key per leg (`{nose, left,
+/// right}`); `max_locked_wheel_time_s` is the largest locked-wheel time.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Summary {
     /// Scenario name.
@@ -90,10 +93,10 @@ pub struct Summary {
     pub final_speed_m_s: f64,
     /// Lateral offset y at the end, m.
     pub final_lateral_m: f64,
-    /// Time each main wheel spent locked (λ > threshold, above the counting speed, after
-    /// spin-up), s.
-    pub locked_wheel_time_s: PerWheel,
-    /// The larger of the two locked-wheel times, s.
+    /// Time each braked wheel spent locked (λ > threshold, above the counting speed, after
+    /// spin-up), s, per braked leg.
+    pub locked_wheel_time_s: PerTire<f64>,
+    /// The largest locked-wheel time, s.
     pub max_locked_wheel_time_s: f64,
     /// Whether |y| left the corridor.
     pub corridor_excursion: bool,
@@ -109,19 +112,19 @@ pub struct Summary {
     pub authority: Authorities,
     /// Peak |steering angle|, deg.
     pub max_steering_deg: f64,
-    /// Peak brake pressure per wheel, Pa.
-    pub peak_brake_pressure_pa: PerWheel,
-    /// Mean main-wheel slip ratio while braking is antiskid-governed (from 1 s after
-    /// brakes-on, above 10 m/s ground speed), per wheel.
-    pub mean_braking_slip: PerWheel,
+    /// Peak brake pressure of each braked wheel (its channel's), Pa, per braked leg.
+    pub peak_brake_pressure_pa: PerTire<f64>,
+    /// Mean braked-wheel slip ratio while braking is antiskid-governed (from 1 s after
+    /// brakes-on, above 10 m/s ground speed), per braked leg.
+    pub mean_braking_slip: PerTire<f64>,
     /// Steering failure time, s (if any).
     pub failure_time_s: Option<f64>,
     /// Time the stand-by differential brakes came on, s (if they did).
     pub standby_activation_time_s: Option<f64>,
     /// Integrated work and dissipation, J.
     pub work: Work,
-    /// Tread heat and wear per tire (peak temperatures, worn volume, flat spot, friction work,
-    /// heat into the tire); `None` when the scenario's tread model is off.
+    /// Tread heat and wear per tire, per leg (peak temperatures, worn volume, flat spot,
+    /// friction work, heat into the tire); `None` when the scenario's tread model is off.
     pub tires: Option<PerTire<TireWear>>,
 }
 
@@ -185,10 +188,8 @@ impl Summary {
     /// detail, every metric NaN (so that it cannot enter an average unnoticed).
     pub fn failed(scenario: &str, error: &crate::error::SimError) -> Self {
         let nan = f64::NAN;
-        let wheels = PerWheel {
-            left: nan,
-            right: nan,
-        };
+        // No layout is known of a run that failed before its summary: no per-wheel entries.
+        let wheels = PerTire::default;
         Self {
             scenario: scenario.to_owned(),
             max_yaw_deg: nan,
@@ -206,7 +207,7 @@ impl Summary {
             },
             final_speed_m_s: nan,
             final_lateral_m: nan,
-            locked_wheel_time_s: wheels,
+            locked_wheel_time_s: wheels(),
             max_locked_wheel_time_s: nan,
             corridor_excursion: false,
             corridor_exit_time_s: None,
@@ -225,8 +226,8 @@ impl Summary {
             },
             authority: Authorities::default(),
             max_steering_deg: nan,
-            peak_brake_pressure_pa: wheels,
-            mean_braking_slip: wheels,
+            peak_brake_pressure_pa: wheels(),
+            mean_braking_slip: wheels(),
             failure_time_s: None,
             standby_activation_time_s: None,
             work: Work::default(),

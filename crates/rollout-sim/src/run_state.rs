@@ -5,11 +5,11 @@
 //! makes the summary.
 
 use crate::error::{ScenarioError, SimError};
-use crate::events::{Event, EventKind, MainWheel, StopReason};
+use crate::events::{Event, EventKind, LegName, StopReason};
 use crate::fast::{aircraft_error_norm, FastStepper};
 use crate::integrator::{rk4_step_split, steps_per_period, IntegrationMethod};
-use crate::layout::{GearLayout, TreadSlot, LEFT_MAIN, RIGHT_MAIN};
-use crate::metrics::{Authorities, AxisMoments, AxisRatios, PerWheel, Summary, Work};
+use crate::layout::{GearLayout, TreadSlot};
+use crate::metrics::{Authorities, AxisMoments, AxisRatios, Summary, Work};
 use crate::model::{ContactOutput, HeldCommands, ModelOutputs, Vehicle};
 use crate::outcome::{
     ContactSnapshot, Outcome, OutcomeDetail, OutcomeEvent, OutcomeMonitor, OutcomeSnapshot,
@@ -22,7 +22,7 @@ use crate::sim::{
     authorities, initial_state, initial_thrust_n, layout_static_loads_n, make_sample, project_state,
 };
 use crate::state::{AircraftState, WorkLedger, MAX_BRAKE_CHANNELS, MAX_LEGS};
-use crate::tread::TreadTracker;
+use crate::tread::{PerTire, TreadTracker};
 use crate::vec3::Vec3;
 use rollout_brakes::{Antiskid, AntiskidInput, AntiskidOutput};
 use rollout_control::{
@@ -155,6 +155,8 @@ pub(crate) struct RunState<'a, T: ?Sized, O: ?Sized> {
     authority: Authorities,
     rudder_max_rad: f64,
     outcome: OutcomeWatch,
+    /// Each leg's name, for the wheel events.
+    wheel_names: [LegName; MAX_LEGS],
 }
 
 /// One leg as the outcome monitor needs it.
@@ -275,6 +277,9 @@ where
             authority: authorities(sc, layout, &loads),
             rudder_max_rad: rudder.max_angle_rad.abs().max(rudder.min_angle_rad.abs()),
             outcome: OutcomeWatch::new(sc, layout),
+            wheel_names: core::array::from_fn(|i| {
+                LegName::new(layout.legs().get(i).map_or("", |l| l.name.as_str()))
+            }),
             state,
         };
         run.event(0.0, EventKind::Touchdown);
@@ -539,11 +544,7 @@ where
     /// One braked wheel's (leg `leg`) pressure peak, spin-up, lock/unlock events, locked time
     /// and braking slip mean.
     fn track_wheel(&mut self, leg: usize, c: &ContactOutput, pressure_pa: f64) {
-        let wheel = if leg == LEFT_MAIN {
-            MainWheel::Left
-        } else {
-            MainWheel::Right
-        };
+        let wheel = self.wheel_names[leg];
         let t = self.time_s();
         let m = &self.sc.metrics;
         let ground_speed = self.state.body.ground_speed_m_s();
@@ -582,6 +583,7 @@ where
     /// Streams one sample of the current state to the observer.
     fn record(&mut self, out: &ModelOutputs) {
         let s = make_sample(
+            self.vehicle.layout,
             self.time_s(),
             &self.state,
             out,
@@ -686,9 +688,17 @@ where
         ratios.differential_brakes =
             m.peaks.differential_brakes_nm / authority.differential_brakes_nm;
         ratios.passive_brakes = m.peaks.passive_brakes_nm / authority.differential_brakes_nm;
-        let per_wheel = |f: fn(&WheelTrack) -> f64| PerWheel {
-            left: f(&m.wheels[LEFT_MAIN]),
-            right: f(&m.wheels[RIGHT_MAIN]),
+        let layout = self.vehicle.layout;
+        let per_wheel = |f: fn(&WheelTrack) -> f64| {
+            PerTire::from_entries(
+                layout
+                    .legs()
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, l)| l.brake_channel.is_some())
+                    .map(|(i, l)| (l.name.clone(), f(&m.wheels[i])))
+                    .collect(),
+            )
         };
         let locked = per_wheel(|w| w.locked_time_s);
         let outcome = self.final_outcome(reason);
@@ -729,7 +739,7 @@ where
             tires: sc
                 .tread
                 .enabled
-                .then(|| self.tread.summary(&state.tread, &sc.tread)),
+                .then(|| self.tread.summary(&state.tread, &sc.tread, layout)),
         }
     }
 }

@@ -6,12 +6,10 @@ use crate::aero::{aero_forces, rudder_authority_nm};
 use crate::error::{ScenarioError, SimError};
 use crate::events::Event;
 use crate::gear::TireModelParams;
-use crate::layout::{
-    GearLayout, LegModel, TreadSlot, LEFT_CHANNEL, LEFT_MAIN, NOSE, RIGHT_CHANNEL, RIGHT_MAIN,
-};
+use crate::layout::{GearLayout, LegModel, TreadSlot};
 use crate::metrics::{Authorities, Summary};
 use crate::model::{HeldCommands, ModelOutputs, Vehicle};
-use crate::recorder::{HistoryRecorder, Observer, Sample};
+use crate::recorder::{ChannelSample, HistoryRecorder, LegSample, Observer, Sample};
 use crate::rigid_body::{Attitude, MassProperties, RigidBodyState};
 use crate::run_state::RunState;
 use crate::scenario::{InitialGear, InitialWheelSpin, Scenario};
@@ -405,8 +403,13 @@ pub(crate) fn project_state<T: ?Sized>(
     s
 }
 
+/// The recorded sample of the state `s` at time `t` with the model's outputs `o` there, the
+/// held commands, the controller's last commands and the antiskids' last outputs: the airframe
+/// quantities, then one [`LegSample`] per leg and one [`ChannelSample`] per brake channel of
+/// `layout`.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn make_sample(
+    layout: &GearLayout,
     t: f64,
     s: &AircraftState,
     o: &ModelOutputs,
@@ -417,15 +420,36 @@ pub(crate) fn make_sample(
 ) -> Sample {
     let b = &s.body;
     let v_body = Attitude::new(b.euler_rad).runway_to_body(b.velocity_runway_m_s);
-    let (n, l, r) = (
-        &o.contacts[NOSE],
-        &o.contacts[LEFT_MAIN],
-        &o.contacts[RIGHT_MAIN],
-    );
-    let (tn, tl, tr) = (&s.tread[NOSE], &s.tread[LEFT_MAIN], &s.tread[RIGHT_MAIN]);
-    let (rn, rl, rr) = (&o.tread[NOSE], &o.tread[LEFT_MAIN], &o.tread[RIGHT_MAIN]);
-    let (bl, br) = (LEFT_CHANNEL, RIGHT_CHANNEL);
     let brake_moment = o.brake_yaw_moment_nm;
+    let mut legs = PerLeg::<LegSample>::default();
+    for i in 0..layout.legs().len() {
+        let (k, tr, rt) = (&o.contacts[i], &s.tread[i], &o.tread[i]);
+        legs[i] = LegSample {
+            slip_ratio: k.slip_ratio,
+            slip_angle_deg: k.slip_angle_rad.to_degrees(),
+            wheel_speed_rad_s: s.wheel_speed_rad_s[i],
+            load_n: k.load_n,
+            fx_n: k.fx_n,
+            fy_n: k.fy_n,
+            brake_torque_nm: k.brake_torque_nm,
+            stroke_m: k.stroke_m,
+            half_track_m: k.half_track_m,
+            contact_y_m: k.contact_runway_m.y,
+            tread_temp_c: tr.surface_temp_k - KELVIN_AT_0_C,
+            tread_bulk_temp_c: tr.bulk_temp_k - KELVIN_AT_0_C,
+            heat_flux_w_m2: rt.heat_flux_w_m2,
+            worn_volume_cm3: tr.worn_volume_m3 * CM3_PER_M3,
+            wear_rate_cm3_s: rt.wear_rate_m3_s * CM3_PER_M3,
+        };
+    }
+    let mut channels = PerChannel::<ChannelSample>::default();
+    for ch in 0..layout.channels().len() {
+        channels[ch] = ChannelSample {
+            slip_target: skid[ch].map_or(0.0, |a| a.slip_target),
+            pressure_pa: s.brakes[ch].pressure_pa,
+            pressure_command_pa: held.pressure_command_pa[ch],
+        };
+    }
     Sample {
         time_s: t,
         x_m: b.position_runway_m.x,
@@ -445,38 +469,6 @@ pub(crate) fn make_sample(
         steering_command_deg: held.steering_rad.to_degrees(),
         differential_slip: c.map_or(0.0, |c| c.differential_slip),
         yaw_moment_demand_nm: c.map_or(0.0, |c| c.yaw_moment_demand_nm),
-        slip_left: l.slip_ratio,
-        slip_right: r.slip_ratio,
-        slip_target_left: skid[bl].map_or(0.0, |a| a.slip_target),
-        slip_target_right: skid[br].map_or(0.0, |a| a.slip_target),
-        slip_angle_nose_deg: n.slip_angle_rad.to_degrees(),
-        slip_angle_left_deg: l.slip_angle_rad.to_degrees(),
-        slip_angle_right_deg: r.slip_angle_rad.to_degrees(),
-        pressure_left_pa: s.brakes[bl].pressure_pa,
-        pressure_right_pa: s.brakes[br].pressure_pa,
-        pressure_command_left_pa: held.pressure_command_pa[bl],
-        pressure_command_right_pa: held.pressure_command_pa[br],
-        wheel_speed_left_rad_s: s.wheel_speed_rad_s[LEFT_MAIN],
-        wheel_speed_right_rad_s: s.wheel_speed_rad_s[RIGHT_MAIN],
-        load_nose_n: n.load_n,
-        load_left_n: l.load_n,
-        load_right_n: r.load_n,
-        fx_nose_n: n.fx_n,
-        fx_left_n: l.fx_n,
-        fx_right_n: r.fx_n,
-        fy_nose_n: n.fy_n,
-        fy_left_n: l.fy_n,
-        fy_right_n: r.fy_n,
-        brake_torque_left_nm: l.brake_torque_nm,
-        brake_torque_right_nm: r.brake_torque_nm,
-        stroke_nose_m: n.stroke_m,
-        stroke_left_m: l.stroke_m,
-        stroke_right_m: r.stroke_m,
-        half_track_left_m: l.half_track_m,
-        half_track_right_m: r.half_track_m,
-        contact_y_nose_m: n.contact_runway_m.y,
-        contact_y_left_m: l.contact_runway_m.y,
-        contact_y_right_m: r.contact_runway_m.y,
         thrust_n: o.thrust_n,
         yaw_moment_rudder_nm: o.aero.rudder_yaw_moment_nm,
         yaw_moment_steering_nm: o.steering_yaw_moment_nm,
@@ -484,20 +476,7 @@ pub(crate) fn make_sample(
         yaw_moment_passive_brakes_nm: if db_active { 0.0 } else { brake_moment },
         yaw_moment_aero_nm: o.aero.moment_body_nm.z,
         differential_brakes_active: if db_active { 1.0 } else { 0.0 },
-        tread_temp_nose_c: tn.surface_temp_k - KELVIN_AT_0_C,
-        tread_temp_left_c: tl.surface_temp_k - KELVIN_AT_0_C,
-        tread_temp_right_c: tr.surface_temp_k - KELVIN_AT_0_C,
-        tread_bulk_temp_nose_c: tn.bulk_temp_k - KELVIN_AT_0_C,
-        tread_bulk_temp_left_c: tl.bulk_temp_k - KELVIN_AT_0_C,
-        tread_bulk_temp_right_c: tr.bulk_temp_k - KELVIN_AT_0_C,
-        heat_flux_nose_w_m2: rn.heat_flux_w_m2,
-        heat_flux_left_w_m2: rl.heat_flux_w_m2,
-        heat_flux_right_w_m2: rr.heat_flux_w_m2,
-        worn_volume_nose_cm3: tn.worn_volume_m3 * CM3_PER_M3,
-        worn_volume_left_cm3: tl.worn_volume_m3 * CM3_PER_M3,
-        worn_volume_right_cm3: tr.worn_volume_m3 * CM3_PER_M3,
-        wear_rate_nose_cm3_s: rn.wear_rate_m3_s * CM3_PER_M3,
-        wear_rate_left_cm3_s: rl.wear_rate_m3_s * CM3_PER_M3,
-        wear_rate_right_cm3_s: rr.wear_rate_m3_s * CM3_PER_M3,
+        legs,
+        channels,
     }
 }

@@ -3,22 +3,22 @@
 //! [`AircraftState`](crate::AircraftState), the contact samples built in the derivative, and
 //! the running peaks that end up in the summary.
 //!
-//! Per derivative evaluation, each of the three tires gets a [`ContactSample`] from its
+//! Per derivative evaluation, each gear leg's tire gets a [`ContactSample`] from its
 //! contact: normal load Fz and tire deflection from the gear leg, Vx the wheel-centre speed
 //! along the wheel heading, the *actual* slip velocities Vsx = Vx − ω·Re (= λ·Vx above the
 //! slip-speed floor) and Vsy = the wheel-centre velocity across the wheel heading
 //! (= Vx·tan α), the tire model's Fx (without rolling resistance) and Fy, λ, and the ambient
 //! temperature of the scenario. [`rollout_wear::evaluate`] gives the tread derivative and the
 //! recorded rates (heat flux, wear rate). With the actual slip velocities the friction work
-//! ∫(|Fx·Vsx| + |Fy·Vsy|)dt of the three tires is the tire-slip dissipation of the work ledger
+//! ∫(|Fx·Vsx| + |Fy·Vsy|)dt of the tires is the tire-slip dissipation of the work ledger
 //! whenever the force opposes the slip.
 //!
-//! The nose wheel's spin is not a simulator state (it is taken as rolling freely, λ = 0), so
-//! its longitudinal slip and its touchdown spin-up are not modelled: the nose tread heats and
-//! wears from lateral slip only (docs/wear.md, "Coupling").
+//! An unbraked wheel's spin (the nose wheel's) is not a simulator state (it is taken as rolling
+//! freely, λ = 0), so its longitudinal slip and its touchdown spin-up are not modelled: its
+//! tread heats and wears from lateral slip only (docs/wear.md, "Coupling").
 
 use crate::error::ScenarioError;
-use crate::layout::{LEFT_MAIN, NOSE, RIGHT_MAIN};
+use crate::layout::{GearLayout, TreadSlot};
 use crate::model::ContactOutput;
 use crate::state::{PerLeg, MAX_LEGS};
 use rollout_wear::{evaluate, ContactSample, PeakTracker, TreadParams, TreadState};
@@ -133,25 +133,73 @@ impl TreadCoupling<'_> {
     }
 }
 
-/// A value per tire: nose and the two mains.
-#[derive(Clone, Copy, Debug, PartialEq, Default, Serialize)]
+/// A value per tire (per gear leg, or per braked leg), named after its leg
+/// (`aircraft.gear[i].name`), in the layout's order. JSON: an object with one key per leg
+/// (`{"nose": …, "left": …, "right": …}` on the reference tricycle).
+#[derive(Clone, Debug, PartialEq, Default)]
 pub struct PerTire<T> {
-    /// Nose tire.
-    pub nose: T,
-    /// Left main tire.
-    pub left: T,
-    /// Right main tire.
-    pub right: T,
+    entries: Vec<(String, T)>,
 }
 
 impl<T> PerTire<T> {
-    /// The three values in the order nose, left, right, with their names.
-    pub fn named(&self) -> [(&'static str, &T); 3] {
-        [
-            ("nose", &self.nose),
-            ("left", &self.left),
-            ("right", &self.right),
-        ]
+    /// The entries `(leg name, value)`, in order.
+    pub fn from_entries(entries: Vec<(String, T)>) -> Self {
+        Self { entries }
+    }
+
+    /// The value of leg `name`, if there is one.
+    pub fn get(&self, name: &str) -> Option<&T> {
+        self.entries.iter().find(|(n, _)| n == name).map(|(_, v)| v)
+    }
+
+    /// The legs' names and values, in order.
+    pub fn named(&self) -> impl Iterator<Item = (&str, &T)> {
+        self.entries.iter().map(|(n, v)| (n.as_str(), v))
+    }
+
+    /// The values, in order.
+    pub fn values(&self) -> impl Iterator<Item = &T> {
+        self.entries.iter().map(|(_, v)| v)
+    }
+
+    /// How many legs there are.
+    pub fn len(&self) -> usize {
+        self.entries.len()
+    }
+
+    /// Whether there is none.
+    pub fn is_empty(&self) -> bool {
+        self.entries.is_empty()
+    }
+}
+
+impl PerTire<f64> {
+    /// The largest value (NaN when there is none).
+    pub fn max(&self) -> f64 {
+        self.values().copied().reduce(f64::max).unwrap_or(f64::NAN)
+    }
+}
+
+/// `tires["left"]`: the value of a leg the caller knows is there (panics otherwise; use
+/// [`PerTire::get`] for a leg that may be absent).
+impl<T> core::ops::Index<&str> for PerTire<T> {
+    type Output = T;
+    fn index(&self, name: &str) -> &T {
+        match self.get(name) {
+            Some(v) => v,
+            None => panic!("no tire named {name:?}"),
+        }
+    }
+}
+
+impl<T: Serialize> Serialize for PerTire<T> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = s.serialize_map(Some(self.entries.len()))?;
+        for (name, v) in &self.entries {
+            m.serialize_entry(name, v)?;
+        }
+        m.end()
     }
 }
 
@@ -204,10 +252,13 @@ impl TreadTracker {
         }
     }
 
+    /// Each leg's heat and wear over the run (from its final tread state `t` and the
+    /// running peaks), named after the legs of `layout`.
     pub(crate) fn summary(
         &self,
         t: &PerLeg<TreadState>,
         settings: &TreadSettings,
+        layout: &GearLayout,
     ) -> PerTire<TireWear> {
         let one = |i: usize, p: &TreadParams| {
             let s = &t[i];
@@ -223,10 +274,19 @@ impl TreadTracker {
                 worn_fraction_of_critical: s.worn_volume_m3 / p.critical_volume_m3(),
             }
         };
-        PerTire {
-            nose: one(NOSE, &settings.nose),
-            left: one(LEFT_MAIN, &settings.main),
-            right: one(RIGHT_MAIN, &settings.main),
-        }
+        PerTire::from_entries(
+            layout
+                .legs()
+                .iter()
+                .enumerate()
+                .map(|(i, leg)| {
+                    let params = match leg.tread {
+                        TreadSlot::Main => &settings.main,
+                        TreadSlot::Nose => &settings.nose,
+                    };
+                    (leg.name.clone(), one(i, params))
+                })
+                .collect(),
+        )
     }
 }

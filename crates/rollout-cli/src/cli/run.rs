@@ -10,7 +10,8 @@ use super::table::Table;
 use super::CliError;
 use crate::cli::stdout::{out, outln};
 use rollout::sim::{
-    simulate, IntegrationMethod, RunOutput, Sample, Scenario, SimError, CM3_PER_M3,
+    simulate, HistoryColumns, IntegrationMethod, LegSample, PerTire, RunOutput, Sample, Scenario,
+    SimError, CM3_PER_M3,
 };
 use std::path::{Path, PathBuf};
 
@@ -80,19 +81,16 @@ pub fn run(args: Args) -> Result<(), CliError> {
         body: &out.summary,
         provenance: Provenance::of_text(&scenario_ron, None),
     };
-    dir.write(
-        "time_history.csv",
-        history_csv(&out.history, scenario.tread.enabled),
-    )?;
+    dir.write("time_history.csv", history_csv(&out.history, &scenario))?;
     dir.write("summary.json", format!("{}\n", pretty_json(&summary)?))?;
     dir.write("events.txt", event_log(&out))?;
     dir.write("scenario.ron", scenario_ron)?;
     let edge_m = 0.5 * scenario.outcomes.runway_width_m;
     for (name, svg) in plots(
         &out,
+        &scenario,
         scenario.metrics.corridor_half_width_m,
         edge_m,
-        scenario.tread.enabled,
     )? {
         dir.write(name, svg)?;
     }
@@ -136,6 +134,14 @@ fn summary_table(out: &RunOutput) -> Table {
     let s = &out.summary;
     let mut t = Table::new(["metric", "value", "unit"]);
     let opt = |v: Option<f64>| v.map_or_else(|| "-".to_owned(), |v| format!("{v:.3}"));
+    // A per-wheel metric: its label with the braked legs' names, its values in that order.
+    let per_wheel = |label: &str, v: &PerTire<f64>, digits: usize| {
+        let names: Vec<&str> = v.named().map(|(n, _)| n).collect();
+        let values: Vec<String> = v.values().map(|x| format!("{x:.digits$}")).collect();
+        (format!("{label} {}", names.join(" / ")), values.join(" / "))
+    };
+    let (locked_label, locked) = per_wheel("locked-wheel time", &s.locked_wheel_time_s, 3);
+    let (slip_label, slip) = per_wheel("mean braking slip", &s.mean_braking_slip, 4);
     let rows: Vec<(&str, String, &str)> = vec![
         ("scenario", s.scenario.clone(), ""),
         ("max yaw angle |ψ|", format!("{:.3}", s.max_yaw_deg), "deg"),
@@ -149,14 +155,7 @@ fn summary_table(out: &RunOutput) -> Table {
         ("outcome", s.outcome.to_string(), ""),
         ("outcome time", format!("{:.3}", s.outcome_time_s), "s"),
         ("stop reason", format!("{:?}", s.stop_reason), ""),
-        (
-            "locked-wheel time left / right",
-            format!(
-                "{:.3} / {:.3}",
-                s.locked_wheel_time_s.left, s.locked_wheel_time_s.right
-            ),
-            "s",
-        ),
+        (&locked_label, locked, "s"),
         (
             "corridor excursion",
             format!(
@@ -204,14 +203,7 @@ fn summary_table(out: &RunOutput) -> Table {
             format!("{:.3}", s.peak_nondimensional_yaw_moment.rudder),
             "-",
         ),
-        (
-            "mean braking slip left / right",
-            format!(
-                "{:.4} / {:.4}",
-                s.mean_braking_slip.left, s.mean_braking_slip.right
-            ),
-            "-",
-        ),
+        (&slip_label, slip, "-"),
         ("steering failure", opt(s.failure_time_s), "s"),
         ("stand-by activation", opt(s.standby_activation_time_s), "s"),
         (
@@ -246,16 +238,14 @@ fn event_log(out: &RunOutput) -> String {
     out.events.iter().map(|e| format!("{e}\n")).collect()
 }
 
-/// The time history as CSV; the tread model's columns only when it is on (`tread`).
-fn history_csv(history: &[Sample], tread: bool) -> String {
-    let mut s = Sample::columns(tread).join(",");
+/// The time history as CSV: the columns of the scenario's layout ([`HistoryColumns`]: per
+/// leg and per brake channel, the tread model's only when it is on).
+fn history_csv(history: &[Sample], scenario: &Scenario) -> String {
+    let columns = HistoryColumns::new(scenario);
+    let mut s = columns.names().join(",");
     s.push('\n');
     for row in history {
-        let cells: Vec<String> = row
-            .values_for(tread)
-            .iter()
-            .map(|v| format!("{v}"))
-            .collect();
+        let cells: Vec<String> = columns.values(row).map(|v| format!("{v}")).collect();
         s.push_str(&cells.join(","));
         s.push('\n');
     }
@@ -270,14 +260,37 @@ fn series(
     history.iter().map(|s| (x(s), y(s))).collect()
 }
 
-/// The run's plots; the tread model's (temperatures, heat flux, worn volume, wear rate) only
-/// when it is on (`tread`); the runway edges at ±`edge_m` for a terminal run.
+/// The run's plots, one series per gear leg (or braked leg, or brake channel) of the
+/// scenario's layout; the tread model's (temperatures, heat flux, worn volume, wear rate) only
+/// when it is on; the runway edges at ±`edge_m` for a terminal run.
 fn plots(
     out: &RunOutput,
+    scenario: &Scenario,
     corridor_m: f64,
     edge_m: f64,
-    tread: bool,
 ) -> Result<Vec<(&'static str, String)>, CliError> {
+    let tread = scenario.tread.enabled;
+    let gear = &scenario.aircraft.gear;
+    let channels = &scenario.aircraft.brake_channels;
+    // Each leg's position and plot label ("nose", "left main", …), and the braked ones.
+    let leg_label = |l: &rollout::sim::GearLeg| {
+        if l.brake.is_some() {
+            format!("{} main", l.name)
+        } else {
+            l.name.clone()
+        }
+    };
+    let legs: Vec<(usize, String)> = gear
+        .iter()
+        .enumerate()
+        .map(|(i, l)| (i, leg_label(l)))
+        .collect();
+    let braked: Vec<(usize, &str)> = gear
+        .iter()
+        .enumerate()
+        .filter(|(_, l)| l.brake.is_some())
+        .map(|(i, l)| (i, l.name.as_str()))
+        .collect();
     let h = &out.history;
     let t = |s: &Sample| s.time_s;
     let x_end = h.last().map_or(1.0, |s| s.x_m.max(1.0));
@@ -304,15 +317,13 @@ fn plots(
             .iter()
             .min_by(|a, b| (a.time_s - at).abs().total_cmp(&(b.time_s - at).abs()))
         {
+            for &(i, name) in &braked {
+                trajectory = trajectory.with(Series::line(
+                    format!("{name} main contact"),
+                    series(h, |s| s.x_m, |s| s.legs[i].contact_y_m),
+                ));
+            }
             trajectory = trajectory
-                .with(Series::line(
-                    "left main contact",
-                    series(h, |s| s.x_m, |s| s.contact_y_left_m),
-                ))
-                .with(Series::line(
-                    "right main contact",
-                    series(h, |s| s.x_m, |s| s.contact_y_right_m),
-                ))
                 .with(
                     Series::dashed("runway edge", vec![(0.0, edge_m), (x_end, edge_m)])
                         .with_color(7),
@@ -403,31 +414,41 @@ fn plots(
         )
         .with_color(2),
     );
-    let slips = LineChart::new("Main-wheel slip ratios", "time [s]", "slip ratio λ [-]")
-        .with(Series::line("left", series(h, t, |s| s.slip_left)))
-        .with(Series::line("right", series(h, t, |s| s.slip_right)))
-        .with(Series::dashed("left target", series(h, t, |s| s.slip_target_left)).with_color(0))
-        .with(Series::dashed("right target", series(h, t, |s| s.slip_target_right)).with_color(1))
-        .y_range(-0.1, 1.05);
-    let pressures = LineChart::new("Brake pressures", "time [s]", "pressure [MPa]")
-        .with(Series::line(
-            "left",
-            series(h, t, |s| s.pressure_left_pa / 1e6),
-        ))
-        .with(Series::line(
-            "right",
-            series(h, t, |s| s.pressure_right_pa / 1e6),
-        ));
-    let loads = LineChart::new("Tire normal loads", "time [s]", "normal load [kN]")
-        .with(Series::line("nose", series(h, t, |s| s.load_nose_n / 1e3)))
-        .with(Series::line(
-            "left main",
-            series(h, t, |s| s.load_left_n / 1e3),
-        ))
-        .with(Series::line(
-            "right main",
-            series(h, t, |s| s.load_right_n / 1e3),
-        ));
+    let mut slips = LineChart::new("Main-wheel slip ratios", "time [s]", "slip ratio λ [-]");
+    for &(i, name) in &braked {
+        slips = slips.with(Series::line(name, series(h, t, |s| s.legs[i].slip_ratio)));
+    }
+    for (j, c) in channels.iter().enumerate() {
+        slips = slips.with(
+            Series::dashed(
+                format!("{} target", c.name),
+                series(h, t, |s| s.channels[j].slip_target),
+            )
+            .with_color(j),
+        );
+    }
+    let slips = slips.y_range(-0.1, 1.05);
+    let pressures = channels.iter().enumerate().fold(
+        LineChart::new("Brake pressures", "time [s]", "pressure [MPa]"),
+        |chart, (j, c)| {
+            chart.with(Series::line(
+                c.name.as_str(),
+                series(h, t, |s| s.channels[j].pressure_pa / 1e6),
+            ))
+        },
+    );
+    let per_tire = |title: &str, y_label: &str, f: fn(&LegSample) -> f64| {
+        legs.iter().fold(
+            LineChart::new(title, "time [s]", y_label),
+            |chart, (i, name)| {
+                chart.with(Series::line(
+                    name.as_str(),
+                    series(h, t, |s| f(&s.legs[*i])),
+                ))
+            },
+        )
+    };
+    let loads = per_tire("Tire normal loads", "normal load [kN]", |l| l.load_n / 1e3);
     let steering = LineChart::new("Nose-wheel steering", "time [s]", "angle [deg]")
         .with(Series::line(
             "steering angle δn",
@@ -437,48 +458,18 @@ fn plots(
             "command",
             series(h, t, |s| s.steering_command_deg),
         ));
-    let per_tire = |title: &str, y_label: &str, f: [fn(&Sample) -> f64; 3]| {
-        ["nose", "left main", "right main"].iter().zip(f).fold(
-            LineChart::new(title, "time [s]", y_label),
-            |chart, (name, f)| chart.with(Series::line(*name, series(h, t, f))),
-        )
-    };
-    let temperatures = per_tire(
-        "Tread surface temperature",
-        "temperature [°C]",
-        [
-            |s| s.tread_temp_nose_c,
-            |s| s.tread_temp_left_c,
-            |s| s.tread_temp_right_c,
-        ],
-    );
-    let heat_flux = per_tire(
-        "Heat flux into the tread",
-        "heat flux [kW/m²]",
-        [
-            |s| s.heat_flux_nose_w_m2 / 1e3,
-            |s| s.heat_flux_left_w_m2 / 1e3,
-            |s| s.heat_flux_right_w_m2 / 1e3,
-        ],
-    );
-    let worn = per_tire(
-        "Worn tread volume",
-        "worn volume [cm³]",
-        [
-            |s| s.worn_volume_nose_cm3,
-            |s| s.worn_volume_left_cm3,
-            |s| s.worn_volume_right_cm3,
-        ],
-    );
-    let wear_rate = per_tire(
-        "Tread wear rate",
-        "wear rate [cm³/s]",
-        [
-            |s| s.wear_rate_nose_cm3_s,
-            |s| s.wear_rate_left_cm3_s,
-            |s| s.wear_rate_right_cm3_s,
-        ],
-    );
+    let temperatures = per_tire("Tread surface temperature", "temperature [°C]", |l| {
+        l.tread_temp_c
+    });
+    let heat_flux = per_tire("Heat flux into the tread", "heat flux [kW/m²]", |l| {
+        l.heat_flux_w_m2 / 1e3
+    });
+    let worn = per_tire("Worn tread volume", "worn volume [cm³]", |l| {
+        l.worn_volume_cm3
+    });
+    let wear_rate = per_tire("Tread wear rate", "wear rate [cm³/s]", |l| {
+        l.wear_rate_cm3_s
+    });
     let mut plots = vec![
         ("trajectory.svg", trajectory.to_svg()?),
         ("yaw.svg", yaw.to_svg()?),

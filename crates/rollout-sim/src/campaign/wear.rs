@@ -261,7 +261,7 @@ pub fn run_case(base: &Scenario, case: WearCase) -> Result<WearRun, SimError> {
     let mut rec = TwoRateRecorder::new(FINE_WINDOW_S, COARSE_RATE_HZ);
     let (summary, _) = simulate_scenario_observed(&s, &mut rec)?;
     // The scenario has the tread model on, so the summary has its tire metrics.
-    let tires = summary.tires.unwrap_or_default();
+    let tires = summary.tires.clone().unwrap_or_default();
     Ok(WearRun {
         case,
         summary,
@@ -287,8 +287,9 @@ pub struct WearRow {
     pub gust: &'static str,
     /// Scenario name ([`WearScenario::name`]).
     pub scenario: &'static str,
-    /// `nose`, `left` or `right`.
-    pub tire: &'static str,
+    /// The tire's leg (`aircraft.gear[i].name`: `nose`, `left` or `right` on the reference
+    /// tricycle).
+    pub tire: String,
     /// Worn volume, cm³.
     pub worn_volume_cm3: f64,
     /// Peak tread-surface temperature, °C.
@@ -307,7 +308,7 @@ pub struct WearRow {
     pub sliding_distance_m: f64,
     /// Worn volume in % of the critical volume.
     pub worn_percent_of_critical: f64,
-    /// Time the wheel spent locked (main wheels; 0 for the nose), s.
+    /// Time the wheel spent locked (braked wheels; 0 for an unbraked one), s.
     pub locked_time_s: f64,
     /// How the run ended (docs/model.md §9.1); the tire's figures of a terminal run end at the
     /// event and are not a roll-out's.
@@ -334,8 +335,8 @@ impl WearRow {
     ];
 
     /// The four labels (runway, gust, scenario, tire).
-    pub fn labels(&self) -> [&'static str; 4] {
-        [self.runway, self.gust, self.scenario, self.tire]
+    pub fn labels(&self) -> [&str; 4] {
+        [self.runway, self.gust, self.scenario, &self.tire]
     }
 
     /// The numeric columns, in [`COLUMNS`](Self::COLUMNS) order after the labels.
@@ -355,7 +356,7 @@ impl WearRow {
     }
 }
 
-/// The table: one row per tire (nose, left, right) per run, in run order.
+/// The table: one row per tire (per leg, in the layout's order) per run, in run order.
 pub fn rows(runs: &[WearRun]) -> Vec<WearRow> {
     runs.iter()
         .flat_map(|r| {
@@ -364,7 +365,7 @@ pub fn rows(runs: &[WearRun]) -> Vec<WearRow> {
                 runway: r.case.runway.name(),
                 gust: r.case.scenario.gust_name(),
                 scenario: r.case.scenario.name(),
-                tire,
+                tire: tire.to_owned(),
                 worn_volume_cm3: w.worn_volume_m3 * CM3_PER_M3,
                 peak_temperature_c: w.peak_surface_temp_c,
                 flat_spot_depth_mm: w.flat_spot_depth_m * MM_PER_M,
@@ -374,23 +375,14 @@ pub fn rows(runs: &[WearRun]) -> Vec<WearRow> {
                 heat_into_tire_kj: w.heat_into_tire_j * KJ_PER_J,
                 sliding_distance_m: w.sliding_distance_m,
                 worn_percent_of_critical: 100.0 * w.worn_fraction_of_critical,
-                locked_time_s: match tire {
-                    "left" => locked.left,
-                    "right" => locked.right,
-                    _ => 0.0,
-                },
+                locked_time_s: locked.get(tire).copied().unwrap_or(0.0),
                 outcome: r.summary.outcome,
             })
         })
         .collect()
 }
 
-/// Total worn volume of the three tires of a run, cm³.
+/// Total worn volume of the tires of a run, cm³.
 pub fn total_worn_volume_cm3(run: &WearRun) -> f64 {
-    run.tires
-        .named()
-        .iter()
-        .map(|(_, w)| w.worn_volume_m3)
-        .sum::<f64>()
-        * CM3_PER_M3
+    run.tires.values().map(|w| w.worn_volume_m3).sum::<f64>() * CM3_PER_M3
 }

@@ -77,19 +77,19 @@ fn a_run_resolves_the_spin_up_and_its_rows_match_the_summary() {
     // step, so equal to the step's value).
     let peak = h
         .iter()
-        .map(|s| s.tread_temp_left_c)
+        .map(|s| s.legs[1].tread_temp_c)
         .fold(f64::MIN, f64::max);
-    assert!((peak - run.tires.left.peak_surface_temp_c).abs() < 1e-9);
+    assert!((peak - run.tires["left"].peak_surface_temp_c).abs() < 1e-9);
     // Three rows, nose/left/right, with the summary's values in the table's units.
     let r: Vec<WearRow> = rows(std::slice::from_ref(&run));
     assert_eq!(r.len(), 3);
     assert_eq!(
-        r.iter().map(|r| r.tire).collect::<Vec<_>>(),
+        r.iter().map(|r| r.tire.as_str()).collect::<Vec<_>>(),
         ["nose", "left", "right"]
     );
     assert_eq!(r[1].labels(), ["dry", "calm", "symmetric-braking", "left"]);
-    assert!((r[2].worn_volume_cm3 - run.tires.right.worn_volume_m3 * CM3_PER_M3).abs() < 1e-12);
-    assert!((r[2].flat_spot_depth_mm - run.tires.right.flat_spot_depth_m * 1e3).abs() < 1e-12);
+    assert!((r[2].worn_volume_cm3 - run.tires["right"].worn_volume_m3 * CM3_PER_M3).abs() < 1e-12);
+    assert!((r[2].flat_spot_depth_mm - run.tires["right"].flat_spot_depth_m * 1e3).abs() < 1e-12);
     assert_eq!(WearRow::COLUMNS.len(), 4 + r[0].values().len());
     assert_eq!(
         WearRow::COLUMNS[..7],

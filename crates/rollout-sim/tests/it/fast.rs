@@ -176,15 +176,15 @@ fn metrics(f: &Summary, r: &Summary, ambient_c: f64) -> Vec<Metric> {
         ("time", f.time_s, r.time_s, GEOMETRY_REL, TIME_FLOOR_S),
         (
             "locked left",
-            f.locked_wheel_time_s.left,
-            r.locked_wheel_time_s.left,
+            f.locked_wheel_time_s["left"],
+            r.locked_wheel_time_s["left"],
             LOCKED_REL,
             LOCKED_FLOOR_S,
         ),
         (
             "locked right",
-            f.locked_wheel_time_s.right,
-            r.locked_wheel_time_s.right,
+            f.locked_wheel_time_s["right"],
+            r.locked_wheel_time_s["right"],
             LOCKED_REL,
             LOCKED_FLOOR_S,
         ),
@@ -194,9 +194,9 @@ fn metrics(f: &Summary, r: &Summary, ambient_c: f64) -> Vec<Metric> {
         r.tires.as_ref().expect("tread coupling on"),
     );
     for (name, a, b) in [
-        ("nose", &ft.nose, &rt.nose),
-        ("left", &ft.left, &rt.left),
-        ("right", &ft.right, &rt.right),
+        ("nose", &ft["nose"], &rt["nose"]),
+        ("left", &ft["left"], &rt["left"]),
+        ("right", &ft["right"], &rt["right"]),
     ] {
         let wear: &'static str = match name {
             "nose" => "worn nose",

@@ -3,8 +3,8 @@
 //! refused naming the field.
 
 use rollout_sim::{
-    simulate, static_wheel_loads_n, Gust, GustParams, Scenario, ScenarioError, SimError,
-    TireModelParams,
+    simulate, static_wheel_loads_n, EventKind, Gust, GustParams, HistoryColumns, InitialGear,
+    Scenario, ScenarioError, SimError, TireModelParams,
 };
 
 const FOUR_MAIN_WHEELS: &str = include_str!("../../../../examples/scenarios/four-main-wheels.ron");
@@ -54,6 +54,110 @@ fn four_main_wheels_stand_on_the_hand_computed_loads_and_run() {
         "{:?}",
         out.summary.stop_reason
     );
+}
+
+/// The outputs follow the leg list: at rest on its static gear, the four-main-wheel
+/// aircraft's recorded loads are the lever rule's, leg by leg (nose W·0.74/4.93, each main a
+/// quarter of W·4.19/4.93) and sum to the weight; the summary has one tire per leg and one
+/// wheel entry per braked leg, the history one column set per leg.
+#[test]
+fn four_main_wheels_report_every_leg() {
+    let base = Scenario::from_ron(FOUR_MAIN_WHEELS).unwrap();
+    let names: Vec<&str> = base.aircraft.gear.iter().map(|l| l.name.as_str()).collect();
+    let braked: Vec<&str> = base
+        .aircraft
+        .gear
+        .iter()
+        .filter(|l| l.brake.is_some())
+        .map(|l| l.name.as_str())
+        .collect();
+    assert_eq!(braked.len(), 4);
+
+    let mut rest = base.clone();
+    rest.initial.speed_m_s = 0.0;
+    rest.initial.gear = InitialGear::Static;
+    let out = simulate(&rest).unwrap();
+    let w = weight_n(&rest);
+    let x_n = 4.19;
+    let x_m = -0.74;
+    let nose = w * -x_m / (x_n - x_m);
+    let main = (w - nose) / 4.0;
+    let first = &out.history[0];
+    let within = |got: f64, hand: f64| (got - hand).abs() <= 0.01 * hand;
+    assert!(
+        within(first.legs[0].load_n, nose),
+        "nose {}",
+        first.legs[0].load_n
+    );
+    for (i, name) in names.iter().enumerate().skip(1) {
+        let f = first.legs[i].load_n;
+        assert!(within(f, main), "{name}: {f} N vs {main} N");
+    }
+    let total: f64 = (0..5).map(|i| first.legs[i].load_n).sum();
+    assert!(within(total, w), "Σ loads {total} N vs W {w} N");
+
+    let tires = out.summary.tires.as_ref().expect("tread model on");
+    assert_eq!(tires.named().map(|(n, _)| n).collect::<Vec<_>>(), names);
+    let locked = &out.summary.locked_wheel_time_s;
+    assert_eq!(locked.named().map(|(n, _)| n).collect::<Vec<_>>(), braked);
+    let columns = HistoryColumns::new(&rest);
+    for name in &names {
+        for column in [format!("load_{name}_n"), format!("tread_temp_{name}_c")] {
+            assert!(columns.position(&column).is_some(), "{column}");
+        }
+    }
+    for name in &braked {
+        assert!(
+            columns.position(&format!("slip_{name}")).is_some(),
+            "{name}"
+        );
+    }
+    assert!(columns.position("slip_nose").is_none());
+    for channel in ["left", "right"] {
+        assert!(columns
+            .position(&format!("pressure_{channel}_pa"))
+            .is_some());
+    }
+    // The CSV row of a leg reads that leg: the column `load_<leg>_n` is its load.
+    let row: Vec<f64> = columns.values(first).collect();
+    for (i, name) in names.iter().enumerate() {
+        let k = columns.position(&format!("load_{name}_n")).unwrap();
+        assert_eq!(row[k].to_bits(), first.legs[i].load_n.to_bits(), "{name}");
+    }
+
+    // Touchdown (brakes not yet on): every braked wheel spins up, logged under its leg's
+    // name, and then rolls freely, ω·Re ≈ V within 2 %; the mirror-image legs carry the same
+    // load in calm air.
+    let mut roll = base.clone();
+    roll.stop.time_cap_s = 1.0;
+    let out = simulate(&roll).unwrap();
+    for name in &braked {
+        assert!(
+            out.events
+                .iter()
+                .any(|e| matches!(e.kind, EventKind::SpinUp { wheel } if wheel == *name)),
+            "no spin-up of {name}"
+        );
+    }
+    let last = out.history.last().unwrap();
+    let re = roll.brakes.main_wheel.rolling_radius_m;
+    for (i, name) in names.iter().enumerate().skip(1) {
+        let rolling = last.legs[i].wheel_speed_rad_s * re;
+        assert!(
+            (rolling - last.ground_speed_m_s).abs() <= 0.02 * last.ground_speed_m_s,
+            "{name}: ω·Re = {rolling} m/s, V = {} m/s",
+            last.ground_speed_m_s
+        );
+    }
+    for (a, b) in [(1, 4), (2, 3)] {
+        let (fa, fb) = (last.legs[a].load_n, last.legs[b].load_n);
+        assert!(
+            (fa - fb).abs() <= 1e-6 * fa,
+            "{} {fa} N vs {} {fb} N",
+            names[a],
+            names[b]
+        );
+    }
 }
 
 #[test]

@@ -64,7 +64,7 @@ fn runaway_on_wet_leaves_the_runway_when_a_main_contact_crosses_the_edge() {
     // The recorded main-gear contact points cross ±15 m at the outcome time (within one
     // controller period: the history is recorded at every period).
     let crossing = first_time(&out.history, |x| {
-        x.contact_y_left_m.abs().max(x.contact_y_right_m.abs()) > edge
+        x.legs[1].contact_y_m.abs().max(x.legs[2].contact_y_m.abs()) > edge
     })
     .unwrap();
     assert!(
@@ -142,7 +142,8 @@ fn a_wing_lifting_more_than_the_weight_lifts_off_after_the_lift_off_time() {
     let s = &out.summary;
     assert_eq!(s.outcome, Outcome::LiftOff, "{s:?}");
     ends_at_outcome(&out);
-    let loaded = |x: &Sample| x.load_nose_n > 0.0 || x.load_left_n > 0.0 || x.load_right_n > 0.0;
+    let loaded =
+        |x: &Sample| x.legs[0].load_n > 0.0 || x.legs[1].load_n > 0.0 || x.legs[2].load_n > 0.0;
     let touchdown = first_time(&out.history, loaded).unwrap();
     // The last loaded instant before the outcome, and every instant after it unloaded.
     let last_loaded = out
@@ -180,7 +181,7 @@ fn a_three_point_touchdown_at_three_metres_per_second_overloads_the_nose_gear() 
         rollout_sim::NOSE_GEAR_LIMIT_LOAD_N.to_bits()
     );
     let crossing = first_time(&out.history, |x| {
-        x.stroke_nose_m >= max_stroke && x.load_nose_n > limit
+        x.legs[0].stroke_m >= max_stroke && x.legs[0].load_n > limit
     })
     .unwrap();
     assert!((crossing - s.outcome_time_s).abs() <= PERIOD_S + 1e-9);
@@ -194,7 +195,7 @@ fn a_three_point_touchdown_at_three_metres_per_second_overloads_the_nose_gear() 
         .iter()
         .rev()
         .nth(1)
-        .is_some_and(|x| { !(x.stroke_nose_m >= max_stroke && x.load_nose_n > limit) }));
+        .is_some_and(|x| { !(x.legs[0].stroke_m >= max_stroke && x.legs[0].load_n > limit) }));
 }
 
 #[test]

@@ -78,7 +78,7 @@ fn left_and_right_gusts_give_mirrored_rollouts() {
     // the gust really moved the aircraft, and left/right swap the main wheels
     assert!(a.summary.max_lateral_m > 0.1);
     for (sa, sb) in a.history.iter().zip(&b.history) {
-        assert!((sa.load_left_n - sb.load_right_n).abs() <= 1e-9 * 3e4);
+        assert!((sa.legs[1].load_n - sb.legs[2].load_n).abs() <= 1e-9 * 3e4);
         assert!((sa.x_m - sb.x_m).abs() <= 1e-9 * 1e3);
     }
 }
@@ -94,9 +94,9 @@ fn at_rest_the_aircraft_settles_onto_the_static_wheel_loads() {
     let out = simulate(&s).unwrap();
     let last = out.history.last().unwrap();
     // docs/model.md §2 [T]: 18,909 N per main wheel, 6,679 N on the nose wheel.
-    assert_relative_eq!(last.load_left_n, 18_909.0, max_relative = 0.01);
-    assert_relative_eq!(last.load_right_n, 18_909.0, max_relative = 0.01);
-    assert_relative_eq!(last.load_nose_n, 6_679.0, max_relative = 0.01);
+    assert_relative_eq!(last.legs[1].load_n, 18_909.0, max_relative = 0.01);
+    assert_relative_eq!(last.legs[2].load_n, 18_909.0, max_relative = 0.01);
+    assert_relative_eq!(last.legs[0].load_n, 6_679.0, max_relative = 0.01);
     // and it has not rolled anywhere
     assert!(last.x_m.abs() < 0.05 && last.ground_speed_m_s < 0.01);
 }
@@ -176,8 +176,9 @@ fn two_runs_are_bit_identical() {
     let s = Scenario::default_scenario();
     let (a, b) = (simulate(&s).unwrap(), simulate(&s).unwrap());
     assert_eq!(a.history.len(), b.history.len());
+    let columns = rollout_sim::HistoryColumns::new(&s);
     for (sa, sb) in a.history.iter().zip(&b.history) {
-        for (x, y) in sa.values().iter().zip(sb.values().iter()) {
+        for (x, y) in columns.values(sa).zip(columns.values(sb)) {
             assert_eq!(x.to_bits(), y.to_bits());
         }
     }

@@ -174,19 +174,19 @@ fn static_start_carries_the_hand_computed_leg_loads() {
     let first = &out.history[0];
     let within = |got: f64, hand: f64| (got - hand).abs() <= 0.01 * hand;
     assert!(
-        within(first.load_nose_n, nose),
+        within(first.legs[0].load_n, nose),
         "{} vs {nose}",
-        first.load_nose_n
+        first.legs[0].load_n
     );
     assert!(
-        within(first.load_left_n, main),
+        within(first.legs[1].load_n, main),
         "{} vs {main}",
-        first.load_left_n
+        first.legs[1].load_n
     );
     assert!(
-        within(first.load_right_n, main),
+        within(first.legs[2].load_n, main),
         "{} vs {main}",
-        first.load_right_n
+        first.legs[2].load_n
     );
 }
 

@@ -28,8 +28,8 @@ fn dry_calm() -> &'static RunOutput {
 fn dry_calm_landing_wears_a_few_cm3_per_main_tire() {
     // docs/model.md §10: a typical dry landing removes a few cm³ from a main tire
     // (plausibility band 1–10 cm³), ≈ 250–400 landings per 1,256 cm³ tread.
-    let tires = dry_calm().summary.tires.unwrap();
-    for (name, w) in [("left", &tires.left), ("right", &tires.right)] {
+    let tires = dry_calm().summary.tires.clone().unwrap();
+    for (name, w) in [("left", &tires["left"]), ("right", &tires["right"])] {
         let cm3 = w.worn_volume_m3 * CM3_PER_M3;
         assert!((1.0..=10.0).contains(&cm3), "{name}: {cm3} cm³");
         // No lock, no flat spot deeper than a tenth of a millimetre.
@@ -41,8 +41,8 @@ fn dry_calm_landing_wears_a_few_cm3_per_main_tire() {
     }
     // Calm air, symmetric braking: the two mains wear alike.
     assert_relative_eq!(
-        tires.left.worn_volume_m3,
-        tires.right.worn_volume_m3,
+        tires["left"].worn_volume_m3,
+        tires["right"].worn_volume_m3,
         max_relative = 1e-6
     );
 }
@@ -54,8 +54,8 @@ fn touchdown_spin_up_gives_the_peak_surface_temperature_in_the_reported_range() 
     // half second (spin-up well under 0.1 s of loaded contact, tires loading up over a few
     // tenths), not a braking one.
     let out = dry_calm();
-    let tires = out.summary.tires.unwrap();
-    for w in [&tires.left, &tires.right] {
+    let tires = out.summary.tires.clone().unwrap();
+    for w in [&tires["left"], &tires["right"]] {
         assert!(
             (80.0..=300.0).contains(&w.peak_surface_temp_c),
             "peak {} °C",
@@ -72,9 +72,9 @@ fn touchdown_spin_up_gives_the_peak_surface_temperature_in_the_reported_range() 
         .history
         .iter()
         .filter(|s| s.time_s > 1.0)
-        .map(|s| s.tread_temp_left_c)
+        .map(|s| s.legs[1].tread_temp_c)
         .fold(f64::MIN, f64::max);
-    assert!(later < tires.left.peak_surface_temp_c, "{later}");
+    assert!(later < tires["left"].peak_surface_temp_c, "{later}");
 }
 
 #[test]
@@ -84,13 +84,13 @@ fn friction_work_of_the_three_tires_is_the_ledger_tire_slip_dissipation() {
     // integrates the power of the ground forces at the contact points and on the wheels.
     // They agree when the forces oppose the slip (calm air: straight, braking slip only).
     let s = dry_calm().summary.clone();
-    let t = s.tires.unwrap();
-    let total = t.nose.friction_work_j + t.left.friction_work_j + t.right.friction_work_j;
+    let t = s.tires.clone().unwrap();
+    let total = t["nose"].friction_work_j + t["left"].friction_work_j + t["right"].friction_work_j;
     assert_relative_eq!(total, s.work.tire_slip_j, max_relative = 0.01);
     // The heat into each tire lies between the Blok partitions of a locked (λ = 1) and a
     // freely rolling (λ = 0) tread times its friction work.
     let p = TreadParams::reference_main();
-    for w in [&t.left, &t.right] {
+    for w in [&t["left"], &t["right"]] {
         assert!(w.heat_into_tire_j <= heat_partition(&p, 0.0) * w.friction_work_j * 1.000_001);
         assert!(w.heat_into_tire_j >= heat_partition(&p, 1.0) * w.friction_work_j);
     }
@@ -112,12 +112,16 @@ fn main_wheel_spin_up_dissipates_half_j_omega_squared() {
     let re = s.brakes.main_wheel.rolling_radius_m;
     let omega = s.initial.speed_m_s / re;
     let expected = 0.5 * j * omega * omega;
-    let t = out.summary.tires.unwrap();
-    assert_relative_eq!(t.left.friction_work_j, expected, max_relative = 0.02);
-    assert_relative_eq!(t.right.friction_work_j, expected, max_relative = 0.02);
+    let t = out.summary.tires.clone().unwrap();
+    assert_relative_eq!(t["left"].friction_work_j, expected, max_relative = 0.02);
+    assert_relative_eq!(t["right"].friction_work_j, expected, max_relative = 0.02);
     // The nose wheel's spin is not simulated: it has no longitudinal slip, and in calm air
     // no lateral slip either (docs/wear.md, "Coupling").
-    assert!(t.nose.friction_work_j < 1.0, "{}", t.nose.friction_work_j);
+    assert!(
+        t["nose"].friction_work_j < 1.0,
+        "{}",
+        t["nose"].friction_work_j
+    );
 }
 
 #[test]
@@ -126,10 +130,10 @@ fn wet_calm_landing_wears_more_than_dry() {
     // so each main tire slides farther; Archard wear is linear in the sliding distance.
     let wet = simulate(&calm(Runway::Wet)).unwrap().summary;
     let dry = &dry_calm().summary;
-    let (w, d) = (wet.tires.unwrap(), dry.tires.unwrap());
+    let (w, d) = (wet.tires.clone().unwrap(), dry.tires.clone().unwrap());
     assert!(wet.path_m > dry.path_m);
-    assert!(w.left.sliding_distance_m > d.left.sliding_distance_m);
-    assert!(w.left.worn_volume_m3 > d.left.worn_volume_m3);
+    assert!(w["left"].sliding_distance_m > d["left"].sliding_distance_m);
+    assert!(w["left"].worn_volume_m3 > d["left"].worn_volume_m3);
 }
 
 #[test]
@@ -161,17 +165,20 @@ fn recorded_worn_volume_never_decreases_and_ends_at_the_summary_value() {
     let h = &out.history;
     assert!(h
         .windows(2)
-        .all(|w| w[1].worn_volume_left_cm3 >= w[0].worn_volume_left_cm3));
+        .all(|w| w[1].legs[1].worn_volume_cm3 >= w[0].legs[1].worn_volume_cm3));
     let last = h.last().unwrap();
-    let t = out.summary.tires.unwrap();
+    let t = out.summary.tires.clone().unwrap();
     assert_relative_eq!(
-        last.worn_volume_right_cm3,
-        t.right.worn_volume_m3 * CM3_PER_M3,
+        last.legs[2].worn_volume_cm3,
+        t["right"].worn_volume_m3 * CM3_PER_M3,
         max_relative = 1e-12
     );
     // Heat flux and wear rate are recorded: the spin-up's flux far exceeds the braking one.
-    let flux_max = h.iter().map(|s| s.heat_flux_left_w_m2).fold(0.0, f64::max);
-    assert!(flux_max > 0.0 && h.iter().all(|s| s.wear_rate_left_cm3_s >= 0.0));
+    let flux_max = h
+        .iter()
+        .map(|s| s.legs[1].heat_flux_w_m2)
+        .fold(0.0, f64::max);
+    assert!(flux_max > 0.0 && h.iter().all(|s| s.legs[1].wear_rate_cm3_s >= 0.0));
 }
 
 #[test]
@@ -203,8 +210,8 @@ fn tread_settings_are_validated_with_their_path() {
 
 /// Worn volume of the three tires, m³.
 fn total_worn_m3(out: &RunOutput) -> f64 {
-    let t = out.summary.tires.unwrap();
-    t.nose.worn_volume_m3 + t.left.worn_volume_m3 + t.right.worn_volume_m3
+    let t = out.summary.tires.clone().unwrap();
+    t["nose"].worn_volume_m3 + t["left"].worn_volume_m3 + t["right"].worn_volume_m3
 }
 
 /// C5's constant-gust scenario on `runway`, with or without its failure (steering jammed in

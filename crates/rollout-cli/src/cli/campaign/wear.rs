@@ -126,33 +126,34 @@ fn zoom(h: &[Sample], f: fn(&Sample) -> f64) -> Vec<(f64, f64)> {
 /// A channel of one tire.
 type Channel = fn(&Sample) -> f64;
 
-/// (tire label, temperature, heat flux kW/m², worn volume, wear rate mm³/s).
+/// (tire label, temperature, heat flux kW/m², worn volume, wear rate mm³/s): C5 flies the
+/// reference tricycle, whose legs 0, 1, 2 are the nose, left and right main legs.
 const TIRES: [(&str, [Channel; 4]); 3] = [
     (
         "nose",
         [
-            |s| s.tread_temp_nose_c,
-            |s| s.heat_flux_nose_w_m2 / 1e3,
-            |s| s.worn_volume_nose_cm3,
-            |s| s.wear_rate_nose_cm3_s * 1e3,
+            |s| s.legs[0].tread_temp_c,
+            |s| s.legs[0].heat_flux_w_m2 / 1e3,
+            |s| s.legs[0].worn_volume_cm3,
+            |s| s.legs[0].wear_rate_cm3_s * 1e3,
         ],
     ),
     (
         "left main",
         [
-            |s| s.tread_temp_left_c,
-            |s| s.heat_flux_left_w_m2 / 1e3,
-            |s| s.worn_volume_left_cm3,
-            |s| s.wear_rate_left_cm3_s * 1e3,
+            |s| s.legs[1].tread_temp_c,
+            |s| s.legs[1].heat_flux_w_m2 / 1e3,
+            |s| s.legs[1].worn_volume_cm3,
+            |s| s.legs[1].wear_rate_cm3_s * 1e3,
         ],
     ),
     (
         "right main",
         [
-            |s| s.tread_temp_right_c,
-            |s| s.heat_flux_right_w_m2 / 1e3,
-            |s| s.worn_volume_right_cm3,
-            |s| s.wear_rate_right_cm3_s * 1e3,
+            |s| s.legs[2].tread_temp_c,
+            |s| s.legs[2].heat_flux_w_m2 / 1e3,
+            |s| s.legs[2].worn_volume_cm3,
+            |s| s.legs[2].wear_rate_cm3_s * 1e3,
         ],
     ),
 ];

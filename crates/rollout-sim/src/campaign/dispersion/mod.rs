@@ -808,8 +808,10 @@ fn row_of(
             row.time_s = Some(s.time_s);
             row.max_locked_wheel_time_s = Some(s.max_locked_wheel_time_s);
             if let Some(t) = &s.tires {
-                row.worn_volume_left_cm3 = Some(t.left.worn_volume_m3 * CM3_PER_M3);
-                row.worn_volume_right_cm3 = Some(t.right.worn_volume_m3 * CM3_PER_M3);
+                // The study's aircraft is the reference tricycle: its `left` and `right` tires.
+                let worn_cm3 = |leg| t.get(leg).map(|w| w.worn_volume_m3 * CM3_PER_M3);
+                row.worn_volume_left_cm3 = worn_cm3("left");
+                row.worn_volume_right_cm3 = worn_cm3("right");
             }
         }
         Err(e) => {
