@@ -7,7 +7,7 @@
 //! `left` and `right` main legs (braked by the `left` and `right` channels, Magic Formula).
 
 use crate::error::ScenarioError;
-use rollout_gear::{GearError, GearLegParams};
+use rollout_gear::GearLegParams;
 use rollout_tire::{
     ContactInput, Dugoff, MagicFormula, NoseCornering, Surface, TireError, TireForces, TireModel,
 };
@@ -49,7 +49,11 @@ pub enum TireModelParams {
 
 impl TireModelParams {
     /// Checks the coefficients; `path` is the field path of the model (an out-of-range
-    /// coefficient is named `path.<model>.<field>`, e.g. `…tire_model.dry.longitudinal.b`).
+    /// coefficient is named `path.<field>`, e.g. `…tire_model.dry.longitudinal.b`).
+    ///
+    /// A coefficient outside its range is a [`ScenarioError::OutOfRange`] with that path (the
+    /// form every range check of a scenario takes); any other error of the tire crate is a
+    /// [`ScenarioError::Component`] keeping the [`TireError`] as its source.
     pub fn validate(&self, path: &str) -> Result<(), ScenarioError> {
         let r = match self {
             Self::MagicFormula(m) => m.validate(),
@@ -63,7 +67,7 @@ impl TireModelParams {
                 min,
                 max,
             } => ScenarioError::out_of_range(format!("{path}.{name}"), value, min, max),
-            other => ScenarioError::invalid(path, other.to_string()),
+            other => ScenarioError::component(path, other),
         })
     }
 }
@@ -181,18 +185,6 @@ pub fn reference_brake_channels() -> Vec<BrakeChannelSettings> {
     ]
 }
 
-fn gear_error(path: &str, e: GearError) -> ScenarioError {
-    match e {
-        GearError::OutOfRange {
-            name,
-            value,
-            min,
-            max,
-        } => ScenarioError::out_of_range(format!("{path}.{name}"), value, min, max),
-        other => ScenarioError::invalid(path, other.to_string()),
-    }
-}
-
 fn valid_name(name: &str) -> bool {
     (1..=32).contains(&name.len())
         && name
@@ -246,9 +238,10 @@ pub(crate) fn validate_gear(
                 format!("{:?} must be unique, 1 to 32 of a-z, 0-9, _", leg.name),
             ));
         }
+        // The gear crate's error, typed, at `aircraft.gear[i].params.<field>`.
         leg.params
             .validate()
-            .map_err(|e| gear_error(&format!("{p}.params"), e))?;
+            .map_err(|e| ScenarioError::component(&format!("{p}.params"), e))?;
         leg.tire_model.validate(&format!("{p}.tire_model"))?;
         if let Some(b) = &leg.brake {
             if !channels.iter().any(|c| &c.name == b) {

@@ -207,3 +207,36 @@ fn a_bad_tire_coefficient_or_brake_name_is_refused_with_its_path() {
         "{r:?}"
     );
 }
+
+/// A gear leg's or a tire model's own error reaches the caller typed: a
+/// [`ScenarioError::Component`] with the full field path and the component crate's error as
+/// its source (not flattened to text).
+#[test]
+fn gear_and_tire_errors_keep_the_component_error_as_their_source() {
+    use rollout_sim::ComponentError;
+    use std::error::Error as _;
+    let mut s = Scenario::default_scenario();
+    s.aircraft.gear[2].params.tire.stiffness_n_m = -1.0;
+    let r = s.validate();
+    assert!(
+        matches!(&r, Err(ScenarioError::Component { path, source: ComponentError::Gear(
+            rollout_gear::GearError::NotPositive { name, value }) })
+            if path == "aircraft.gear[2].params.tire.stiffness_n_m"
+                && *name == "tire.stiffness_n_m" && value.to_bits() == (-1.0f64).to_bits()),
+        "{r:?}"
+    );
+    let e = r.unwrap_err();
+    assert!(e.source().is_some(), "{e}");
+
+    let mut s = Scenario::default_scenario();
+    if let TireModelParams::MagicFormula(mf) = &mut s.aircraft.gear[1].tire_model {
+        mf.wet.lateral.d = f64::NAN;
+    }
+    let r = s.validate();
+    assert!(
+        matches!(&r, Err(ScenarioError::Component { path, source: ComponentError::Tire(
+            rollout_tire::TireError::NotFinite { .. }) })
+            if path == "aircraft.gear[1].tire_model.wet.lateral.d"),
+        "{r:?}"
+    );
+}
