@@ -419,33 +419,38 @@ where
         if self.outcome.terminal.is_some() {
             return Ok(false);
         }
-        let contacts: Vec<ContactSnapshot<'_>> = self
-            .outcome
-            .legs
-            .iter()
-            .enumerate()
-            .map(|(i, leg)| {
-                let c = &out.contacts[i];
-                ContactSnapshot {
-                    name: &leg.name,
-                    main_gear: leg.main_gear,
-                    lateral_runway_m: c.contact_runway_m.y,
-                    load_n: c.load_n,
-                    stroke_m: c.stroke_m,
-                    max_stroke_m: leg.max_stroke_m,
-                    limit_load_n: leg.limit_load_n,
-                }
-            })
-            .collect();
+        // Fixed capacity over MAX_LEGS: no allocation per controller period.
+        let empty = ContactSnapshot {
+            name: "",
+            main_gear: false,
+            lateral_runway_m: 0.0,
+            load_n: 0.0,
+            stroke_m: 0.0,
+            max_stroke_m: 0.0,
+            limit_load_n: 0.0,
+        };
+        let mut contacts = [empty; MAX_LEGS];
+        let n = self.outcome.legs.len();
+        for (i, (leg, slot)) in self.outcome.legs.iter().zip(&mut contacts).enumerate() {
+            let c = &out.contacts[i];
+            *slot = ContactSnapshot {
+                name: &leg.name,
+                main_gear: leg.main_gear,
+                lateral_runway_m: c.contact_runway_m.y,
+                load_n: c.load_n,
+                stroke_m: c.stroke_m,
+                max_stroke_m: leg.max_stroke_m,
+                limit_load_n: leg.limit_load_n,
+            };
+        }
         let body = &self.state.body;
         let snapshot = OutcomeSnapshot {
             time_s: t,
             heading_rad: body.euler_rad.z,
             bank_rad: body.euler_rad.x,
-            contacts: &contacts,
+            contacts: &contacts[..n],
         };
         let tripped = self.outcome.monitor.update(&snapshot);
-        drop(contacts);
         let Some(e) = tripped else {
             return Ok(false);
         };
