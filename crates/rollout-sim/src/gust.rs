@@ -28,6 +28,22 @@ pub enum GustSide {
 }
 
 impl GustSide {
+    /// The side as data files spell it (kebab case, as every enum in the CSV files):
+    /// `from-left`, `from-right`. The scenario (RON) keeps the variant names.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::FromLeft => "from-left",
+            Self::FromRight => "from-right",
+        }
+    }
+
+    /// The side named `name` ([`name`](Self::name)), if it is one.
+    pub fn from_name(name: &str) -> Option<Self> {
+        [Self::FromLeft, Self::FromRight]
+            .into_iter()
+            .find(|s| s.name() == name)
+    }
+
     /// +1 for [`FromLeft`](Self::FromLeft), −1 for [`FromRight`](Self::FromRight).
     pub fn sign(self) -> f64 {
         match self {

@@ -212,7 +212,9 @@ pub struct TireWear {
     pub peak_surface_time_s: f64,
     /// Peak bulk tread temperature, °C.
     pub peak_bulk_temp_c: f64,
-    /// Worn volume, m³.
+    /// Worn volume, m³. JSON: `worn_volume_cm3`, in cm³ (volumes in the output files are in
+    /// cm³, as in the CSV files: docs/user-guide.md, "Data files").
+    #[serde(rename = "worn_volume_cm3", serialize_with = "cm3_of_m3")]
     pub worn_volume_m3: f64,
     /// Flat-spot depth from locked-wheel skids, m.
     pub flat_spot_depth_m: f64,
@@ -225,6 +227,11 @@ pub struct TireWear {
     /// Worn volume as a fraction of the tire's critical volume (tread down to the groove
     /// bottoms), \[-\].
     pub worn_fraction_of_critical: f64,
+}
+
+/// Serialises a volume held in m³ as cm³.
+fn cm3_of_m3<S: serde::Serializer>(m3: &f64, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_f64(m3 * CM3_PER_M3)
 }
 
 /// Running peaks of the treads, per leg (updated after every step).

@@ -75,7 +75,7 @@ fn run_json_has_the_per_tire_heat_and_wear() {
         let t = &v["tires"][tire];
         for key in [
             "peak_surface_temp_c",
-            "worn_volume_m3",
+            "worn_volume_cm3",
             "flat_spot_depth_m",
             "friction_work_j",
             "heat_into_tire_j",
@@ -89,6 +89,16 @@ fn run_json_has_the_per_tire_heat_and_wear() {
     assert!((w / 24_000.0 - 1.0).abs() < 0.03, "{w} J");
     let csv = std::fs::read_to_string(dir.join("o").join("time_history.csv")).unwrap();
     let header = csv.lines().next().unwrap();
+    // One volume unit: the summary's worn volume is the history's last one, both in cm³.
+    let last: Vec<&str> = csv.lines().last().unwrap().split(',').collect();
+    let column = header.split(',').position(|c| c == "worn_volume_left_cm3");
+    let history_cm3: f64 = last[column.expect("worn_volume_left_cm3")].parse().unwrap();
+    let summary_cm3 = v["tires"]["left"]["worn_volume_cm3"].as_f64().unwrap();
+    assert_eq!(
+        summary_cm3.to_bits(),
+        history_cm3.to_bits(),
+        "{summary_cm3} vs {history_cm3}"
+    );
     for col in [
         "tread_temp_left_c",
         "heat_flux_right_w_m2",

@@ -3,7 +3,7 @@
 //! single-thread run give byte-identical rows and summaries; the Parquet file reads back with
 //! its schema, units and row count; bad input is rejected naming the field.
 
-use crate::common::{rollout, stderr, stdout, temp_dir};
+use crate::common::{check_csv_files, rollout, stderr, stdout, temp_dir};
 use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
 use rollout_sim::campaign::dispersion::{DispersionSpec, StudySummary, COLUMN_UNITS};
 use std::path::{Path, PathBuf};
@@ -139,6 +139,8 @@ fn unsharded_sharded_killed_and_single_thread_runs_are_identical() {
         !d("shard-1").join("summary.json").exists(),
         "killed shard left no summary"
     );
+    // The checkpoints on disk are data files like every other CSV the CLI writes.
+    assert!(check_csv_files(&d("shard-1").join("checkpoints")) >= 1);
     let log = run_ok(&[
         "campaign",
         "dispersion",
@@ -212,6 +214,15 @@ fn unsharded_sharded_killed_and_single_thread_runs_are_identical() {
     let sweep = summary.sweep.expect("swept");
     assert_eq!(sweep.values.len(), 2);
     assert!(sweep.values.iter().all(|v| v.all.samples == 64));
+
+    // samples.csv and convergence.csv, unsharded and merged: the data-file conventions
+    // (header, full precision, empty cells, enums spelt as in JSON).
+    assert_eq!(check_csv_files(&d("whole")), 2);
+    assert_eq!(check_csv_files(&d("merged")), 2);
+    assert!(
+        text.contains(",from-left,") && text.contains(",from-right,"),
+        "crosswind sides"
+    );
 
     check_parquet(&d("merged").join("samples.parquet"));
     for svg in ["convergence.svg", "outcomes.svg", "p_exit.svg"] {

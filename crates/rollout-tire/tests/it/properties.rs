@@ -109,6 +109,8 @@ proptest! {
         }
     }
 
+    // Exact equality is the claim: the independent combination is the pure curve itself.
+    #[allow(clippy::float_cmp)]
     #[test]
     fn independent_combination_is_the_pure_slip_curves_each_bounded_by_its_peak(
         surface in surface(), load in 0.0..=MAX_LOAD_N, l in slip_ratio(), deg in slip_angle_deg(),

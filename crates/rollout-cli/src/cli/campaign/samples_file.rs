@@ -80,7 +80,7 @@ fn columns() -> [(&'static str, Column); 26] {
         ("crosswind_m_s", F64(|r| Some(r.crosswind_m_s))),
         (
             "crosswind_from",
-            Str(|r| r.crosswind_from.as_ref().map(label)),
+            Str(|r| r.crosswind_from.map(|side| side.name().to_owned())),
         ),
         ("gust_shape", Str(|r| Some(label(&r.gust_shape)))),
         (

@@ -690,7 +690,8 @@ pub struct SampleRow {
     pub lateral_offset_m: f64,
     /// Crosswind amplitude, m/s (0 in calm air).
     pub crosswind_m_s: f64,
-    /// Crosswind side (empty in calm air).
+    /// Crosswind side, `from-left` or `from-right` ([`GustSide::name`]; empty in calm air).
+    #[serde(with = "side_name")]
     pub crosswind_from: Option<GustSide>,
     /// Gust shape.
     pub gust_shape: GustShape,
@@ -1343,4 +1344,32 @@ pub fn convergence(
         }
     }
     out
+}
+
+/// A row's crosswind side as the data files spell it ([`GustSide::name`]: `from-left`,
+/// `from-right`), read back from the same text.
+mod side_name {
+    use crate::gust::GustSide;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub(super) fn serialize<S: Serializer>(v: &Option<GustSide>, s: S) -> Result<S::Ok, S::Error> {
+        match v {
+            Some(side) => s.serialize_some(side.name()),
+            None => s.serialize_none(),
+        }
+    }
+
+    pub(super) fn deserialize<'de, D: Deserializer<'de>>(
+        d: D,
+    ) -> Result<Option<GustSide>, D::Error> {
+        match Option::<String>::deserialize(d)? {
+            None => Ok(None),
+            Some(text) if text.is_empty() => Ok(None),
+            Some(text) => GustSide::from_name(&text).map(Some).ok_or_else(|| {
+                serde::de::Error::custom(format!(
+                    "crosswind_from {text:?} is not `from-left` or `from-right`"
+                ))
+            }),
+        }
+    }
 }
