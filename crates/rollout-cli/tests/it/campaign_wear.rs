@@ -107,6 +107,7 @@ fn run_json_has_the_per_tire_heat_and_wear() {
     ] {
         assert!(header.split(',').any(|c| c == col), "{col} missing");
     }
+    assert_eq!(crate::common::check_csv_files(&dir.join("o")), 1);
     for f in [
         "tread_temperatures.svg",
         "heat_flux.svg",

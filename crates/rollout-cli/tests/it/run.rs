@@ -288,5 +288,18 @@ fn example_layouts_run_with_json() {
         assert_eq!(v["scenario"], name, "{v}");
         assert_eq!(v["stop_reason"], "taxi-speed", "{v}");
         assert!(v["max_lateral_m"].as_f64().unwrap() < 1.0, "{v}");
+        // The time history, one column set per leg, follows the data-file conventions.
+        assert_eq!(crate::common::check_csv_files(&out), 1);
+        let csv = std::fs::read_to_string(out.join("time_history.csv")).unwrap();
+        let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+        let scenario =
+            rollout_sim::Scenario::from_ron(&std::fs::read_to_string(&file).unwrap()).unwrap();
+        for leg in &scenario.aircraft.gear {
+            let column = format!("load_{}_n", leg.name);
+            assert!(header.contains(&column.as_str()), "{name}: {column}");
+        }
+        // And the summary has one tire per leg.
+        let tires = v["tires"].as_object().expect("tires");
+        assert_eq!(tires.len(), scenario.aircraft.gear.len(), "{name}");
     }
 }
