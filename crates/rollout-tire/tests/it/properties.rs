@@ -109,7 +109,7 @@ proptest! {
         }
     }
 
-    // Exact equality: the same operations on the same inputs.
+    // Exact equality is the claim: the independent combination is the pure curve itself.
     #[allow(clippy::float_cmp)]
     #[test]
     fn independent_combination_is_the_pure_slip_curves_each_bounded_by_its_peak(
