@@ -203,13 +203,28 @@ fn unsharded_sharded_killed_and_single_thread_runs_are_identical() {
         .expect("column");
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     assert_eq!(rows.len(), RUNS);
-    let exits = rows.iter().filter(|r| r[exit_col] == "true").count() as f64;
-    let p = summary.p_corridor_exit;
-    assert!(
-        (p.estimate - exits / RUNS as f64).abs() < 1e-12,
-        "{} vs {exits}/{RUNS}",
-        p.estimate
-    );
+    let sweep_col = header
+        .iter()
+        .position(|h| *h == "sweep_value")
+        .expect("column");
+    // A swept study has no pooled probability (its values share their draws); each swept
+    // value's estimate is its share of exits in samples.csv.
+    assert_eq!(summary.p_corridor_exit, None);
+    assert_eq!(summary.p_terminal, None);
+    for v in &summary.sweep.as_ref().expect("swept").values {
+        let at: Vec<&Vec<&str>> = rows
+            .iter()
+            .filter(|r| r[sweep_col].parse::<f64>().ok() == Some(v.value))
+            .collect();
+        assert_eq!(at.len(), 64);
+        let exits = at.iter().filter(|r| r[exit_col] == "true").count() as f64;
+        let p = v.all.p_corridor_exit;
+        assert!(
+            (p.estimate - exits / 64.0).abs() < 1e-12,
+            "{} vs {exits}/64",
+            p.estimate
+        );
+    }
     assert_eq!(summary.samples, 64);
     let sweep = summary.sweep.expect("swept");
     assert_eq!(sweep.values.len(), 2);

@@ -315,7 +315,7 @@ fn a_deterministic_study_gives_zero_or_one_with_the_wilson_interval_of_its_count
     let samples: Vec<u64> = (0..n).collect();
     let rows = assemble(&s, &samples, run_samples(&s, &base, &samples, &|| {})).expect("complete");
     let summary = summarize(&s, &study_hash(&s, &base), &rows);
-    let p = summary.p_corridor_exit;
+    let p = summary.p_corridor_exit.expect("not swept");
     assert!(
         p.estimate == 0.0 || p.estimate == 1.0,
         "estimate {}",
@@ -327,7 +327,7 @@ fn a_deterministic_study_gives_zero_or_one_with_the_wilson_interval_of_its_count
     // 1.0 m) and is cut by the time cap before it stops.
     assert_eq!(p.estimate, 1.0);
     assert_eq!(summary.outcome_counts[&Outcome::TimeCap], n);
-    assert_eq!(summary.p_terminal.estimate, 0.0);
+    assert_eq!(summary.p_terminal.expect("not swept").estimate, 0.0);
     assert!(rows
         .iter()
         .all(|r| r.max_lateral_m == rows[0].max_lateral_m));
@@ -363,7 +363,7 @@ fn a_drawn_scenario_outside_its_range_is_a_failed_row_not_an_error() {
             .is_some_and(|e| e.contains("stop.time_cap_s"))));
     let summary = summarize(&s, "h", &failed);
     assert_eq!(summary.outcome_counts[&Outcome::Failed], 2);
-    assert_eq!(summary.p_corridor_exit, Proportion::of(0, 0));
+    assert_eq!(summary.p_corridor_exit, Some(Proportion::of(0, 0)));
 }
 
 #[test]

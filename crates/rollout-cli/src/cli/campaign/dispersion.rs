@@ -369,8 +369,10 @@ fn print_summary(spec: &DispersionSpec, s: &StudySummary) {
         .collect();
     println!("outcomes: {}", counts.join(", "));
     let Some(sweep) = &s.sweep else {
-        println!("P(corridor exit) {}", interval(&s.p_corridor_exit));
-        println!("P(terminal)      {}", interval(&s.p_terminal));
+        if let (Some(exit), Some(terminal)) = (&s.p_corridor_exit, &s.p_terminal) {
+            println!("P(corridor exit) {}", interval(exit));
+            println!("P(terminal)      {}", interval(terminal));
+        }
         return;
     };
     let unit = sweep.parameter.unit();

@@ -1181,11 +1181,13 @@ pub struct StudySummary {
     pub runs: u64,
     /// Outcome counts over every run (all swept values pooled).
     pub outcome_counts: BTreeMap<Outcome, u64>,
-    /// P(corridor exit) over every run (all swept values pooled).
-    pub p_corridor_exit: Proportion,
-    /// P(terminal outcome) over every run (all swept values pooled).
-    pub p_terminal: Proportion,
-    /// The same per runway condition.
+    /// P(corridor exit) over the runs, with its Wilson interval; `None` (JSON `null`) for a
+    /// swept study, whose swept values share their draws (common random numbers), so a pooled
+    /// interval would count each landing several times: use [`SweepSummary::values`].
+    pub p_corridor_exit: Option<Proportion>,
+    /// P(terminal outcome), likewise (`None` for a swept study).
+    pub p_terminal: Option<Proportion>,
+    /// The same per runway condition (empty for a swept study: see `p_corridor_exit`).
     pub by_runway: BTreeMap<String, GroupSummary>,
     /// Metric distributions over the roll-outs (stopped or time-cap).
     pub metrics: BTreeMap<String, MetricStats>,
@@ -1281,9 +1283,13 @@ pub fn summarize(spec: &DispersionSpec, hash: &str, rows: &[SampleRow]) -> Study
             .len() as u64,
         runs: rows.len() as u64,
         outcome_counts: pooled.outcome_counts,
-        p_corridor_exit: pooled.p_corridor_exit,
-        p_terminal: pooled.p_terminal,
-        by_runway: by_runway(&all),
+        p_corridor_exit: spec.sweep.is_none().then_some(pooled.p_corridor_exit),
+        p_terminal: spec.sweep.is_none().then_some(pooled.p_terminal),
+        by_runway: if spec.sweep.is_none() {
+            by_runway(&all)
+        } else {
+            BTreeMap::new()
+        },
         metrics: metric_stats(&all),
         sweep,
     }
