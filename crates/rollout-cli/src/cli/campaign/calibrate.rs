@@ -8,9 +8,11 @@
 //!   constraints, priced so a violating set is never better than a complying one.
 //! - **Search**: the parameters on their unit scale ([`Calibration::to_unit`]); the simplex
 //!   moves freely and each coordinate is folded back into [0, 1] (a reflection at the bounds:
-//!   continuous, no penalty). Start 0 is the embedded set (a warm start); the others are a
-//!   Latin hypercube drawn from the seed, alternating the two nose-wheel modes (the discrete
-//!   parameter). The starts run in parallel; the best is then polished by a second, smaller
+//!   continuous, no penalty). Start 0 is the documented uncalibrated point
+//!   ([`Calibration::uncalibrated`]: docs/model.md's defaults, the reference gains, a constant
+//!   schedule), never the set being replaced, so the command writes the same set on any
+//!   checkout; the others are a Latin hypercube drawn from the seed, alternating the two
+//!   nose-wheel modes (the discrete parameter). The starts run in parallel; the best is then polished by a second, smaller
 //!   simplex. Every step is deterministic for a seed and independent of the thread count.
 //! - **Identifiability**: sensitivities and correlations at the optimum
 //!   ([`rollout_sim::calibration::identifiability`]).
@@ -36,7 +38,7 @@ pub const DEFAULT_STARTS: usize = 20;
 /// Default Nelder–Mead iterations per start.
 pub const DEFAULT_ITERATIONS: u64 = 12;
 /// Default Nelder–Mead iterations of the polish from the best start.
-pub const DEFAULT_POLISH_ITERATIONS: u64 = 40;
+pub const DEFAULT_POLISH_ITERATIONS: u64 = 100;
 /// Default seed of the start points.
 pub const DEFAULT_SEED: u64 = 1;
 /// Edge of the initial simplex of each start, on the unit scale \[E\] (a sixth of each range:
@@ -98,10 +100,10 @@ pub struct Start {
     pub nose_wheel: NoseWheelMode,
 }
 
-/// The start points: the warm start first, then a Latin hypercube of `n − 1` points drawn
+/// The start points: `first` (the uncalibrated point in the command), then a Latin hypercube of `n − 1` points drawn
 /// from `seed` (each coordinate's strata shuffled independently), alternating the nose-wheel
 /// mode.
-pub fn start_points(warm: &Calibration, n: usize, seed: u64) -> Vec<Start> {
+pub fn start_points(first: &Calibration, n: usize, seed: u64) -> Vec<Start> {
     let mut rng = SplitMix64(seed);
     let m = n.saturating_sub(1);
     let mut columns: Vec<Vec<f64>> = Vec::with_capacity(PARAMETER_COUNT);
@@ -120,8 +122,8 @@ pub fn start_points(warm: &Calibration, n: usize, seed: u64) -> Vec<Start> {
         );
     }
     let mut starts = vec![Start {
-        point: warm.to_unit(),
-        nose_wheel: warm.nose_wheel,
+        point: first.to_unit(),
+        nose_wheel: first.nose_wheel,
     }];
     for (s, _) in columns[0].iter().enumerate() {
         starts.push(Start {
@@ -175,7 +177,7 @@ impl CostFunction for Problem<'_> {
 /// What one start found.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StartResult {
-    /// Index of the start (0 = warm start).
+    /// Index of the start (0 = the uncalibrated point).
     pub index: usize,
     /// The start.
     pub start: Start,
@@ -310,8 +312,7 @@ pub fn calibrate(ctx: &Context, settings: Settings) -> Result<(), CliError> {
         )));
     }
     let set = settings.set;
-    let warm = set.calibration();
-    let starts = start_points(&warm, settings.starts, settings.seed);
+    let starts = start_points(&Calibration::uncalibrated(), settings.starts, settings.seed);
     // Nelder–Mead uses 1 to n + 2 evaluations per iteration; the estimate counts about two.
     let per_start = PARAMETER_COUNT as u64 + 2 + 2 * settings.iterations;
     let estimate = settings.starts as u64 * per_start
@@ -431,7 +432,7 @@ fn report_markdown(
     let _ = writeln!(o, "# Calibration of the `{set}` model set\n");
     let _ = writeln!(
         o,
-        "Written by `{}`: {} starts (start 0 the previous set, the others a Latin hypercube from the seed, alternating the nose-wheel mode), {} Nelder–Mead iterations each, then {} iterations polishing the best; {} objective evaluations in all, each 15 simulated roll-outs. The search is deterministic for the seed and independent of the thread count.\n",
+        "Written by `{}`: {} starts (start 0 the uncalibrated defaults of docs/model.md, the others a Latin hypercube from the seed, alternating the nose-wheel mode), {} Nelder–Mead iterations each, then {} iterations polishing the best; {} objective evaluations in all, each 15 simulated roll-outs. The search is deterministic for the seed and independent of the thread count.\n",
         settings.command_line(),
         settings.starts,
         settings.iterations,
