@@ -63,11 +63,12 @@ mod verification;
 
 pub use error::LifeError;
 pub use jet::{
-    incidents, jet_life, simulate_conditions, BandCoverage, CheckRow, ConditionIncidents,
-    ConditionSummary, FilterTuning, Incident, IncidentReport, IncidentRul, LifeConfig, LifeReport,
-    OperatorRul, OutcomeCount, RulFigures, SequencePoint, DEFAULT_CHECKS_EVERY,
-    DEFAULT_COVERAGE_HISTORIES, DEFAULT_GAUGE_NOISE_M, DEFAULT_MONTE_CARLO_SAMPLES, DEFAULT_SEED,
-    DEFAULT_TIRE_LIVES, METRIC_ALPHA, METRIC_LAMBDA, RUL_BAND_LEVEL, SENSOR_SEED_OFFSET,
+    condition_scenarios, incidents, jet_life, simulate_conditions, simulate_each, BandCoverage,
+    CheckRow, ConditionIncidents, ConditionSummary, FilterTuning, Incident, IncidentReport,
+    IncidentRul, LifeConfig, LifeReport, OperatorRul, OutcomeCount, RulFigures, SequencePoint,
+    DEFAULT_CHECKS_EVERY, DEFAULT_COVERAGE_HISTORIES, DEFAULT_GAUGE_NOISE_M,
+    DEFAULT_MONTE_CARLO_SAMPLES, DEFAULT_SEED, DEFAULT_TIRE_LIVES, METRIC_ALPHA, METRIC_LAMBDA,
+    RUL_BAND_LEVEL, SENSOR_SEED_OFFSET,
 };
 pub use landing::{
     main_gear_geometry, physical_worn_volume_m3, simulate_landing, LandingOutcome, LandingSensors,
@@ -82,4 +83,6 @@ pub use scenarios::{
     FLIGHT_DATA_RATE_HZ, GUST_AMPLITUDE_REL_STD, LIFE_CONDITIONS, STEERING_FAILURE_LATENCY_S,
     TOUCHDOWN_SPEED_STD_M_S,
 };
-pub use verification::{phm_error_bound_pct, verify_phm, PhmVerificationRow, PHM_ERROR_BOUND_PCT};
+pub use verification::{
+    phm_error_bound_pct, verify_phm, verify_phm_landings, PhmVerificationRow, PHM_ERROR_BOUND_PCT,
+};

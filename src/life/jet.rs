@@ -13,7 +13,7 @@ use crate::phm::{
     WearDistribution, DEFAULT_BAND_LEVELS, DEFAULT_MAX_LANDINGS, DEFAULT_RATE_DRIFT_REL,
     DEFAULT_RATE_REL_STD,
 };
-use crate::sim::{IntegrationMethod, Outcome, OutcomeDetail};
+use crate::sim::{IntegrationMethod, Outcome, OutcomeDetail, Scenario};
 use crate::wear::TreadParams;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -201,6 +201,16 @@ pub fn simulate_conditions(
     config: &LifeConfig,
     progress: &(dyn Fn(&LandingOutcome) + Sync),
 ) -> Result<Vec<LandingOutcome>, LifeError> {
+    let jobs = condition_scenarios(config)?;
+    simulate_each(config, &jobs, progress).into_iter().collect()
+}
+
+/// The landings [`simulate_conditions`] simulates, in its order: per condition class of
+/// [`LIFE_CONDITIONS`], the nominal scenario then the dispersed ones, with the configuration's
+/// integrator. The configuration is validated first.
+pub fn condition_scenarios(
+    config: &LifeConfig,
+) -> Result<Vec<(LandingCondition, Scenario)>, LifeError> {
     config.validate()?;
     let mut jobs = Vec::with_capacity(config.simulation_count());
     for (stream, condition) in LIFE_CONDITIONS.iter().enumerate() {
@@ -208,6 +218,18 @@ pub fn simulate_conditions(
             jobs.push((*condition, s.with_integrator(config.integrator)));
         }
     }
+    Ok(jobs)
+}
+
+/// Simulates the landings `jobs` in parallel (each with its own sensor-noise seed, from the
+/// configuration's seed and the landing's position) and returns each landing's own result, in
+/// order: one landing's failure does not stop the others. `progress` is called once per
+/// landing that simulated, from the worker threads.
+pub fn simulate_each(
+    config: &LifeConfig,
+    jobs: &[(LandingCondition, Scenario)],
+    progress: &(dyn Fn(&LandingOutcome) + Sync),
+) -> Vec<Result<LandingOutcome, LifeError>> {
     let phm = PhmModel::reference();
     jobs.par_iter()
         .enumerate()

@@ -3,7 +3,9 @@
 
 use super::landing::LandingOutcome;
 use super::recorder::{LEFT, RIGHT};
+use super::LifeError;
 use crate::phm::LandingCondition;
+use crate::sim::{Outcome, Scenario, SimError};
 use serde::Serialize;
 
 /// Bound of the PHM error per scenario and main tire, % (`docs/phm.md`, "Jet life"): the
@@ -47,6 +49,11 @@ pub struct PhmVerificationRow {
     pub phm_peak_slip_angle_rad: f64,
     /// (V_PHM − V_sim)/V_sim·100, % (NaN if the simulation wore nothing).
     pub error_pct: f64,
+    /// How the landing ended (docs/model.md §9.1); `failed`: its simulation failed (every
+    /// figure NaN, the error in [`error`](Self::error)).
+    pub outcome: Outcome,
+    /// The error of a failed landing's simulation (`None` otherwise).
+    pub error: Option<String>,
 }
 
 impl PhmVerificationRow {
@@ -81,8 +88,50 @@ pub fn verify_phm(landings: &[LandingOutcome]) -> Vec<PhmVerificationRow> {
                 phm_lateral_share: est.lateral_share(),
                 phm_peak_slip_angle_rad: est.peak_slip_angle_rad,
                 error_pct,
+                outcome: l.outcome,
+                error: None,
             });
         }
     }
     rows
+}
+
+/// The C6 rows of landings simulated one by one ([`simulate_each`](super::simulate_each) of
+/// `jobs`): two per landing (left, right), in landing order. A landing whose simulation failed
+/// (numerical blow-up, energy audit) gives two rows with outcome `failed`, its error and NaN
+/// figures instead of ending the campaign; an invalid scenario or a PHM error is still an
+/// error.
+pub fn verify_phm_landings(
+    jobs: &[(LandingCondition, Scenario)],
+    results: Vec<Result<LandingOutcome, LifeError>>,
+) -> Result<Vec<PhmVerificationRow>, LifeError> {
+    let mut rows = Vec::with_capacity(2 * results.len());
+    for ((condition, scenario), result) in jobs.iter().zip(results) {
+        match result {
+            Ok(landing) => rows.extend(verify_phm(std::slice::from_ref(&landing))),
+            Err(LifeError::Simulation { source, .. })
+                if !matches!(source, SimError::Scenario(_)) =>
+            {
+                let nan = f64::NAN;
+                for tire in [LEFT, RIGHT] {
+                    rows.push(PhmVerificationRow {
+                        condition: *condition,
+                        scenario: scenario.name.clone(),
+                        tire,
+                        stopped: false,
+                        simulated_worn_m3: nan,
+                        phm_worn_m3: nan,
+                        phm_friction_work_j: nan,
+                        phm_lateral_share: nan,
+                        phm_peak_slip_angle_rad: nan,
+                        error_pct: nan,
+                        outcome: Outcome::Failed,
+                        error: Some(source.to_string()),
+                    });
+                }
+            }
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(rows)
 }

@@ -251,22 +251,53 @@ pub struct WearRun {
     pub summary: Summary,
     /// Per tire heat and wear (the summary's).
     pub tires: PerTire<TireWear>,
-    /// Every step for the first [`FINE_WINDOW_S`], then [`COARSE_RATE_HZ`].
+    /// Every step for the first [`FINE_WINDOW_S`], then [`COARSE_RATE_HZ`] (up to the failure
+    /// of a failed run).
     pub history: Vec<Sample>,
+    /// Why the run failed (numerical blow-up, energy audit), if it did: the campaign goes on
+    /// and the run's tires are rows with outcome `failed` (its summary is
+    /// [`Summary::failed`], its tire figures NaN).
+    pub error: Option<SimError>,
 }
 
-/// Runs one C5 case.
+/// Runs one C5 case. A run that fails (numerical blow-up, energy audit) comes back as a
+/// [`WearRun`] with its error (a [`Summary::failed`] summary and NaN tire figures, one per
+/// leg) instead of ending the campaign; an invalid scenario is still an error (bad input, not
+/// a result).
 pub fn run_case(base: &Scenario, case: WearCase) -> Result<WearRun, SimError> {
     let s = scenario(base, case);
     let mut rec = TwoRateRecorder::new(FINE_WINDOW_S, COARSE_RATE_HZ);
-    let (summary, _) = simulate_scenario_observed(&s, &mut rec)?;
-    // The scenario has the tread model on, so the summary has its tire metrics.
-    let tires = summary.tires.clone().unwrap_or_default();
+    let (summary, tires, error) = match simulate_scenario_observed(&s, &mut rec) {
+        Ok((summary, _)) => {
+            // The scenario has the tread model on, so the summary has its tire metrics.
+            let tires = summary.tires.clone().unwrap_or_default();
+            (summary, tires, None)
+        }
+        Err(e @ SimError::Scenario(_)) => return Err(e),
+        Err(e) => {
+            let nan = f64::NAN;
+            let unknown = TireWear {
+                peak_surface_temp_c: nan,
+                peak_surface_time_s: nan,
+                peak_bulk_temp_c: nan,
+                worn_volume_m3: nan,
+                flat_spot_depth_m: nan,
+                friction_work_j: nan,
+                heat_into_tire_j: nan,
+                sliding_distance_m: nan,
+                worn_fraction_of_critical: nan,
+            };
+            let legs = s.aircraft.gear.iter();
+            let tires = PerTire::from_entries(legs.map(|l| (l.name.clone(), unknown)).collect());
+            (Summary::failed(&s.name, &e), tires, Some(e))
+        }
+    };
     Ok(WearRun {
         case,
         summary,
         tires,
         history: rec.into_samples(),
+        error,
     })
 }
 
@@ -311,8 +342,10 @@ pub struct WearRow {
     /// Time the wheel spent locked (braked wheels; 0 for an unbraked one), s.
     pub locked_time_s: f64,
     /// How the run ended (docs/model.md §9.1); the tire's figures of a terminal run end at the
-    /// event and are not a roll-out's.
+    /// event and are not a roll-out's; `failed`: the simulation failed (figures NaN).
     pub outcome: Outcome,
+    /// The error of a failed run (`None` otherwise).
+    pub error: Option<String>,
 }
 
 impl WearRow {
@@ -375,8 +408,12 @@ pub fn rows(runs: &[WearRun]) -> Vec<WearRow> {
                 heat_into_tire_kj: w.heat_into_tire_j * KJ_PER_J,
                 sliding_distance_m: w.sliding_distance_m,
                 worn_percent_of_critical: 100.0 * w.worn_fraction_of_critical,
-                locked_time_s: locked.get(tire).copied().unwrap_or(0.0),
+                locked_time_s: match &r.error {
+                    Some(_) => f64::NAN,
+                    None => locked.get(tire).copied().unwrap_or(0.0),
+                },
                 outcome: r.summary.outcome,
+                error: r.error.as_ref().map(ToString::to_string),
             })
         })
         .collect()

@@ -11,21 +11,28 @@ use crate::cli::stdout::{out, outln};
 use crate::cli::table::Table;
 use crate::cli::CliError;
 use rollout::life::{
-    simulate_conditions, verify_phm, Dispersion, LifeConfig, PhmVerificationRow,
-    PHM_ERROR_BOUND_PCT,
+    condition_scenarios, simulate_each, verify_phm_landings, Dispersion, LifeConfig,
+    PhmVerificationRow, PHM_ERROR_BOUND_PCT,
 };
 use rollout::phm::LandingCondition;
+use rollout::sim::Outcome;
 use serde::Serialize;
 
 /// C6: PHM estimate against the physical simulation.
 pub fn phm(ctx: &Context) -> Result<(), CliError> {
     let mut config = LifeConfig::reference();
     config.dispersion = Dispersion::none();
-    let progress = Progress::new(config.simulation_count(), "phm", "landings");
-    let landings = simulate_conditions(&config, &|_| progress.inc());
+    let jobs = condition_scenarios(&config).map_err(life_error)?;
+    let progress = Progress::new(jobs.len(), "phm", "landings");
+    // One landing's failed simulation is a `failed` row, not the end of the campaign.
+    let results = simulate_each(&config, &jobs, &|_| progress.inc());
     progress.finish();
-    let landings = landings.map_err(life_error)?;
-    let rows = verify_phm(&landings);
+    let rows = verify_phm_landings(&jobs, results).map_err(life_error)?;
+    for r in rows.iter().filter(|r| r.tire == rows[0].tire) {
+        if let Some(e) = &r.error {
+            eprintln!("warning: landing {} failed: {e}", r.scenario);
+        }
+    }
 
     let table = phm_table(&rows);
     let mut dir = OutputDir::create(&ctx.campaign_dir("phm"))?;
@@ -53,14 +60,21 @@ struct PhmCsv<'a> {
     tire: &'a str,
     condition: LandingCondition,
     stopped: bool,
-    simulated_worn_cm3: f64,
-    phm_worn_cm3: f64,
-    error_pct: f64,
-    phm_friction_work_kj: f64,
-    phm_lateral_friction_work_kj: f64,
-    lateral_share_pct: f64,
-    phm_peak_slip_angle_deg: f64,
+    simulated_worn_cm3: Option<f64>,
+    phm_worn_cm3: Option<f64>,
+    error_pct: Option<f64>,
+    phm_friction_work_kj: Option<f64>,
+    phm_lateral_friction_work_kj: Option<f64>,
+    lateral_share_pct: Option<f64>,
+    phm_peak_slip_angle_deg: Option<f64>,
     within_bound: Option<bool>,
+    outcome: Outcome,
+    error: Option<&'a str>,
+}
+
+/// A figure, or an empty cell where there is none (a failed landing's NaN).
+fn cell(v: f64) -> Option<f64> {
+    v.is_finite().then_some(v)
 }
 
 fn phm_csv_rows(rows: &[PhmVerificationRow]) -> Vec<PhmCsv<'_>> {
@@ -70,14 +84,16 @@ fn phm_csv_rows(rows: &[PhmVerificationRow]) -> Vec<PhmCsv<'_>> {
             tire: r.tire,
             condition: r.condition,
             stopped: r.stopped,
-            simulated_worn_cm3: r.simulated_worn_m3 * 1e6,
-            phm_worn_cm3: r.phm_worn_m3 * 1e6,
-            error_pct: r.error_pct,
-            phm_friction_work_kj: r.phm_friction_work_j / 1e3,
-            phm_lateral_friction_work_kj: r.phm_lateral_share * r.phm_friction_work_j / 1e3,
-            lateral_share_pct: 100.0 * r.phm_lateral_share,
-            phm_peak_slip_angle_deg: r.phm_peak_slip_angle_rad.to_degrees(),
-            within_bound: r.within_bound(),
+            simulated_worn_cm3: cell(r.simulated_worn_m3 * 1e6),
+            phm_worn_cm3: cell(r.phm_worn_m3 * 1e6),
+            error_pct: cell(r.error_pct),
+            phm_friction_work_kj: cell(r.phm_friction_work_j / 1e3),
+            phm_lateral_friction_work_kj: cell(r.phm_lateral_share * r.phm_friction_work_j / 1e3),
+            lateral_share_pct: cell(100.0 * r.phm_lateral_share),
+            phm_peak_slip_angle_deg: cell(r.phm_peak_slip_angle_rad.to_degrees()),
+            within_bound: r.within_bound().filter(|_| r.error.is_none()),
+            outcome: r.outcome,
+            error: r.error.as_deref(),
         })
         .collect()
 }
@@ -116,6 +132,8 @@ fn phm_table(rows: &[PhmVerificationRow]) -> Table {
 }
 
 fn phm_chart(rows: &[PhmVerificationRow]) -> Result<String, CliError> {
+    // A failed landing has no figures to draw (its rows say why).
+    let rows: Vec<&PhmVerificationRow> = rows.iter().filter(|r| r.error.is_none()).collect();
     let categories: Vec<String> = rows
         .iter()
         .map(|r| format!("{} {}", r.condition, r.tire))
@@ -163,4 +181,43 @@ pub fn life(ctx: &Context) -> Result<(), CliError> {
         ctx.campaign_dir("life").display()
     )?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rollout::life::condition_scenario;
+
+    /// A landing whose energy books cannot close (the largest RK4 step, 1 ms, with a main
+    /// wheel of 0.1 kg·m², whose slip time constant, ≈ 0.2 ms, is outside RK4's stability
+    /// region) fails on the energy audit; C6 still writes its table, that landing's two tires
+    /// as rows with outcome `failed`, the error named and the figures empty.
+    #[test]
+    fn a_failed_landing_is_a_row_of_the_table() {
+        let condition = LandingCondition::DRY_CALM;
+        let mut bad = condition_scenario(condition);
+        bad.integrator.step_s = 1e-3;
+        bad.recorder.rate_hz = 1e3;
+        bad.brakes.main_wheel.inertia_kg_m2 = 0.1;
+        let jobs = vec![(condition, bad)];
+        let config = LifeConfig::reference();
+        let results = simulate_each(&config, &jobs, &|_| {});
+        let rows = verify_phm_landings(&jobs, results).expect("a failed landing is a result");
+        assert_eq!(rows.len(), 2);
+        assert!(rows.iter().all(|r| r.outcome == Outcome::Failed));
+        let csv = csv_string(&phm_csv_rows(&rows)).unwrap();
+        let mut reader = csv::Reader::from_reader(csv.as_bytes());
+        let header = reader.headers().unwrap().clone();
+        let at = |name: &str| header.iter().position(|h| h == name).unwrap();
+        let records: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
+        assert_eq!(records.len(), 2);
+        for (record, tire) in records.iter().zip(["left", "right"]) {
+            assert_eq!(&record[at("tire")], tire);
+            assert_eq!(&record[at("outcome")], Outcome::Failed.name());
+            assert!(record[at("error")].contains("energy audit"), "{record:?}");
+            assert_eq!(&record[at("simulated_worn_cm3")], "");
+            assert_eq!(&record[at("within_bound")], "");
+        }
+        assert!(phm_chart(&rows).is_ok());
+    }
 }

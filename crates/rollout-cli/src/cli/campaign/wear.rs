@@ -30,13 +30,19 @@ const FULL_SPACING_S: f64 = 1e-2;
 /// Point spacing of the full-run panels inside the first second (keeps the spin-up peak), s.
 const FULL_EARLY_SPACING_S: f64 = 1e-3;
 
-/// The full CSV table (every column of [`WearRow::COLUMNS`]).
+/// The full CSV table (every column of [`WearRow::COLUMNS`], the outcome and the error of a
+/// failed run, whose figures are empty cells).
 fn csv_table(rows: &[WearRow]) -> DataTable {
-    let mut t = DataTable::new(WearRow::COLUMNS.iter().copied().chain(["outcome"]));
+    let mut t = DataTable::new(WearRow::COLUMNS.iter().copied().chain(["outcome", "error"]));
     for r in rows {
         let mut cells: Vec<Cell> = r.labels().iter().map(|&s| Cell::from(s)).collect();
-        cells.extend(r.values().iter().map(|&v| Cell::from(v)));
+        cells.extend(
+            r.values()
+                .iter()
+                .map(|&v| Cell::from(v.is_finite().then_some(v))),
+        );
         cells.push(enum_name(&r.outcome));
+        cells.push(r.error.as_deref().map_or(Cell::Empty, Cell::from));
         t.push(cells);
     }
     t
@@ -227,6 +233,9 @@ pub fn wear(ctx: &Context) -> Result<(), CliError> {
     let runs = runs.map_err(|e| CliError::failed(format!("campaign `wear`: {e}")))?;
     let rows = c5::rows(&runs);
     let report = report_table(&rows);
+    for r in runs.iter().filter_map(|r| r.error.as_ref().map(|e| (r, e))) {
+        eprintln!("warning: run {} failed: {}", r.0.summary.scenario, r.1);
+    }
     outln!(
         "C5 — tire heat and wear per scenario (steering failure: jam at {:.0} s, stand-by after {FAILURE_LATENCY_S} s)\n{}",
         failure_time_s(&base),
@@ -289,5 +298,40 @@ fn failure_time_s(base: &Scenario) -> f64 {
     match &base.control.failure {
         rollout_sim::Failure::Steering { schedule, .. } => schedule.time_s,
         rollout_sim::Failure::None => rollout_sim::FAILURE_TIME_S,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rollout_sim::campaign::wear::{cases, run_case};
+    use rollout_sim::Outcome;
+
+    /// A run whose energy books cannot close (the largest RK4 step, 1 ms, with a main wheel of
+    /// 0.1 kg·m²: its slip time constant, ≈ 0.2 ms, is outside RK4's stability region) fails
+    /// on the energy audit; the campaign still writes its table, the run's tires as rows with
+    /// outcome `failed`, the error named and the figures empty.
+    #[test]
+    fn a_failed_run_is_a_row_of_the_table() {
+        let mut base = Scenario::default_scenario();
+        base.integrator.step_s = 1e-3;
+        base.brakes.main_wheel.inertia_kg_m2 = 0.1;
+        let run = run_case(&base, cases()[0]).expect("a failed run is a result");
+        assert!(run.error.is_some());
+        let rows = c5::rows(std::slice::from_ref(&run));
+        assert_eq!(rows.len(), base.aircraft.gear.len());
+        let csv = csv_table(&rows).to_csv().unwrap();
+        let mut reader = csv::Reader::from_reader(csv.as_bytes());
+        let header = reader.headers().unwrap().clone();
+        let at = |name: &str| header.iter().position(|h| h == name).unwrap();
+        let records: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
+        assert_eq!(records.len(), 3);
+        for (record, leg) in records.iter().zip(&base.aircraft.gear) {
+            assert_eq!(&record[at("tire")], leg.name);
+            assert_eq!(&record[at("outcome")], Outcome::Failed.name());
+            assert!(record[at("error")].contains("energy audit"), "{record:?}");
+            assert_eq!(&record[at("worn_volume_cm3")], "");
+            assert_eq!(&record[at("locked_time_s")], "");
+        }
     }
 }
