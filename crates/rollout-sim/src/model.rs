@@ -163,6 +163,27 @@ struct LegGeometry {
     up_velocity_m_s: f64,
 }
 
+/// Gust, aerodynamics and thrust of one evaluation.
+struct Air {
+    gust_on: bool,
+    gust_m_s: f64,
+    aero: AeroOutput,
+    thrust_n: f64,
+}
+
+/// What the legs and their contacts give one evaluation, per leg in the layout's order.
+struct LegPass {
+    geo: [LegGeometry; MAX_LEGS],
+    leg_out: [GearLegOutput; MAX_LEGS],
+    contacts: PerLeg<ContactOutput>,
+    /// Contact points, body axes.
+    points: [Vec3; MAX_LEGS],
+    /// Rolling-resistance moment on a braked wheel.
+    rolling_moment: [f64; MAX_LEGS],
+    /// Rolling-resistance force on a free wheel.
+    rolling_force: [f64; MAX_LEGS],
+}
+
 fn vec(a: [f64; 3]) -> Vec3 {
     Vec3::new(a[0], a[1], a[2])
 }
@@ -275,7 +296,9 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
     }
 
     /// The derivative of the whole state at time `t_s` under held commands, and the model's
-    /// outputs at that point.
+    /// outputs at that point: the steps of the module docs, each its own method (air and
+    /// thrust, the legs and their contacts, wheels and brakes, treads, actuators, the forces
+    /// and moments on the airframe, the work ledger).
     ///
     /// Sums over the legs run in the layout's order, starting from the first term (not from
     /// 0), so that the tricycle's sums are the same floating-point operations whatever the
@@ -287,13 +310,48 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
         s: &AircraftState,
         held: &HeldCommands,
     ) -> (AircraftState, ModelOutputs) {
-        let g = self.env.gravity_m_s2;
         let att = Attitude::new(s.body.euler_rad);
         let v_body = att.runway_to_body(s.body.velocity_runway_m_s);
-        let w = s.body.rates_body_rad_s;
         let ground_speed = s.body.ground_speed_m_s();
 
-        // Gust, aerodynamics, thrust.
+        let air = self.air_and_thrust(t_s, s, &att, v_body);
+        let mut pass = self.legs_and_contacts(s, &att, v_body);
+        let (wheel_d, brakes_d) = self.wheels_and_brakes(s, held, &mut pass);
+        let (tread_d, tread_rates) = self.treads(s, &pass.contacts);
+        let (caster, steering_d, rudder_d) = self.actuators(s, held, &pass.contacts);
+        let (force_runway, moment, gear_dissipation) = self.airframe_loads(&att, &air, &pass);
+        let body_d = rigid_body_derivative(&self.mass, &s.body, &att, force_runway, moment);
+        let work = self.work_ledger(s, v_body, &air, &pass, gear_dissipation);
+
+        let derivative = AircraftState {
+            body: body_d,
+            legs: PerLeg::from_fn(|i| pass.leg_out[i].derivative),
+            wheel_speed_rad_s: wheel_d,
+            brakes: brakes_d,
+            rudder: rudder_d,
+            steering: steering_d,
+            gust_distance_m: if air.gust_on { ground_speed } else { 0.0 },
+            work,
+            tread: tread_d,
+        };
+        let (steering_yaw_moment_nm, brake_yaw_moment_nm) = self.yaw_moments(&pass);
+        let outputs = ModelOutputs {
+            steering_yaw_moment_nm,
+            brake_yaw_moment_nm,
+            contacts: pass.contacts,
+            aero: air.aero,
+            thrust_n: air.thrust_n,
+            gust_m_s: air.gust_m_s,
+            ground_speed_m_s: ground_speed,
+            caster_angle_rad: caster,
+            tread: tread_rates,
+        };
+        (derivative, outputs)
+    }
+
+    /// Gust, aerodynamics and thrust at time `t_s`.
+    #[inline(always)]
+    fn air_and_thrust(&self, t_s: f64, s: &AircraftState, att: &Attitude, v_body: Vec3) -> Air {
         let gust_on = t_s >= self.gust_onset_s;
         let gust = if gust_on {
             self.gust.lateral_wind_m_s(s.gust_distance_m)
@@ -306,7 +364,7 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
             self.env,
             v_body,
             wind_body,
-            w,
+            s.body.rates_body_rad_s,
             s.rudder.angle_rad,
         );
         let thrust = thrust_n(
@@ -315,33 +373,50 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
             self.thrust_decay_time_s,
             t_s,
         );
+        Air {
+            gust_on,
+            gust_m_s: gust,
+            aero,
+            thrust_n: thrust,
+        }
+    }
 
-        let legs = self.layout.legs();
+    /// Each leg (vertical) and its tire's contact (tangential), gear walk fed back.
+    #[inline(always)]
+    fn legs_and_contacts(&self, s: &AircraftState, att: &Attitude, v_body: Vec3) -> LegPass {
+        let g = self.env.gravity_m_s2;
         let re = self.main_wheel.rolling_radius_m;
         let omega = &s.wheel_speed_rad_s;
         let steer = s.steering.angle_rad;
-        let mut geo = [LegGeometry::default(); MAX_LEGS];
-        let mut leg_out = [GearLegOutput::default(); MAX_LEGS];
-        let mut contacts = PerLeg::<ContactOutput>::default();
-        let mut points = [Vec3::ZERO; MAX_LEGS];
-        let mut rolling_moment = [0.0; MAX_LEGS];
-        let mut rolling_force = [0.0; MAX_LEGS];
-        for (i, leg) in legs.iter().enumerate() {
+        let mut p = LegPass {
+            geo: [LegGeometry::default(); MAX_LEGS],
+            leg_out: [GearLegOutput::default(); MAX_LEGS],
+            contacts: PerLeg::<ContactOutput>::default(),
+            points: [Vec3::ZERO; MAX_LEGS],
+            rolling_moment: [0.0; MAX_LEGS],
+            rolling_force: [0.0; MAX_LEGS],
+        };
+        for (i, leg) in self.layout.legs().iter().enumerate() {
             // Gear leg (vertical).
-            geo[i] = self.leg_geometry(&att, s, v_body, &leg.params);
+            p.geo[i] = self.leg_geometry(att, s, v_body, &leg.params);
             let kin = LegKinematics {
-                attachment_height_m: geo[i].height_m,
-                attachment_velocity_m_s: geo[i].up_velocity_m_s,
+                attachment_height_m: p.geo[i].height_m,
+                attachment_velocity_m_s: p.geo[i].up_velocity_m_s,
                 longitudinal_force_n: 0.0,
             };
-            leg_out[i] = leg_dynamics(&leg.params, &s.legs[i], &kin, g);
+            p.leg_out[i] = leg_dynamics(&leg.params, &s.legs[i], &kin, g);
             // Tire.
             let wheel = leg.brake_channel.map(|_| (omega[i], re));
             let steer_i = if leg.steered { steer } else { 0.0 };
-            let (g_i, s_i, o_i) = (&geo[i], &s.legs[i], &leg_out[i]);
-            (contacts[i], points[i], rolling_moment[i], rolling_force[i]) = self.contact(
+            let (g_i, s_i, o_i) = (&p.geo[i], &s.legs[i], &p.leg_out[i]);
+            (
+                p.contacts[i],
+                p.points[i],
+                p.rolling_moment[i],
+                p.rolling_force[i],
+            ) = self.contact(
                 self.tires[i],
-                &att,
+                att,
                 s,
                 v_body,
                 g_i,
@@ -354,22 +429,34 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
             // Gear walk feeds the ground force back into the leg: re-evaluate it.
             if leg.params.gear_walk.is_some() {
                 let kin = LegKinematics {
-                    longitudinal_force_n: contacts[i].force_body_n.x,
+                    longitudinal_force_n: p.contacts[i].force_body_n.x,
                     ..kin
                 };
-                leg_out[i] = leg_dynamics(&leg.params, &s.legs[i], &kin, g);
-                contacts[i].force_body_n.x = leg_out[i].longitudinal_force_on_airframe_n;
+                p.leg_out[i] = leg_dynamics(&leg.params, &s.legs[i], &kin, g);
+                p.contacts[i].force_body_n.x = p.leg_out[i].longitudinal_force_on_airframe_n;
             }
         }
+        p
+    }
 
-        // Wheel spin and brakes of the braked legs.
+    /// Wheel spin of the braked legs (their applied brake torque into the contacts) and the
+    /// brake pressure of each channel.
+    #[inline(always)]
+    fn wheels_and_brakes(
+        &self,
+        s: &AircraftState,
+        held: &HeldCommands,
+        p: &mut LegPass,
+    ) -> (PerLeg<f64>, PerChannel<BrakeState>) {
+        let re = self.main_wheel.rolling_radius_m;
+        let omega = &s.wheel_speed_rad_s;
         let mut wheel_d = PerLeg::<f64>::default();
-        for (i, leg) in legs.iter().enumerate() {
+        for (i, leg) in self.layout.legs().iter().enumerate() {
             if let Some(ch) = leg.brake_channel {
-                let c = &mut contacts[i];
+                let c = &mut p.contacts[i];
                 let ground = -c.fx_n * re;
                 let capacity = brake_torque_nm(self.brake, s.brakes[ch].pressure_pa);
-                let rolling = rolling_moment[i];
+                let rolling = p.rolling_moment[i];
                 c.brake_torque_nm = applied_brake_torque_nm(omega[i], ground, capacity, rolling);
                 wheel_d[i] =
                     wheel_acceleration(self.main_wheel, omega[i], ground, capacity, rolling);
@@ -380,14 +467,25 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
             brakes_d[ch] =
                 pressure_derivative(self.brake, &s.brakes[ch], held.pressure_command_pa[ch]);
         }
+        (wheel_d, brakes_d)
+    }
 
-        // Tread heat and wear (crate::tread): actual slip velocities, Fx without rolling
-        // resistance; a free wheel rolls freely (no longitudinal slip).
+    /// Tread heat and wear (crate::tread): actual slip velocities, Fx without rolling
+    /// resistance; a free wheel rolls freely (no longitudinal slip). Off, the zero derivative
+    /// keeps the treads where they are.
+    #[inline(always)]
+    fn treads(
+        &self,
+        s: &AircraftState,
+        contacts: &PerLeg<ContactOutput>,
+    ) -> (PerLeg<TreadState>, PerLeg<TreadRates>) {
+        let re = self.main_wheel.rolling_radius_m;
+        let omega = &s.wheel_speed_rad_s;
         // TreadState::initial(0) is the zero vector.
         let mut tread_d = PerLeg::splat(TreadState::initial(0.0));
         let mut tread_rates = PerLeg::<TreadRates>::default();
         if let Some(tc) = &self.tread {
-            for (i, leg) in legs.iter().enumerate() {
+            for (i, leg) in self.layout.legs().iter().enumerate() {
                 let c = &contacts[i];
                 let (vsx, fx) = match leg.brake_channel {
                     Some(_) => (c.rolling_speed_m_s - omega[i] * re, c.fx_n),
@@ -400,9 +498,23 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
                 (tread_d[i], tread_rates[i]) = tc.tire(params, &s.tread[i], c, vsx, fx);
             }
         }
-        // (Off, the zero derivative keeps the treads where they are.)
+        (tread_d, tread_rates)
+    }
 
-        // Actuators; a free-castering wheel trails into its velocity (α = 0).
+    /// The actuators; a free-castering wheel trails into its velocity (α = 0). Returns the
+    /// caster angle and the steering and rudder derivatives.
+    #[inline(always)]
+    fn actuators(
+        &self,
+        s: &AircraftState,
+        held: &HeldCommands,
+        contacts: &PerLeg<ContactOutput>,
+    ) -> (
+        f64,
+        rollout_control::SteeringActuatorState,
+        rollout_control::RudderActuatorState,
+    ) {
+        let steer = s.steering.angle_rad;
         let caster = steer
             + self
                 .layout
@@ -416,35 +528,56 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
             caster,
         );
         let rudder_d = rudder_derivative(self.rudder, &s.rudder, held.rudder_rad);
+        (caster, steering_d, rudder_d)
+    }
 
-        // Forces and moments about the CG.
-        let mut force_body = aero.force_body_n;
-        force_body.x += thrust;
-        let mut moment = aero.moment_body_nm;
-        for i in 0..legs.len() {
-            force_body = force_body + contacts[i].force_body_n;
-            moment = moment + points[i].cross(contacts[i].force_body_n);
+    /// Forces (runway axes, gravity on the sprung mass included) and moments (body axes,
+    /// about the CG) on the airframe, and the power dissipated in the gear legs.
+    #[inline(always)]
+    fn airframe_loads(&self, att: &Attitude, air: &Air, p: &LegPass) -> (Vec3, Vec3, f64) {
+        let n = self.layout.legs().len();
+        let mut force_body = air.aero.force_body_n;
+        force_body.x += air.thrust_n;
+        let mut moment = air.aero.moment_body_nm;
+        for i in 0..n {
+            force_body = force_body + p.contacts[i].force_body_n;
+            moment = moment + p.points[i].cross(p.contacts[i].force_body_n);
         }
         let mut force_runway = att.body_to_runway(force_body);
         let mut gear_dissipation = 0.0;
-        for (i, _) in legs.iter().enumerate() {
-            let o = &leg_out[i];
+        for i in 0..n {
+            let o = &p.leg_out[i];
             let strut = Vec3::new(0.0, 0.0, -o.strut_force_n);
             force_runway = force_runway + strut;
-            moment = moment + geo[i].attachment_body.cross(att.runway_to_body(strut));
+            moment = moment + p.geo[i].attachment_body.cross(att.runway_to_body(strut));
             gear_dissipation += o.orifice_power_w
                 + o.friction_power_w
                 + o.tire_damping_power_w
                 + o.end_stop_power_w
                 + o.walk_damping_power_w;
         }
-        force_runway.z += self.mass.vertical_mass_kg * g;
-        let body_d = rigid_body_derivative(&self.mass, &s.body, &att, force_runway, moment);
+        force_runway.z += self.mass.vertical_mass_kg * self.env.gravity_m_s2;
+        (force_runway, moment, gear_dissipation)
+    }
 
-        // Work ledger: the power of every force at its point of application. The ground's
-        // tangential forces act on the airframe at the contacts and on the braked wheels as
-        // −Fx·Re; their total power is minus the slip (and free-wheel rolling-resistance) loss.
-        let power_at = |i: usize| contacts[i].force_body_n.dot(v_body + w.cross(points[i]));
+    /// Work ledger: the power of every force at its point of application. The ground's
+    /// tangential forces act on the airframe at the contacts and on the braked wheels as
+    /// −Fx·Re; their total power is minus the slip (and free-wheel rolling-resistance) loss.
+    #[inline(always)]
+    fn work_ledger(
+        &self,
+        s: &AircraftState,
+        v_body: Vec3,
+        air: &Air,
+        p: &LegPass,
+        gear_dissipation: f64,
+    ) -> WorkLedger {
+        let legs = self.layout.legs();
+        let re = self.main_wheel.rolling_radius_m;
+        let omega = &s.wheel_speed_rad_s;
+        let w = s.body.rates_body_rad_s;
+        let contacts = &p.contacts;
+        let power_at = |i: usize| contacts[i].force_body_n.dot(v_body + w.cross(p.points[i]));
         let braked = || {
             legs.iter()
                 .enumerate()
@@ -459,53 +592,42 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
         for (i, _) in braked() {
             ground_power -= contacts[i].fx_n * re * omega[i];
         }
-        let free_rr_w =
-            sum_from_first(free().map(|(i, _)| -rolling_force[i] * contacts[i].rolling_speed_m_s));
+        let free_rr_w = sum_from_first(
+            free().map(|(i, _)| -p.rolling_force[i] * contacts[i].rolling_speed_m_s),
+        );
         let brakes_j =
             sum_from_first(braked().map(|(i, _)| contacts[i].brake_torque_nm * omega[i]));
-        let wheel_rr_w = sum_from_first(braked().map(|(i, _)| rolling_moment[i] * omega[i]));
-        let work = WorkLedger {
+        let wheel_rr_w = sum_from_first(braked().map(|(i, _)| p.rolling_moment[i] * omega[i]));
+        WorkLedger {
             brakes_j,
             tire_slip_j: -ground_power - free_rr_w,
             rolling_resistance_j: wheel_rr_w + free_rr_w,
             gear_dissipation_j: gear_dissipation,
-            aero_j: aero.force_body_n.dot(v_body) + aero.moment_body_nm.dot(w),
-            thrust_j: thrust * v_body.x,
-        };
+            aero_j: air.aero.force_body_n.dot(v_body) + air.aero.moment_body_nm.dot(w),
+            thrust_j: air.thrust_n * v_body.x,
+        }
+    }
 
-        let derivative = AircraftState {
-            body: body_d,
-            legs: PerLeg::from_fn(|i| leg_out[i].derivative),
-            wheel_speed_rad_s: wheel_d,
-            brakes: brakes_d,
-            rudder: rudder_d,
-            steering: steering_d,
-            gust_distance_m: if gust_on { ground_speed } else { 0.0 },
-            work,
-            tread: tread_d,
-        };
-        let steered = legs.iter().enumerate().filter(|(_, l)| l.steered);
-        let outputs = ModelOutputs {
-            steering_yaw_moment_nm: sum_from_first(steered.map(|(i, _)| {
-                points[i].x * contacts[i].force_body_n.y - points[i].y * contacts[i].force_body_n.x
-            })),
-            brake_yaw_moment_nm: sum_from_first(braked().map(|(i, l)| {
+    /// The steering yaw moment (the steered tires' side forces × their arms) and the brake
+    /// yaw moment of the braked tires, body axes, N·m.
+    #[inline(always)]
+    fn yaw_moments(&self, p: &LegPass) -> (f64, f64) {
+        let legs = self.layout.legs().iter().enumerate();
+        let (contacts, points) = (&p.contacts, &p.points);
+        let steering = sum_from_first(legs.clone().filter(|(_, l)| l.steered).map(|(i, _)| {
+            points[i].x * contacts[i].force_body_n.y - points[i].y * contacts[i].force_body_n.x
+        }));
+        let brake = sum_from_first(legs.filter(|(_, l)| l.brake_channel.is_some()).map(
+            |(i, l)| {
                 let m = contacts[i].fx_n * contacts[i].half_track_m;
                 if l.lateral_sign < 0.0 {
                     m
                 } else {
                     -m
                 }
-            })),
-            contacts,
-            aero,
-            thrust_n: thrust,
-            gust_m_s: gust,
-            ground_speed_m_s: ground_speed,
-            caster_angle_rad: caster,
-            tread: tread_rates,
-        };
-        (derivative, outputs)
+            },
+        ));
+        (steering, brake)
     }
 
     /// The derivative alone, for the integrator stages whose outputs are not used: the same
