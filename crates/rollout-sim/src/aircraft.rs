@@ -3,7 +3,7 @@
 //! The airframe (mass, inertia, reference areas, ground-roll aerodynamic coefficients) and
 //! its landing gear as data (the legs and brake channels, `crate::gear`).
 
-use crate::error::{check_range, ScenarioError};
+use crate::error::ScenarioError;
 use crate::gear::{
     reference_brake_channels, reference_tricycle, validate_gear, BrakeChannelSettings, GearLeg,
 };
@@ -131,23 +131,18 @@ impl AeroCoefficients {
 
     /// Checks the ranges; `path` is the field path prefix.
     pub fn validate(&self, path: &str) -> Result<(), ScenarioError> {
-        let fields: [(&str, f64, f64, f64); 11] = [
-            ("c_lift", self.c_lift, 0.0, 2.0),
-            ("c_drag", self.c_drag, 0.0, 1.0),
-            ("c_y_beta", self.c_y_beta, -3.0, 0.0),
-            ("c_n_beta", self.c_n_beta, 0.0, 1.0),
-            ("c_l_beta", self.c_l_beta, -1.0, 1.0),
-            ("c_y_dr", self.c_y_dr, 0.0, 1.0),
-            ("c_n_dr", self.c_n_dr, -1.0, 0.0),
-            ("c_l_dr", self.c_l_dr, -0.5, 0.5),
-            ("c_n_r", self.c_n_r, -2.0, 0.0),
-            ("c_l_p", self.c_l_p, -3.0, 0.0),
-            ("c_m0", self.c_m0, -0.5, 0.5),
-        ];
-        for (name, value, min, max) in fields {
-            check_range(&format!("{path}.{name}"), value, min, max)?;
-        }
-        Ok(())
+        use crate::limits as l;
+        l::C_LIFT.check(path, self.c_lift)?;
+        l::C_DRAG.check(path, self.c_drag)?;
+        l::C_Y_BETA.check(path, self.c_y_beta)?;
+        l::C_N_BETA.check(path, self.c_n_beta)?;
+        l::C_L_BETA.check(path, self.c_l_beta)?;
+        l::C_Y_DR.check(path, self.c_y_dr)?;
+        l::C_N_DR.check(path, self.c_n_dr)?;
+        l::C_L_DR.check(path, self.c_l_dr)?;
+        l::C_N_R.check(path, self.c_n_r)?;
+        l::C_L_P.check(path, self.c_l_p)?;
+        l::C_M0.check(path, self.c_m0)
     }
 }
 

@@ -85,6 +85,29 @@ pub const AIR_DENSITY_KG_M3: Limit = Limit::new("air_density_kg_m3", 0.5, 1.5);
 /// Gravity, m/s²: [9.7, 9.9] \[S\] (the Earth's surface, equator to pole and altitude).
 pub const GRAVITY_M_S2: Limit = Limit::new("gravity_m_s2", 9.7, 9.9);
 
+/// CL at the ground attitude, –: [0, 2] \[E\] (a landing flap in ground effect stays below 2).
+pub const C_LIFT: Limit = Limit::new("c_lift", 0.0, 2.0);
+/// CD at the ground attitude, –: [0, 1] \[E\].
+pub const C_DRAG: Limit = Limit::new("c_drag", 0.0, 1.0);
+/// CYβ, /rad: [−3, 0] \[E\] (a side force against the sideslip).
+pub const C_Y_BETA: Limit = Limit::new("c_y_beta", -3.0, 0.0);
+/// Cnβ, /rad: [0, 1] \[E\] (weathercock stability).
+pub const C_N_BETA: Limit = Limit::new("c_n_beta", 0.0, 1.0);
+/// Clβ, /rad: [−1, 1] \[E\].
+pub const C_L_BETA: Limit = Limit::new("c_l_beta", -1.0, 1.0);
+/// CYδr, /rad: [0, 1] \[E\].
+pub const C_Y_DR: Limit = Limit::new("c_y_dr", 0.0, 1.0);
+/// Cnδr, /rad: [−1, 0] \[E\] (positive rudder yaws nose left).
+pub const C_N_DR: Limit = Limit::new("c_n_dr", -1.0, 0.0);
+/// Clδr, /rad: [−0.5, 0.5] \[E\].
+pub const C_L_DR: Limit = Limit::new("c_l_dr", -0.5, 0.5);
+/// Cnr, per unit r·b/2V: [−2, 0] \[E\] (yaw damping).
+pub const C_N_R: Limit = Limit::new("c_n_r", -2.0, 0.0);
+/// Clp, per unit p·b/2V: [−3, 0] \[E\] (roll damping).
+pub const C_L_P: Limit = Limit::new("c_l_p", -3.0, 0.0);
+/// Cm0 at the ground attitude, –: [−0.5, 0.5] \[E\].
+pub const C_M0: Limit = Limit::new("c_m0", -0.5, 0.5);
+
 /// Runway friction coefficient of a custom runway, –: [0.05, 1.2] \[E\] (ice to dry grooved
 /// concrete).
 pub const RUNWAY_FRICTION: Limit = Limit::new("friction", 0.05, 1.2);
@@ -160,6 +183,17 @@ pub const ALL: &[Limit] = &[
     MEAN_CHORD_M,
     AIR_DENSITY_KG_M3,
     GRAVITY_M_S2,
+    C_LIFT,
+    C_DRAG,
+    C_Y_BETA,
+    C_N_BETA,
+    C_L_BETA,
+    C_Y_DR,
+    C_N_DR,
+    C_L_DR,
+    C_N_R,
+    C_L_P,
+    C_M0,
     RUNWAY_FRICTION,
     INITIAL_SPEED_M_S,
     INITIAL_SINK_RATE_M_S,
