@@ -650,6 +650,33 @@ fn band_coverage(
 /// The band level whose coverage `rollout life` reports, − (90 %, docs/model.md §11).
 pub const RUL_BAND_LEVEL: f64 = 0.9;
 
+/// The mix the wear model draws from: `mix` without the conditions of `excluded` (whose every
+/// simulated landing was an incident), the other shares renormalised; `None` when nothing is
+/// left.
+fn wear_mix(mix: &LandingMix, excluded: &[LandingCondition]) -> Option<LandingMix> {
+    let kept: Vec<rollout_phm::ConditionShare> = mix
+        .shares
+        .iter()
+        .filter(|s| !excluded.contains(&s.condition))
+        .cloned()
+        .collect();
+    let total: f64 = kept.iter().map(|s| s.share).sum();
+    if total <= 0.0 {
+        return None;
+    }
+    if kept.len() == mix.shares.len() {
+        return Some(mix.clone());
+    }
+    let shares = kept
+        .into_iter()
+        .map(|s| rollout_phm::ConditionShare {
+            share: s.share / total,
+            ..s
+        })
+        .collect();
+    LandingMix::new(shares).ok()
+}
+
 /// Builds the jet life from the simulated landings of [`simulate_conditions`].
 pub fn jet_life(config: &LifeConfig, landings: &[LandingOutcome]) -> Result<LifeReport, LifeError> {
     config.validate()?;
@@ -659,14 +686,20 @@ pub fn jet_life(config: &LifeConfig, landings: &[LandingOutcome]) -> Result<Life
     let mut pairs = Vec::new();
     let mut conditions = Vec::new();
     let (mut wear_sim, mut wear_phm) = (Vec::new(), Vec::new());
+    // Conditions whose every simulated landing was an incident have no roll-out wear: their
+    // landings remove the tire (the incident RUL below) and the wear model draws from the
+    // other conditions of the mix, renormalised (`wear_mix`).
+    let mut all_incidents = Vec::new();
     for c in LIFE_CONDITIONS {
         let p = class_pairs(landings, c);
         if p.is_empty() {
-            if config.mix.share_of(c) > 0.0 {
+            let simulated = landings.iter().any(|l| l.condition == c);
+            if config.mix.share_of(c) > 0.0 && !simulated {
                 return Err(LifeError::MissingCondition {
                     condition: c.to_string(),
                 });
             }
+            all_incidents.push(c);
             continue;
         }
         let sim: Vec<f64> = p.iter().map(|x| x.0).collect();
@@ -693,6 +726,13 @@ pub fn jet_life(config: &LifeConfig, landings: &[LandingOutcome]) -> Result<Life
     }
 
     let incident_report = incidents(landings, &config.mix);
+    // The tracked tire's landings: the mix's roll-outs (see `wear_mix`).
+    let life_mix =
+        wear_mix(&config.mix, &all_incidents).ok_or_else(|| LifeError::MissingCondition {
+            condition: all_incidents
+                .first()
+                .map_or_else(String::new, ToString::to_string),
+        })?;
 
     // RUL distributions per operator and source.
     let mc = MonteCarloConfig::new(config.monte_carlo_samples, config.seed);
@@ -704,8 +744,14 @@ pub fn jet_life(config: &LifeConfig, landings: &[LandingOutcome]) -> Result<Life
         ("dry-climate", LandingMix::dry_climate()),
         ("wet-climate", LandingMix::wet_climate()),
     ] {
-        let sim = LifeModel::new(critical, mix.clone(), wear_sim.clone())?;
-        let phm = LifeModel::new(critical, mix.clone(), wear_phm.clone())?;
+        let worn_mix =
+            wear_mix(&mix, &all_incidents).ok_or_else(|| LifeError::MissingCondition {
+                condition: all_incidents
+                    .first()
+                    .map_or_else(String::new, ToString::to_string),
+            })?;
+        let sim = LifeModel::new(critical, worn_mix.clone(), wear_sim.clone())?;
+        let phm = LifeModel::new(critical, worn_mix, wear_phm.clone())?;
         let ds = sim.monte_carlo(new_tire, &mc)?;
         let dp = phm.monte_carlo(new_tire, &mc)?;
         let simulation = RulFigures::new(sim.expected_rul_landings(0.0)?, &ds);
@@ -728,8 +774,7 @@ pub fn jet_life(config: &LifeConfig, landings: &[LandingOutcome]) -> Result<Life
     // One landing sequence of the tracked tire, replaced at the critical volume.
     let cumulative: Vec<(f64, &Vec<(f64, f64)>)> = {
         let mut total = 0.0;
-        config
-            .mix
+        life_mix
             .shares
             .iter()
             .filter(|s| s.share > 0.0)
@@ -749,8 +794,7 @@ pub fn jet_life(config: &LifeConfig, landings: &[LandingOutcome]) -> Result<Life
             .unwrap_or(cumulative.len() - 1);
         i
     };
-    let mix_conditions: Vec<LandingCondition> = config
-        .mix
+    let mix_conditions: Vec<LandingCondition> = life_mix
         .shares
         .iter()
         .filter(|s| s.share > 0.0)
@@ -794,7 +838,7 @@ pub fn jet_life(config: &LifeConfig, landings: &[LandingOutcome]) -> Result<Life
 
     // Maintenance checks of the first life: tread-depth gauge → particle filter.
     let first_life = removals[0];
-    let phm_mix = LifeModel::new(critical, config.mix.clone(), wear_phm.clone())?;
+    let phm_mix = LifeModel::new(critical, life_mix.clone(), wear_phm.clone())?;
     let mut filter_params = FilterParams::for_life(&phm_mix, 0.0, 0.0)?;
     filter_params.rate_std_dev_m3 = config.filter.rate_rel_std * filter_params.rate_mean_m3;
     filter_params.rate_drift_std_dev_m3 = config.filter.rate_drift_rel * filter_params.rate_mean_m3;
