@@ -97,9 +97,17 @@ fn phm_estimate_matches_the_physical_simulation_per_c5_scenario() {
             )
         })
         .collect();
-    // Every nominal C5 landing ends normally; all seven must be compared.
-    assert!(rows.iter().all(|r| r.stopped), "{report:#?}");
-    for r in &rows {
+    // Every nominal C5 landing without a steering failure ends normally and is compared; the
+    // steering-failure landing (stand-by after 1 s) is compared when it ends normally too (the
+    // thesis set loses it on the dry runway: docs/validation.md, C3), and is otherwise a row
+    // with no bound, never a wear sample.
+    assert!(
+        rows.iter()
+            .filter(|r| r.condition != LandingCondition::DRY_CONSTANT_STEERING_FAILURE)
+            .all(|r| r.stopped),
+        "{report:#?}"
+    );
+    for r in rows.iter().filter(|r| r.stopped) {
         // A landing wears a few cm³ at most from a main tire (docs/model.md §10): the comparison is
         // between physically sized volumes, not two zeros.
         assert!(
@@ -147,20 +155,22 @@ fn jet_life_follows_renewal_theory_and_is_reproducible() {
         (p.simulation.mean - p.simulation.expected_landings).abs() < 1.0 + 4.0 * se,
         "{p:?}"
     );
-    // E[ΔV] of the mix computed by hand from the per-class means.
-    let mean_wear: f64 = config
+    // E[ΔV] of the mix computed by hand from the per-class means, over the classes with
+    // roll-outs (a class whose every landing was an incident has no wear: the others' shares
+    // are renormalised, docs/phm.md "Incidents").
+    let with_wear: Vec<(f64, f64)> = config
         .mix
         .shares
         .iter()
-        .map(|s| {
-            let c = a
-                .conditions
+        .filter_map(|s| {
+            a.conditions
                 .iter()
                 .find(|c| c.condition == s.condition)
-                .unwrap();
-            s.share * c.simulated_mean_m3
+                .map(|c| (s.share, c.simulated_mean_m3))
         })
-        .sum();
+        .collect();
+    let total_share: f64 = with_wear.iter().map(|(s, _)| s).sum();
+    let mean_wear: f64 = with_wear.iter().map(|(s, m)| s * m).sum::<f64>() / total_share;
     assert!(
         (p.simulation.expected_landings - a.critical_volume_m3 / mean_wear).abs() < 1e-6,
         "{p:?}"
@@ -315,8 +325,15 @@ fn incidents_are_not_wear_samples_and_remove_the_tire() {
     // ended in a wingtip strike with a huge wear: it must be listed as an incident, count in
     // the class's incident rate, and contribute nothing to the wear statistics.
     let nominal = nominal_landings();
-    assert!(nominal.iter().all(|l| l.outcome == Outcome::Stopped));
     let class = LandingCondition::DRY_CONSTANT;
+    // The nominal landings' own incidents (the steering-failure landing may be one: see the C6
+    // test), counted independently of the library.
+    let nominal_incidents: Vec<&rollout::life::LandingOutcome> =
+        nominal.iter().filter(|l| l.outcome.is_terminal()).collect();
+    assert!(nominal
+        .iter()
+        .filter(|l| l.condition == class)
+        .all(|l| l.outcome == Outcome::Stopped));
     let mut landings = nominal.to_vec();
     let mut incident = nominal
         .iter()
@@ -350,10 +367,11 @@ fn incidents_are_not_wear_samples_and_remove_the_tire() {
     assert_eq!(of(&life).runs, 1);
     assert_eq!(life.primary().simulation, clean.primary().simulation);
 
-    // Incidents: one of two landings of the class, 500 per 1,000; the mix's rate is that
-    // class's share of it.
+    // Incidents: one of two landings of the class, 500 per 1,000, besides the nominal ones;
+    // the mix's rate is Σ share_c·(incidents_c/landings_c), worked out here by hand.
     let inc = &life.incidents;
-    assert_eq!((inc.total, inc.landings), (1, nominal.len() + 1));
+    let k = nominal_incidents.len();
+    assert_eq!((inc.total, inc.landings), (k + 1, nominal.len() + 1));
     let c = inc
         .by_condition
         .iter()
@@ -361,7 +379,21 @@ fn incidents_are_not_wear_samples_and_remove_the_tire() {
         .unwrap();
     assert_eq!((c.incidents, c.landings), (1, 2));
     assert!((c.rate_per_1000 - 500.0).abs() < 1e-9);
-    let q = config.mix.share_of(class) * 0.5;
+    let rate_of = |landings: &[rollout::life::LandingOutcome], cond: LandingCondition| {
+        let of: Vec<_> = landings.iter().filter(|l| l.condition == cond).collect();
+        let n = of.iter().filter(|l| l.outcome.is_terminal()).count();
+        if of.is_empty() {
+            0.0
+        } else {
+            n as f64 / of.len() as f64
+        }
+    };
+    let q: f64 = config
+        .mix
+        .shares
+        .iter()
+        .map(|s| s.share * rate_of(&landings, s.condition))
+        .sum();
     assert!((inc.mix_rate_per_1000 - 1e3 * q).abs() < 1e-9);
     let by = |o: Outcome| {
         inc.by_outcome
@@ -370,12 +402,20 @@ fn incidents_are_not_wear_samples_and_remove_the_tire() {
             .unwrap()
             .count
     };
+    let nominal_by = |o: Outcome| nominal_incidents.iter().filter(|l| l.outcome == o).count();
     assert_eq!(
-        (by(Outcome::WingtipStrike), by(Outcome::RunwayExcursion)),
-        (1, 0)
+        by(Outcome::WingtipStrike),
+        nominal_by(Outcome::WingtipStrike) + 1
     );
-    assert_eq!(inc.list[0].outcome, Outcome::WingtipStrike);
-    assert_eq!(clean.incidents.total, 0);
+    assert_eq!(
+        by(Outcome::RunwayExcursion),
+        nominal_by(Outcome::RunwayExcursion)
+    );
+    assert!(inc
+        .list
+        .iter()
+        .any(|i| i.outcome == Outcome::WingtipStrike && i.condition == class));
+    assert_eq!(clean.incidents.total, k);
 
     // Removal by incident: a tire worn out after w landings leaves after min(w, N), N
     // geometric(q): E = (1 − (1 − q)^w)/q, averaged over the wear-out samples by hand.
@@ -388,8 +428,13 @@ fn incidents_are_not_wear_samples_and_remove_the_tire() {
     let r = life.primary().with_incidents;
     assert!((r.mean_landings - by_hand).abs() < 1e-9 * by_hand);
     assert!(r.mean_landings < life.primary().simulation.mean);
-    assert!(
-        (clean.primary().with_incidents.mean_landings - clean.primary().simulation.mean).abs()
-            < 1e-6
-    );
+    // Without any incident the removal by incident changes nothing; with the nominal ones it
+    // shortens the life.
+    let clean_rul = clean.primary();
+    if k == 0 {
+        assert!((clean_rul.with_incidents.mean_landings - clean_rul.simulation.mean).abs() < 1e-6);
+    } else {
+        assert!(clean_rul.with_incidents.mean_landings < clean_rul.simulation.mean);
+        assert!(r.mean_landings < clean_rul.with_incidents.mean_landings);
+    }
 }

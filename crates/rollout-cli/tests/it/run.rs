@@ -29,10 +29,17 @@ fn default_run_writes_every_output_and_prints_the_metrics() {
     assert!(v["locked_wheel_time_s"]["left"].as_f64().is_some());
     assert!(v["locked_wheel_time_s"]["right"].as_f64().is_some());
     assert!(v["corridor_excursion"].as_bool().is_some());
-    // A landing at 50 m/s braked at λ* = 0.05 on a dry runway stops in a few hundred metres
-    // (docs/model.md §3; docs/campaigns.md's thesis runs: 737–739 m).
+    // A landing at 50 m/s covers 125 m in the 2.5 s before brakes-on, then at most the
+    // touchdown speed times its time (it never speeds up); the default run rolls out, so it
+    // takes at least the 330 m of the hardest braking the model allows (antiskid μ(0.05)·g plus
+    // the largest drag; the bound of the directional tests).
     let path = v["path_m"].as_f64().unwrap();
-    assert!(path > 300.0 && path < 800.0, "path {path}");
+    let time = v["time_s"].as_f64().unwrap();
+    assert!(
+        path > 330.0 && path < 50.0 * time,
+        "path {path} m in {time} s"
+    );
+    assert_eq!(v["outcome"], "stopped", "{v}");
     for f in [
         "time_history.csv",
         "summary.json",
@@ -287,7 +294,9 @@ fn example_layouts_run_with_json() {
         ]);
         assert_eq!(v["scenario"], name, "{v}");
         assert_eq!(v["stop_reason"], "taxi-speed", "{v}");
-        assert!(v["max_lateral_m"].as_f64().unwrap() < 1.0, "{v}");
+        // A roll-out: stopped at taxi speed, on the 30 m runway (docs/model.md §9.1).
+        assert_eq!(v["outcome"], "stopped", "{v}");
+        assert!(v["max_lateral_m"].as_f64().unwrap() < 15.0, "{v}");
         // The time history, one column set per leg, follows the data-file conventions.
         assert_eq!(crate::common::check_csv_files(&out), 1);
         let csv = std::fs::read_to_string(out.join("time_history.csv")).unwrap();

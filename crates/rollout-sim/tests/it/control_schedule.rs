@@ -25,11 +25,17 @@ fn a_schedule_is_read_from_the_scenario_and_a_bad_one_names_its_path() {
         GainSchedule::two_point(10.0, 2.0, 3.0, 40.0, 1.0, 1.0).unwrap()
     );
     assert_eq!(Scenario::from_ron(&s.to_ron()).unwrap(), s);
-    assert!(Scenario::default_scenario()
-        .control
-        .controller
+    // The uncalibrated reference controller is unscheduled; a scenario's schedule is its model
+    // set's calibrated two-point schedule (docs/model.md §8).
+    assert!(rollout_control::ControllerParams::reference()
         .schedule
         .is_constant());
+    assert_eq!(
+        Scenario::default_scenario().control.controller.schedule,
+        rollout_sim::calibration::ModelSet::Thesis
+            .calibration()
+            .schedule()
+    );
     let err = Scenario::from_ron(
         "(control: (controller: (schedule: (breakpoints: [\
          (ground_speed_m_s: 40.0, heading_multiplier: 2.0, path_multiplier: 3.0), \

@@ -363,7 +363,13 @@ fn a_drawn_scenario_outside_its_range_is_a_failed_row_not_an_error() {
             .is_some_and(|e| e.contains("stop.time_cap_s"))));
     let summary = summarize(&s, "h", &failed);
     assert_eq!(summary.outcome_counts[&Outcome::Failed], 2);
-    assert_eq!(summary.p_corridor_exit, Some(Proportion::of(0, 0)));
+    // A swept study reports its probabilities per swept value only (no pooled interval).
+    assert_eq!(summary.p_corridor_exit, None);
+    let sweep = summary.sweep.expect("swept");
+    assert!(sweep
+        .values
+        .iter()
+        .all(|v| v.all.p_corridor_exit == Proportion::of(0, 0)));
 }
 
 #[test]

@@ -114,12 +114,15 @@ fn runaway_on_a_wide_dry_runway_ground_loops_at_thirty_degrees() {
 
 #[test]
 fn a_strong_crosswind_on_a_dry_runway_banks_past_the_wingtip_clearance() {
-    // A 25 m/s constant gust from the left on the dry runway (the default landing otherwise):
-    // the aircraft rolls onto its right wheel and past 10°.
+    // A 25 m/s constant gust from the left on the dry runway (the default landing otherwise),
+    // with Stengel's cruise Clβ (−0.165 /rad, four times the calibrated value) and the
+    // ground-loop threshold out of the way: the aircraft rolls onto its right wheel and past 10°.
     let mut sc = every_period(Scenario::default_scenario());
     if let Gust::Constant(g) = &mut sc.gust {
         g.amplitude_m_s = 25.0;
     }
+    sc.aircraft.aero.c_l_beta = rollout_sim::calibration::STENGEL_C_L_BETA;
+    sc.outcomes.ground_loop_heading_deg = 90.0;
     let out = simulate(&sc).unwrap();
     let s = &out.summary;
     assert_eq!(s.outcome, Outcome::WingtipStrike, "{s:?}");

@@ -138,6 +138,9 @@ fn coasting_speed(t: f64) -> f64 {
 #[test]
 fn coasting_matches_the_analytic_speed_decay() {
     let mut s = calm();
+    // The oracle's coefficients (Stengel's CD and CL, docs/model.md §5).
+    s.aircraft.aero.c_drag = 0.157;
+    s.aircraft.aero.c_lift = 0.61;
     s.thrust.level = ThrustLevel::Newtons(0.0);
     s.braking.demand_pa = 0.0;
     s.initial.wheel_spin = InitialWheelSpin::Rolling;

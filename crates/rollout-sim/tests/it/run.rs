@@ -69,9 +69,12 @@ fn recorder_decimates_to_its_rate() {
 fn passing_the_builtin_models_explicitly_gives_the_same_run() {
     let s = short_default(4.0);
     let a = simulate(&s).unwrap();
+    // The default scenario is the thesis model set: its main tires combine slip
+    // independently (docs/model.md §6.1).
     let b = simulate_with_tires(
         &s,
-        &MagicFormula::thesis_main_gear(),
+        &MagicFormula::thesis_main_gear()
+            .with_combination(rollout_tire::SlipCombination::Independent),
         &NoseCornering::thesis_nose_gear(),
     )
     .unwrap();

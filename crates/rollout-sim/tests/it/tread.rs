@@ -267,7 +267,11 @@ fn jam_in_place_steering_failure_with_1s_latency_wears_more_than_no_failure() {
             RunwayCase::Dry => dry_constant_gust_healthy_m3(),
             _ => total_worn_m3(&simulate(&c5_constant_gust(runway, false)).unwrap()),
         };
-        let failed = total_worn_m3(&simulate(&c5_constant_gust(runway, true)).unwrap());
+        // Both runs go on to the stop, also past a terminal outcome (the outcome switch of
+        // docs/model.md §9.1): the comparison is of whole roll-outs' wear.
+        let mut with_failure = c5_constant_gust(runway, true);
+        with_failure.outcomes.continue_after_terminal = true;
+        let failed = total_worn_m3(&simulate(&with_failure).unwrap());
         assert!(
             failed > healthy,
             "{runway:?}: failure {failed} m³ against {healthy} m³"
@@ -299,6 +303,8 @@ fn hard_over_steering_failure_with_1s_latency_wears_more_than_no_failure() {
         },
         standby: Some(Reconfiguration::FixedLatency { latency_s: 1.0 }),
     };
+    // To the stop, also past a terminal outcome (docs/model.md §9.1): whole roll-outs' wear.
+    s.outcomes.continue_after_terminal = true;
     let healthy = dry_constant_gust_healthy_m3();
     let failed = total_worn_m3(&simulate(&s).unwrap());
     assert!(failed > healthy, "failure {failed} m³ against {healthy} m³");
