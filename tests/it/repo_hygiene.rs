@@ -21,7 +21,8 @@ const THIS_FILE: &str = "tests/it/repo_hygiene.rs";
 /// References that point outside the repository: the sibling folder of reference material
 /// and absolute paths of machines' file systems.
 const OUTSIDE_PATTERNS: [&str; 12] = [
-    "../shared",
+    // Spelt in two parts so that this file does not contain the pattern it forbids.
+    concat!("../", "shared"),
     "/work/",
     "/root/",
     "/home/",
@@ -432,9 +433,9 @@ fn the_scanners_find_what_they_look_for() {
     assert_eq!(
         escaping_paths(
             Path::new("docs"),
-            "see `../../shared/spec/x.md` and ../README.md"
+            "see `../../outside/spec/x.md` and ../README.md"
         ),
-        vec!["../../shared/spec/x.md".to_owned()]
+        vec!["../../outside/spec/x.md".to_owned()]
     );
     assert!(escaping_paths(Path::new("crates/a"), "../../docs/model.md").is_empty());
     assert!(without_urls("<http://www.apache.org/licenses/>")

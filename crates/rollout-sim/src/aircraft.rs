@@ -260,11 +260,7 @@ impl Default for AircraftParams {
             aero: AeroCoefficients::default(),
             ..Self::business_jet_a()
         };
-        for leg in &mut a.gear {
-            if let crate::gear::TireModelParams::MagicFormula(mf) = &mut leg.tire_model {
-                mf.combination = set.combination();
-            }
-        }
+        set.apply_combination(&mut a.gear);
         a
     }
 }

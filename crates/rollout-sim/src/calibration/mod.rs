@@ -39,7 +39,6 @@ use crate::campaign::par_map;
 use crate::error::{check_range, ScenarioError};
 use crate::gear::TireModelParams;
 use crate::metrics::Summary;
-use crate::outcome::Outcome;
 use crate::scenario::{NoseWheelMode, Scenario};
 use crate::sim::simulate;
 use rollout_control::{ControllerParams, GainSchedule};
@@ -117,6 +116,15 @@ impl ModelSet {
         match self {
             Self::Thesis => SlipCombination::Independent,
             Self::Physical => SlipCombination::Combined,
+        }
+    }
+
+    /// Gives every Magic Formula tire of `gear` this set's slip combination.
+    pub fn apply_combination(self, gear: &mut [crate::gear::GearLeg]) {
+        for leg in gear {
+            if let TireModelParams::MagicFormula(mf) = &mut leg.tire_model {
+                mf.combination = self.combination();
+            }
         }
     }
 
@@ -501,11 +509,7 @@ impl Calibration {
         s.control.nose_wheel = self.nose_wheel;
         s.braking.demand_pa = self.brake_demand_pa;
         s.control.controller = self.controller();
-        for leg in &mut s.aircraft.gear {
-            if let TireModelParams::MagicFormula(mf) = &mut leg.tire_model {
-                mf.combination = set.combination();
-            }
-        }
+        set.apply_combination(&mut s.aircraft.gear);
     }
 }
 
@@ -687,14 +691,6 @@ impl Evaluation {
         self.violations.is_empty()
     }
 
-    /// The fit summaries (None where a run failed), in [`TABLE_3_1_DRY_BUMP`] order.
-    pub fn fit_summaries(&self) -> Vec<Option<&Summary>> {
-        self.fit_runs
-            .iter()
-            .map(|r| r.summary.as_ref().ok())
-            .collect()
-    }
-
     /// The relative residual vector of the fit (yaw, lateral, path per configuration, capped
     /// at ±[`RESIDUAL_CAP`]; a failed run counts as the cap): 15 numbers, the data of the
     /// identifiability analysis.
@@ -829,11 +825,6 @@ pub fn evaluate(c: &Calibration, set: ModelSet, progress: &(dyn Fn() + Sync)) ->
         fit_cost,
         violations,
     }
-}
-
-/// Whether a summary's outcome is one of the terminal ones (docs/model.md §9.1).
-pub fn is_terminal(o: Outcome) -> bool {
-    o.is_terminal()
 }
 
 /// The calibration table in Markdown (thesis and model side by side, with relative
