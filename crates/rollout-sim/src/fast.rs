@@ -68,9 +68,9 @@ pub fn heun_euler_step<S: OdeState>(
     f0: S,
     mut f: impl FnMut(f64, &S) -> S,
 ) -> (S, S) {
-    let euler = y + f0 * h;
+    let euler = y.plus_scaled(&f0, h);
     let k2 = f(t + h, &euler);
-    let next = y + (f0 + k2) * (0.5 * h);
+    let next = y.plus_sum_scaled(&f0, &k2, 0.5 * h);
     (next, euler)
 }
 

@@ -5,7 +5,8 @@
 //! h = 1e-4 s \[T\]): k1 = f(t, y), k2 = f(t + h/2, y + h/2·k1), k3 = f(t + h/2, y + h/2·k2),
 //! k4 = f(t + h, y + h·k3), y' = y + h/6·(k1 + 2·k2 + 2·k3 + k4). The operations are always
 //! done in this order, so a run is bit-for-bit reproducible. Any `Copy` state with
-//! `Add` and `Mul<f64>` can be integrated ([`OdeState`]).
+//! `Add` and `Mul<f64>` that implements [`OdeState`] (an empty `impl` will do) can be
+//! integrated.
 
 use crate::error::ScenarioError;
 use core::ops::{Add, Mul};
@@ -17,8 +18,41 @@ pub const REFERENCE_STEP_S: f64 = 1e-4;
 pub const CONTROLLER_RATE_HZ: f64 = 1000.0;
 
 /// A state an integrator can advance: `state + derivative·h`.
-pub trait OdeState: Copy + Add<Output = Self> + Mul<f64, Output = Self> {}
-impl<T: Copy + Add<Output = T> + Mul<f64, Output = T>> OdeState for T {}
+///
+/// The provided methods are the linear combinations the integrators form, written with the
+/// state's `Add` and `Mul<f64>`; `impl OdeState for MyState {}` is all a state needs. A large
+/// state may override them with fused element-wise forms (the simulator's own state does, see
+/// `AircraftState`): an override must do the same operations in the same order on every
+/// element, so that a run stays bit-for-bit the one the operator forms give.
+///
+/// ```
+/// use rollout_sim::OdeState;
+/// let y = 1.0_f64;
+/// assert_eq!(y.plus_scaled(&2.0, 0.5), 2.0);
+/// assert_eq!(y.plus_sum_scaled(&2.0, &4.0, 0.5), 4.0);
+/// assert_eq!(y.plus_rk4(&1.0, &1.0, &1.0, &1.0, 0.5), 4.0);
+/// ```
+pub trait OdeState: Copy + Add<Output = Self> + Mul<f64, Output = Self> {
+    /// `self + k·c`.
+    #[inline]
+    fn plus_scaled(&self, k: &Self, c: f64) -> Self {
+        *self + *k * c
+    }
+
+    /// `self + (a + b)·c`.
+    #[inline]
+    fn plus_sum_scaled(&self, a: &Self, b: &Self, c: f64) -> Self {
+        *self + (*a + *b) * c
+    }
+
+    /// `self + (k1 + 2·k2 + 2·k3 + k4)·c`, the sum taken left to right.
+    #[inline]
+    fn plus_rk4(&self, k1: &Self, k2: &Self, k3: &Self, k4: &Self, c: f64) -> Self {
+        *self + (*k1 + *k2 * 2.0 + *k3 * 2.0 + *k4) * c
+    }
+}
+
+impl OdeState for f64 {}
 
 /// Integration method.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -125,10 +159,10 @@ pub fn rk4_step<S: OdeState, O>(
 ) -> (S, O) {
     let half = 0.5 * h;
     let (k1, out) = f(t, &y);
-    let (k2, _) = f(t + half, &(y + k1 * half));
-    let (k3, _) = f(t + half, &(y + k2 * half));
-    let (k4, _) = f(t + h, &(y + k3 * h));
-    let next = y + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+    let (k2, _) = f(t + half, &y.plus_scaled(&k1, half));
+    let (k3, _) = f(t + half, &y.plus_scaled(&k2, half));
+    let (k4, _) = f(t + h, &y.plus_scaled(&k3, h));
+    let next = y.plus_rk4(&k1, &k2, &k3, &k4, h / 6.0);
     (next, out)
 }
 
@@ -157,9 +191,9 @@ pub fn rk4_step_split<S: OdeState, O>(
 ) -> (S, O) {
     let half = 0.5 * h;
     let (k1, out) = first(t, &y);
-    let k2 = rest(t + half, &(y + k1 * half));
-    let k3 = rest(t + half, &(y + k2 * half));
-    let k4 = rest(t + h, &(y + k3 * h));
-    let next = y + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+    let k2 = rest(t + half, &y.plus_scaled(&k1, half));
+    let k3 = rest(t + half, &y.plus_scaled(&k2, half));
+    let k4 = rest(t + h, &y.plus_scaled(&k3, h));
+    let next = y.plus_rk4(&k1, &k2, &k3, &k4, h / 6.0);
     (next, out)
 }

@@ -131,6 +131,7 @@ mod gear;
 mod geometry_tests;
 mod gust;
 mod integrator;
+mod lanes;
 mod layout;
 pub mod limits;
 mod metrics;

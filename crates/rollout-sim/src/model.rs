@@ -172,6 +172,7 @@ struct Air {
 }
 
 /// What the legs and their contacts give one evaluation, per leg in the layout's order.
+#[derive(Default)]
 struct LegPass {
     geo: [LegGeometry; MAX_LEGS],
     leg_out: [GearLegOutput; MAX_LEGS],
@@ -182,6 +183,15 @@ struct LegPass {
     rolling_moment: [f64; MAX_LEGS],
     /// Rolling-resistance force on a free wheel.
     rolling_force: [f64; MAX_LEGS],
+}
+
+/// The intermediate results of one evaluation that the outputs are made of.
+struct Evaluation<'e> {
+    air: &'e Air,
+    pass: &'e LegPass,
+    tread_rates: &'e PerLeg<TreadRates>,
+    caster_angle_rad: f64,
+    ground_speed_m_s: f64,
 }
 
 fn vec(a: [f64; 3]) -> Vec3 {
@@ -238,10 +248,11 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
     }
 
     /// The tangential contact of one tire: leg `leg` of the layout, with its wheel's spin
-    /// and rolling radius if it is braked (`None`: rolling freely). Returns the contact, its
-    /// point of application (body axes), the rolling-resistance moment on a braked wheel (0
-    /// otherwise) and the rolling-resistance force on a free wheel along its heading (0 on a
-    /// braked wheel).
+    /// and rolling radius if it is braked (`None`: rolling freely). Writes the contact into
+    /// `contact_out` (in place: the evaluation builds no temporary per contact) and returns
+    /// its point of application (body axes), the rolling-resistance moment on a braked wheel
+    /// (0 otherwise) and the rolling-resistance force on a free wheel along its heading (0 on
+    /// a braked wheel).
     #[allow(clippy::too_many_arguments)]
     #[inline]
     fn contact<Q: TireModel + ?Sized>(
@@ -256,7 +267,8 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
         leg: &LegModel,
         steer_rad: f64,
         wheel: Option<(f64, f64)>,
-    ) -> (ContactOutput, Vec3, f64, f64) {
+        contact_out: &mut ContactOutput,
+    ) -> (Vec3, f64, f64) {
         // Along the strut axis (body z) down to the ground, and to the axle.
         let cos_tilt = att.matrix[2][2];
         let mut contact = geo.attachment_body;
@@ -298,26 +310,22 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
         let fy = f.fy_n;
         let f_heading = Vec3::new(cos_d * fx - sin_d * fy, sin_d * fx + cos_d * fy, 0.0);
         let f_body = att.runway_to_body(att.heading_to_runway(f_heading));
-        (
-            ContactOutput {
-                load_n: load,
-                deflection_m: out.tire_deflection_m,
-                stroke_m: out.stroke_m,
-                half_track_m: out.half_track_m,
-                rolling_speed_m_s: vx,
-                lateral_speed_m_s: vy,
-                slip_ratio: slip,
-                slip_angle_rad: alpha,
-                fx_n: fx,
-                fy_n: fy,
-                force_body_n: f_body,
-                brake_torque_nm: 0.0,
-                contact_runway_m: s.body.position_runway_m + att.body_to_runway(contact),
-            },
-            contact,
-            rolling_moment,
-            rolling_force,
-        )
+        *contact_out = ContactOutput {
+            load_n: load,
+            deflection_m: out.tire_deflection_m,
+            stroke_m: out.stroke_m,
+            half_track_m: out.half_track_m,
+            rolling_speed_m_s: vx,
+            lateral_speed_m_s: vy,
+            slip_ratio: slip,
+            slip_angle_rad: alpha,
+            fx_n: fx,
+            fy_n: fy,
+            force_body_n: f_body,
+            brake_torque_nm: 0.0,
+            contact_runway_m: s.body.position_runway_m + att.body_to_runway(contact),
+        };
+        (contact, rolling_moment, rolling_force)
     }
 
     /// The derivative of the whole state at time `t_s` under held commands, and the model's
@@ -335,14 +343,46 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
         s: &AircraftState,
         held: &HeldCommands,
     ) -> (AircraftState, ModelOutputs) {
+        self.evaluate(t_s, s, held, |derivative, e| {
+            let (steering_yaw_moment_nm, brake_yaw_moment_nm) = self.yaw_moments(e.pass);
+            let outputs = ModelOutputs {
+                steering_yaw_moment_nm,
+                brake_yaw_moment_nm,
+                contacts: e.pass.contacts,
+                aero: e.air.aero,
+                thrust_n: e.air.thrust_n,
+                gust_m_s: e.air.gust_m_s,
+                ground_speed_m_s: e.ground_speed_m_s,
+                caster_angle_rad: e.caster_angle_rad,
+                tread: *e.tread_rates,
+            };
+            (derivative, outputs)
+        })
+    }
+
+    /// The steps of one evaluation; `finish` gets the state derivative and the intermediate
+    /// results by reference, and makes what the caller returns (the derivative alone, or the
+    /// derivative and the outputs), so that neither path copies what it does not need.
+    #[inline(always)]
+    fn evaluate<R>(
+        &self,
+        t_s: f64,
+        s: &AircraftState,
+        held: &HeldCommands,
+        finish: impl FnOnce(AircraftState, Evaluation<'_>) -> R,
+    ) -> R {
         let att = Attitude::new(s.body.euler_rad);
         let v_body = att.runway_to_body(s.body.velocity_runway_m_s);
         let ground_speed = s.body.ground_speed_m_s();
 
         let air = self.air_and_thrust(t_s, s, &att, v_body);
-        let mut pass = self.legs_and_contacts(s, &att, v_body);
+        let mut pass = LegPass::default();
+        self.legs_and_contacts(s, &att, v_body, &mut pass);
         let (wheel_d, brakes_d) = self.wheels_and_brakes(s, held, &mut pass);
-        let (tread_d, tread_rates) = self.treads(s, &pass.contacts);
+        // TreadState::initial(0) is the zero vector.
+        let mut tread_d = PerLeg::splat(TreadState::initial(0.0));
+        let mut tread_rates = PerLeg::<TreadRates>::default();
+        self.treads(s, &pass.contacts, &mut tread_d, &mut tread_rates);
         let (caster, steering_d, rudder_d) = self.actuators(s, held, &pass.contacts);
         let (force_runway, moment, gear_dissipation) = self.airframe_loads(&att, &air, &pass);
         let body_d = rigid_body_derivative(&self.mass, &s.body, &att, force_runway, moment);
@@ -359,19 +399,16 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
             work,
             tread: tread_d,
         };
-        let (steering_yaw_moment_nm, brake_yaw_moment_nm) = self.yaw_moments(&pass);
-        let outputs = ModelOutputs {
-            steering_yaw_moment_nm,
-            brake_yaw_moment_nm,
-            contacts: pass.contacts,
-            aero: air.aero,
-            thrust_n: air.thrust_n,
-            gust_m_s: air.gust_m_s,
-            ground_speed_m_s: ground_speed,
-            caster_angle_rad: caster,
-            tread: tread_rates,
-        };
-        (derivative, outputs)
+        finish(
+            derivative,
+            Evaluation {
+                air: &air,
+                pass: &pass,
+                tread_rates: &tread_rates,
+                caster_angle_rad: caster,
+                ground_speed_m_s: ground_speed,
+            },
+        )
     }
 
     /// Gust, aerodynamics and thrust at time `t_s`.
@@ -406,21 +443,14 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
         }
     }
 
-    /// Each leg (vertical) and its tire's contact (tangential), gear walk fed back.
+    /// Each leg (vertical) and its tire's contact (tangential), gear walk fed back, into `p`
+    /// (zero on entry; filled in place).
     #[inline(always)]
-    fn legs_and_contacts(&self, s: &AircraftState, att: &Attitude, v_body: Vec3) -> LegPass {
+    fn legs_and_contacts(&self, s: &AircraftState, att: &Attitude, v_body: Vec3, p: &mut LegPass) {
         let g = self.env.gravity_m_s2;
         let re = self.main_wheel.rolling_radius_m;
         let omega = &s.wheel_speed_rad_s;
         let steer = s.steering.angle_rad;
-        let mut p = LegPass {
-            geo: [LegGeometry::default(); MAX_LEGS],
-            leg_out: [GearLegOutput::default(); MAX_LEGS],
-            contacts: PerLeg::<ContactOutput>::default(),
-            points: [Vec3::ZERO; MAX_LEGS],
-            rolling_moment: [0.0; MAX_LEGS],
-            rolling_force: [0.0; MAX_LEGS],
-        };
         for (i, leg) in self.layout.legs().iter().enumerate() {
             // Gear leg (vertical), along the vertical through its contact column.
             p.geo[i] = self.leg_geometry(att, s, v_body, leg, &s.legs[i]);
@@ -434,12 +464,7 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
             let wheel = leg.brake_channel.map(|_| (omega[i], re));
             let steer_i = if leg.steered { steer } else { 0.0 };
             let (g_i, s_i, o_i) = (&p.geo[i], &s.legs[i], &p.leg_out[i]);
-            (
-                p.contacts[i],
-                p.points[i],
-                p.rolling_moment[i],
-                p.rolling_force[i],
-            ) = self.contact(
+            (p.points[i], p.rolling_moment[i], p.rolling_force[i]) = self.contact(
                 self.tires[i],
                 att,
                 s,
@@ -450,6 +475,7 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
                 leg,
                 steer_i,
                 wheel,
+                &mut p.contacts[i],
             );
             // Gear walk feeds the ground force back into the leg: re-evaluate it.
             if leg.params.gear_walk.is_some() {
@@ -461,7 +487,6 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
                 p.contacts[i].force_body_n.x = p.leg_out[i].longitudinal_force_on_airframe_n;
             }
         }
-        p
     }
 
     /// Wheel spin of the braked legs (their applied brake torque into the contacts) and the
@@ -498,17 +523,18 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
     /// Tread heat and wear (crate::tread): actual slip velocities, Fx without rolling
     /// resistance; a free wheel rolls freely (no longitudinal slip). Off, the zero derivative
     /// keeps the treads where they are.
+    /// Writes the derivatives into `tread_d` and the rates into `tread_rates`, both zero on
+    /// entry.
     #[inline(always)]
     fn treads(
         &self,
         s: &AircraftState,
         contacts: &PerLeg<ContactOutput>,
-    ) -> (PerLeg<TreadState>, PerLeg<TreadRates>) {
+        tread_d: &mut PerLeg<TreadState>,
+        tread_rates: &mut PerLeg<TreadRates>,
+    ) {
         let re = self.main_wheel.rolling_radius_m;
         let omega = &s.wheel_speed_rad_s;
-        // TreadState::initial(0) is the zero vector.
-        let mut tread_d = PerLeg::splat(TreadState::initial(0.0));
-        let mut tread_rates = PerLeg::<TreadRates>::default();
         if let Some(tc) = &self.tread {
             for (i, leg) in self.layout.legs().iter().enumerate() {
                 let c = &contacts[i];
@@ -520,10 +546,17 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
                     TreadSlot::Main => tc.main,
                     TreadSlot::Nose => tc.nose,
                 };
-                (tread_d[i], tread_rates[i]) = tc.tire(params, &s.tread[i], c, vsx, fx);
+                tc.tire(
+                    params,
+                    &s.tread[i],
+                    c,
+                    vsx,
+                    fx,
+                    &mut tread_d[i],
+                    &mut tread_rates[i],
+                );
             }
         }
-        (tread_d, tread_rates)
     }
 
     /// The actuators; a free-castering wheel trails into its velocity (α = 0). Returns the
@@ -661,7 +694,7 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
     /// state derivative as [`Self::derivative`], bit for bit, without building the outputs.
     #[inline]
     pub fn rates(&self, t_s: f64, s: &AircraftState, held: &HeldCommands) -> AircraftState {
-        self.derivative(t_s, s, held).0
+        self.evaluate(t_s, s, held, |derivative, _| derivative)
     }
 
     /// Mechanical energy of the aircraft at `s`, J: kinetic and potential energy of the sprung

@@ -61,6 +61,8 @@ impl Mul<f64> for RigidBodyState {
     }
 }
 
+impl crate::OdeState for RigidBodyState {}
+
 impl RigidBodyState {
     /// Whether every component is finite.
     pub fn is_finite(&self) -> bool {

@@ -10,6 +10,8 @@ use rollout_gear::GearLegState;
 use rollout_wear::TreadState;
 
 use crate::fast::{not_error_controlled, wheel_speeds, ErrorControlled, Norm};
+use crate::integrator::OdeState;
+use crate::lanes::Lanes;
 
 /// Most gear legs a layout may have \[E\] (the state holds this many leg slots whatever the
 /// layout, so that it stays `Copy` and allocation-free; the slots past the layout's legs stay
@@ -161,6 +163,28 @@ macro_rules! aircraft_state {
             }
         }
 
+        impl crate::lanes::Lanes for AircraftState {
+            #[inline(always)]
+            fn lanes2(&mut self, a: &Self, op: impl Fn(f64, f64) -> f64 + Copy) {
+                $(self.$name.lanes2(&a.$name, op);)+
+            }
+            #[inline(always)]
+            fn lanes3(&mut self, a: &Self, b: &Self, op: impl Fn(f64, f64, f64) -> f64 + Copy) {
+                $(self.$name.lanes3(&a.$name, &b.$name, op);)+
+            }
+            #[inline(always)]
+            fn lanes5(
+                &mut self,
+                a: &Self,
+                b: &Self,
+                c: &Self,
+                d: &Self,
+                op: impl Fn(f64, f64, f64, f64, f64) -> f64 + Copy,
+            ) {
+                $(self.$name.lanes5(&a.$name, &b.$name, &c.$name, &d.$name, op);)+
+            }
+        }
+
         impl AircraftState {
             /// Adds every field's scaled error `high − low` of a sub-step from `y0` to the
             /// running max-norm `n` (the fast mode, `crate::fast`).
@@ -194,6 +218,34 @@ aircraft_state! {
     work: WorkLedger => not_error_controlled,
     /// Per-tire tread heat and wear states (`rollout-wear`, see `crate::tread`), per leg.
     tread: PerLeg<TreadState> => ErrorControlled::accumulate,
+}
+
+/// The integrators' combinations in one element-wise pass over the state (`crate::lanes`):
+/// the same operations in the same order as the operator forms, without a temporary state
+/// per `+` and `·`.
+impl OdeState for AircraftState {
+    #[inline]
+    fn plus_scaled(&self, k: &Self, c: f64) -> Self {
+        let mut r = *self;
+        r.lanes2(k, move |y, k| y + k * c);
+        r
+    }
+
+    #[inline]
+    fn plus_sum_scaled(&self, a: &Self, b: &Self, c: f64) -> Self {
+        let mut r = *self;
+        r.lanes3(a, b, move |y, a, b| y + (a + b) * c);
+        r
+    }
+
+    #[inline]
+    fn plus_rk4(&self, k1: &Self, k2: &Self, k3: &Self, k4: &Self, c: f64) -> Self {
+        let mut r = *self;
+        r.lanes5(k1, k2, k3, k4, move |y, k1, k2, k3, k4| {
+            y + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * c
+        });
+        r
+    }
 }
 
 impl Default for AircraftState {

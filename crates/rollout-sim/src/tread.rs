@@ -99,7 +99,10 @@ pub(crate) struct TreadCoupling<'a> {
 }
 
 impl TreadCoupling<'_> {
-    /// Derivative and rates of one tread from its contact and longitudinal slip velocity.
+    /// Derivative and rates of one tread from its contact and longitudinal slip velocity,
+    /// written into `derivative` and `rates` (in place: the evaluation builds no temporary
+    /// per tire).
+    #[allow(clippy::too_many_arguments)]
     #[inline]
     pub(crate) fn tire(
         &self,
@@ -108,7 +111,9 @@ impl TreadCoupling<'_> {
         c: &ContactOutput,
         slip_velocity_x_m_s: f64,
         force_x_n: f64,
-    ) -> (TreadState, TreadRates) {
+        derivative: &mut TreadState,
+        rates: &mut TreadRates,
+    ) {
         let sample = ContactSample {
             load_n: c.load_n,
             deflection_m: c.deflection_m,
@@ -121,15 +126,13 @@ impl TreadCoupling<'_> {
             ambient_k: self.ambient_k,
         };
         let e = evaluate(params, state, &sample);
-        (
-            e.derivative,
-            TreadRates {
-                friction_power_w: e.friction_power_w,
-                heat_into_tire_w: e.heat_into_tire_w,
-                heat_flux_w_m2: e.heat_flux_w_m2,
-                wear_rate_m3_s: e.wear_rate_m3_s,
-            },
-        )
+        *derivative = e.derivative;
+        *rates = TreadRates {
+            friction_power_w: e.friction_power_w,
+            heat_into_tire_w: e.heat_into_tire_w,
+            heat_flux_w_m2: e.heat_flux_w_m2,
+            wear_rate_m3_s: e.wear_rate_m3_s,
+        };
     }
 }
 

@@ -93,3 +93,5 @@ impl Mul<f64> for Vec3 {
         Self::new(self.x * k, self.y * k, self.z * k)
     }
 }
+
+impl crate::OdeState for Vec3 {}
