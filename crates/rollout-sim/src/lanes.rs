@@ -17,103 +17,59 @@ use rollout_control::{RudderActuatorState, SteeringActuatorState};
 use rollout_gear::GearLegState;
 use rollout_wear::TreadState;
 
-/// Every `f64` of a state, combined element-wise with the matching elements of other states
-/// of the same type: `self ← op(self, a, …)`.
+/// Every `f64` of a state, combined element-wise with the matching elements of `K` other
+/// states of the same type: `self ← op(self, [a, b, …])`.
 pub(crate) trait Lanes {
-    /// `self ← op(self, a)` element-wise.
-    fn lanes2(&mut self, a: &Self, op: impl Fn(f64, f64) -> f64 + Copy);
-    /// `self ← op(self, a, b)` element-wise.
-    fn lanes3(&mut self, a: &Self, b: &Self, op: impl Fn(f64, f64, f64) -> f64 + Copy);
-    /// `self ← op(self, a, b, c, d)` element-wise.
-    fn lanes5(
+    /// `self ← op(self, [others…])` on every element.
+    fn lanes<const K: usize>(
         &mut self,
-        a: &Self,
-        b: &Self,
-        c: &Self,
-        d: &Self,
-        op: impl Fn(f64, f64, f64, f64, f64) -> f64 + Copy,
+        others: [&Self; K],
+        op: impl Fn(f64, [f64; K]) -> f64 + Copy,
     );
 }
 
 impl Lanes for f64 {
     #[inline(always)]
-    fn lanes2(&mut self, a: &Self, op: impl Fn(f64, f64) -> f64 + Copy) {
-        *self = op(*self, *a);
-    }
-    #[inline(always)]
-    fn lanes3(&mut self, a: &Self, b: &Self, op: impl Fn(f64, f64, f64) -> f64 + Copy) {
-        *self = op(*self, *a, *b);
-    }
-    #[inline(always)]
-    fn lanes5(
+    fn lanes<const K: usize>(
         &mut self,
-        a: &Self,
-        b: &Self,
-        c: &Self,
-        d: &Self,
-        op: impl Fn(f64, f64, f64, f64, f64) -> f64 + Copy,
+        others: [&Self; K],
+        op: impl Fn(f64, [f64; K]) -> f64 + Copy,
     ) {
-        *self = op(*self, *a, *b, *c, *d);
+        *self = op(*self, others.map(|o| *o));
     }
 }
 
 impl<T: Lanes, const N: usize> Lanes for Slots<T, N> {
     #[inline(always)]
-    fn lanes2(&mut self, a: &Self, op: impl Fn(f64, f64) -> f64 + Copy) {
-        for (s, a) in self.0.iter_mut().zip(&a.0) {
-            s.lanes2(a, op);
-        }
-    }
-    #[inline(always)]
-    fn lanes3(&mut self, a: &Self, b: &Self, op: impl Fn(f64, f64, f64) -> f64 + Copy) {
-        for ((s, a), b) in self.0.iter_mut().zip(&a.0).zip(&b.0) {
-            s.lanes3(a, b, op);
-        }
-    }
-    #[inline(always)]
-    fn lanes5(
+    fn lanes<const K: usize>(
         &mut self,
-        a: &Self,
-        b: &Self,
-        c: &Self,
-        d: &Self,
-        op: impl Fn(f64, f64, f64, f64, f64) -> f64 + Copy,
+        others: [&Self; K],
+        op: impl Fn(f64, [f64; K]) -> f64 + Copy,
     ) {
-        for i in 0..N {
-            self.0[i].lanes5(&a.0[i], &b.0[i], &c.0[i], &d.0[i], op);
+        for (i, slot) in self.0.iter_mut().enumerate() {
+            slot.lanes(others.map(|o| &o.0[i]), op);
         }
     }
 }
 
-/// [`Lanes`] for a struct from the list of all its fields (destructured exhaustively).
+/// [`Lanes`] for a struct from the list of all its fields (destructured exhaustively, so a
+/// field missing from the list does not compile).
 macro_rules! lanes_by_field {
     ($ty:ident { $($f:ident),+ $(,)? }) => {
-        impl Lanes for $ty {
+        impl $crate::lanes::Lanes for $ty {
             #[inline(always)]
-            fn lanes2(&mut self, a: &Self, op: impl Fn(f64, f64) -> f64 + Copy) {
-                let $ty { $($f),+ } = self;
-                $($f.lanes2(&a.$f, op);)+
-            }
-            #[inline(always)]
-            fn lanes3(&mut self, a: &Self, b: &Self, op: impl Fn(f64, f64, f64) -> f64 + Copy) {
-                let $ty { $($f),+ } = self;
-                $($f.lanes3(&a.$f, &b.$f, op);)+
-            }
-            #[inline(always)]
-            fn lanes5(
+            fn lanes<const K: usize>(
                 &mut self,
-                a: &Self,
-                b: &Self,
-                c: &Self,
-                d: &Self,
-                op: impl Fn(f64, f64, f64, f64, f64) -> f64 + Copy,
+                others: [&Self; K],
+                op: impl Fn(f64, [f64; K]) -> f64 + Copy,
             ) {
                 let $ty { $($f),+ } = self;
-                $($f.lanes5(&a.$f, &b.$f, &c.$f, &d.$f, op);)+
+                $($f.lanes(others.map(|o| &o.$f), op);)+
             }
         }
     };
 }
+pub(crate) use lanes_by_field;
 
 lanes_by_field!(Vec3 { x, y, z });
 lanes_by_field!(RigidBodyState {
@@ -172,7 +128,7 @@ mod tests {
         let mut s = AircraftState::default();
         let n = core::cell::Cell::new(0.0_f64);
         let zero = s;
-        s.lanes2(&zero, |_, _| {
+        s.lanes([&zero], |_, _| {
             n.set(n.get() + 1.0);
             seed * (1.0 + n.get().sqrt()) / 3.0
         });
@@ -223,7 +179,7 @@ mod tests {
         let zero = ones;
         {
             use super::Lanes;
-            ones.lanes2(&zero, |_, _| 1.0);
+            ones.lanes([&zero], |_, _| 1.0);
         }
         // Every element 1: the debug text has no element left at another value.
         let text = format!("{ones:?}");

@@ -479,15 +479,13 @@ where
             IntegrationMethod::Rk4 => rk4_step_split(t, self.state, h, first, rest),
             IntegrationMethod::Fast => {
                 let project = |s| project_state(vehicle, held.steering_mode, s);
-                self.fast.step_split(
-                    t,
-                    self.state,
-                    h,
-                    first,
-                    rest,
-                    &aircraft_error_norm,
-                    &project,
-                )
+                let (legs, channels) =
+                    (vehicle.layout.legs().len(), vehicle.layout.channels().len());
+                let norm = |low: &AircraftState, high: &AircraftState, y0: &AircraftState| {
+                    aircraft_error_norm(low, high, y0, legs, channels)
+                };
+                self.fast
+                    .step_split(t, self.state, h, first, rest, &norm, &project)
             }
         }
     }
@@ -604,7 +602,8 @@ where
     /// finite, advances the time and the tread peaks.
     fn accept(&mut self, next: AircraftState) -> Result<(), SimError> {
         let next = project_state(&self.vehicle, self.ctl.held.steering_mode, next);
-        if let Some(sub) = next.non_finite_subsystem() {
+        let layout = self.vehicle.layout;
+        if let Some(sub) = next.non_finite_in(layout.legs().len(), layout.channels().len()) {
             return Err(SimError::NonFinite {
                 time_s: self.time_s() + self.h,
                 subsystem: sub,

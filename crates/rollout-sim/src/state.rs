@@ -163,27 +163,7 @@ macro_rules! aircraft_state {
             }
         }
 
-        impl crate::lanes::Lanes for AircraftState {
-            #[inline(always)]
-            fn lanes2(&mut self, a: &Self, op: impl Fn(f64, f64) -> f64 + Copy) {
-                $(self.$name.lanes2(&a.$name, op);)+
-            }
-            #[inline(always)]
-            fn lanes3(&mut self, a: &Self, b: &Self, op: impl Fn(f64, f64, f64) -> f64 + Copy) {
-                $(self.$name.lanes3(&a.$name, &b.$name, op);)+
-            }
-            #[inline(always)]
-            fn lanes5(
-                &mut self,
-                a: &Self,
-                b: &Self,
-                c: &Self,
-                d: &Self,
-                op: impl Fn(f64, f64, f64, f64, f64) -> f64 + Copy,
-            ) {
-                $(self.$name.lanes5(&a.$name, &b.$name, &c.$name, &d.$name, op);)+
-            }
-        }
+        crate::lanes::lanes_by_field!(AircraftState { $($name),+ });
 
         impl AircraftState {
             /// Adds every field's scaled error `high − low` of a sub-step from `y0` to the
@@ -227,21 +207,21 @@ impl OdeState for AircraftState {
     #[inline]
     fn plus_scaled(&self, k: &Self, c: f64) -> Self {
         let mut r = *self;
-        r.lanes2(k, move |y, k| y + k * c);
+        r.lanes([k], move |y, [k]| y + k * c);
         r
     }
 
     #[inline]
     fn plus_sum_scaled(&self, a: &Self, b: &Self, c: f64) -> Self {
         let mut r = *self;
-        r.lanes3(a, b, move |y, a, b| y + (a + b) * c);
+        r.lanes([a, b], move |y, [a, b]| y + (a + b) * c);
         r
     }
 
     #[inline]
     fn plus_rk4(&self, k1: &Self, k2: &Self, k3: &Self, k4: &Self, c: f64) -> Self {
         let mut r = *self;
-        r.lanes5(k1, k2, k3, k4, move |y, k1, k2, k3, k4| {
+        r.lanes([k1, k2, k3, k4], move |y, [k1, k2, k3, k4]| {
             y + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * c
         });
         r
@@ -283,18 +263,28 @@ fn leg_finite(s: &GearLegState) -> bool {
 impl AircraftState {
     /// The first subsystem whose state is not finite, if any.
     pub fn non_finite_subsystem(&self) -> Option<&'static str> {
+        self.non_finite_in(MAX_LEGS, MAX_BRAKE_CHANNELS)
+    }
+
+    /// [`Self::non_finite_subsystem`] over the first `legs` leg slots and `channels` brake
+    /// channel slots only (the run loop's check: the slots past the layout's legs and channels
+    /// have a zero derivative and keep their finite initial values).
+    pub(crate) fn non_finite_in(&self, legs: usize, channels: usize) -> Option<&'static str> {
         if !self.body.is_finite() {
             return Some("rigid body");
         }
-        if !self.legs.0.iter().all(leg_finite) {
+        if !self.legs.0[..legs].iter().all(leg_finite) {
             return Some("gear leg");
         }
-        if !self.wheel_speed_rad_s.0.iter().all(|w| w.is_finite()) {
+        if !self.wheel_speed_rad_s.0[..legs]
+            .iter()
+            .all(|w| w.is_finite())
+        {
             return Some("wheel spin");
         }
         let brake_finite =
             |b: &BrakeState| b.pressure_pa.is_finite() && b.pressure_rate_pa_s.is_finite();
-        if !self.brakes.0.iter().all(brake_finite) {
+        if !self.brakes.0[..channels].iter().all(brake_finite) {
             return Some("brake");
         }
         if !self.rudder.angle_rad.is_finite() {
@@ -306,7 +296,7 @@ impl AircraftState {
         if !self.gust_distance_m.is_finite() {
             return Some("gust");
         }
-        if !self.tread.0.iter().all(TreadState::is_finite) {
+        if !self.tread.0[..legs].iter().all(TreadState::is_finite) {
             return Some("tire tread");
         }
         None
