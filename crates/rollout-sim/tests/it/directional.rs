@@ -54,28 +54,29 @@ fn calibration_condition_is_within_the_bands_the_thesis_set_reaches() {
             .unwrap();
         let s = run(Condition::CALIBRATION, k);
         let [yaw, lat, path, _] = residuals(t, s);
-        if matches!(k, AxisConfig::S | AxisConfig::SDb | AxisConfig::SDbR) {
+        let within = |what: &str, residual: f64, tolerance: f64, got: f64, want: f64| {
             assert!(
-                path.abs() <= PATH_TOLERANCE,
-                "{}: path {} m vs {} m",
-                t.config,
-                s.path_m,
-                t.path_m
+                residual.abs() <= tolerance,
+                "{}: {what} {got} vs {want} (residual {residual})",
+                t.config
             );
+        };
+        if matches!(k, AxisConfig::S | AxisConfig::SDb | AxisConfig::SDbR) {
+            within("path [m]", path, PATH_TOLERANCE, s.path_m, t.path_m);
         }
-        assert!(
-            yaw.abs() <= LATERAL_TOLERANCE,
-            "{}: yaw {}° vs {}°",
-            t.config,
+        within(
+            "yaw [°]",
+            yaw,
+            LATERAL_TOLERANCE,
             s.max_yaw_deg,
-            t.max_yaw_deg
+            t.max_yaw_deg,
         );
-        assert!(
-            lat.abs() <= LATERAL_TOLERANCE,
-            "{}: lateral {} m vs {} m",
-            t.config,
+        within(
+            "lateral [m]",
+            lat,
+            LATERAL_TOLERANCE,
             s.max_lateral_m,
-            t.max_lateral_m
+            t.max_lateral_m,
         );
     }
 }
