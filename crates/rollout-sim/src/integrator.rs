@@ -50,6 +50,20 @@ pub trait OdeState: Copy + Add<Output = Self> + Mul<f64, Output = Self> {
     fn plus_rk4(&self, k1: &Self, k2: &Self, k3: &Self, k4: &Self, c: f64) -> Self {
         *self + (*k1 + *k2 * 2.0 + *k3 * 2.0 + *k4) * c
     }
+
+    /// `*self = y + k·c`, in place ([`rk4_step_in_place`]'s stages). An override may leave
+    /// untouched the elements `y` does not use (a fixed-capacity state's spare slots, which
+    /// `y` never changes): the buffer started as a copy of the state.
+    #[inline]
+    fn set_plus_scaled(&mut self, y: &Self, k: &Self, c: f64) {
+        *self = y.plus_scaled(k, c);
+    }
+
+    /// `*self = y + (k1 + 2·k2 + 2·k3 + k4)·c`, in place, as [`OdeState::set_plus_scaled`].
+    #[inline]
+    fn set_plus_rk4(&mut self, y: &Self, k1: &Self, k2: &Self, k3: &Self, k4: &Self, c: f64) {
+        *self = y.plus_rk4(k1, k2, k3, k4, c);
+    }
 }
 
 impl OdeState for f64 {}
@@ -196,4 +210,78 @@ pub fn rk4_step_split<S: OdeState, O>(
     let k4 = rest(t + h, &y.plus_scaled(&k3, h));
     let next = y.plus_rk4(&k1, &k2, &k3, &k4, h / 6.0);
     (next, out)
+}
+
+/// The buffers of [`rk4_step_in_place`]: the four stage derivatives, the stage state and the
+/// new state. Made once per run from the initial state, so that every element a state's
+/// in-place combinations leave untouched (see [`OdeState::set_plus_scaled`]) holds that
+/// state's value.
+#[derive(Clone, Debug)]
+pub struct Rk4Stages<S> {
+    k: [S; 4],
+    stage: S,
+    next: S,
+}
+
+impl<S: OdeState> Rk4Stages<S> {
+    /// Buffers for integrating from `y`.
+    pub fn new(y: &S) -> Self {
+        Self {
+            k: [*y; 4],
+            stage: *y,
+            next: *y,
+        }
+    }
+
+    /// The state the last step reached.
+    #[inline]
+    pub fn next(&self) -> &S {
+        &self.next
+    }
+}
+
+/// [`rk4_step_split`] in place: `first` and `rest` write the derivative into the buffer they
+/// are given (every element the state uses), the stages and the new state are formed in
+/// `stages` (the new state is [`Rk4Stages::next`]), so a large state is not copied at every
+/// stage. The same operations in the same order as [`rk4_step`]: the same state, bit for bit.
+///
+/// ```
+/// use rollout_sim::{rk4_step, rk4_step_in_place, Rk4Stages};
+/// let (a, _) = rk4_step(0.0, 1.0_f64, 0.1, |_, y: &f64| (-*y, ()));
+/// let mut stages = Rk4Stages::new(&1.0_f64);
+/// let out = rk4_step_in_place(
+///     0.0,
+///     &1.0_f64,
+///     0.1,
+///     &mut stages,
+///     |_, y: &f64, d: &mut f64| {
+///         *d = -*y;
+///         "first stage"
+///     },
+///     |_, y: &f64, d: &mut f64| *d = -*y,
+/// );
+/// assert_eq!(a.to_bits(), stages.next().to_bits());
+/// assert_eq!(out, "first stage");
+/// ```
+#[inline]
+pub fn rk4_step_in_place<S: OdeState, O>(
+    t: f64,
+    y: &S,
+    h: f64,
+    stages: &mut Rk4Stages<S>,
+    first: impl FnOnce(f64, &S, &mut S) -> O,
+    mut rest: impl FnMut(f64, &S, &mut S),
+) -> O {
+    let half = 0.5 * h;
+    let Rk4Stages { k, stage, next } = stages;
+    let [k1, k2, k3, k4] = k;
+    let out = first(t, y, k1);
+    stage.set_plus_scaled(y, k1, half);
+    rest(t + half, stage, k2);
+    stage.set_plus_scaled(y, k2, half);
+    rest(t + half, stage, k3);
+    stage.set_plus_scaled(y, k3, h);
+    rest(t + h, stage, k4);
+    next.set_plus_rk4(y, k1, k2, k3, k4, h / 6.0);
+    out
 }

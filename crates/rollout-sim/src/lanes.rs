@@ -10,7 +10,7 @@
 //! to a state struct is a compile error here until it is listed.
 
 use crate::rigid_body::RigidBodyState;
-use crate::state::{Slots, WorkLedger};
+use crate::state::{Slots, SlotsInUse, WorkLedger};
 use crate::vec3::Vec3;
 use rollout_brakes::BrakeState;
 use rollout_control::{RudderActuatorState, SteeringActuatorState};
@@ -20,10 +20,12 @@ use rollout_wear::TreadState;
 /// Every `f64` of a state, combined element-wise with the matching elements of `K` other
 /// states of the same type: `self ← op(self, [a, b, …])`.
 pub(crate) trait Lanes {
-    /// `self ← op(self, [others…])` on every element.
+    /// `self ← op(self, [others…])` on every element of the slots `used` (per-leg and
+    /// per-channel arrays visit their first `used` slots only).
     fn lanes<const K: usize>(
         &mut self,
         others: [&Self; K],
+        used: SlotsInUse,
         op: impl Fn(f64, [f64; K]) -> f64 + Copy,
     );
 }
@@ -33,6 +35,7 @@ impl Lanes for f64 {
     fn lanes<const K: usize>(
         &mut self,
         others: [&Self; K],
+        _: SlotsInUse,
         op: impl Fn(f64, [f64; K]) -> f64 + Copy,
     ) {
         *self = op(*self, others.map(|o| *o));
@@ -44,10 +47,11 @@ impl<T: Lanes, const N: usize> Lanes for Slots<T, N> {
     fn lanes<const K: usize>(
         &mut self,
         others: [&Self; K],
+        used: SlotsInUse,
         op: impl Fn(f64, [f64; K]) -> f64 + Copy,
     ) {
-        for (i, slot) in self.0.iter_mut().enumerate() {
-            slot.lanes(others.map(|o| &o.0[i]), op);
+        for (i, slot) in self.0[..used.of(N)].iter_mut().enumerate() {
+            slot.lanes(others.map(|o| &o.0[i]), used, op);
         }
     }
 }
@@ -61,15 +65,15 @@ macro_rules! lanes_by_field {
             fn lanes<const K: usize>(
                 &mut self,
                 others: [&Self; K],
+                used: $crate::state::SlotsInUse,
                 op: impl Fn(f64, [f64; K]) -> f64 + Copy,
             ) {
                 let $ty { $($f),+ } = self;
-                $($f.lanes(others.map(|o| &o.$f), op);)+
+                $($f.lanes(others.map(|o| &o.$f), used, op);)+
             }
         }
     };
 }
-pub(crate) use lanes_by_field;
 
 lanes_by_field!(Vec3 { x, y, z });
 lanes_by_field!(RigidBodyState {
@@ -117,7 +121,7 @@ lanes_by_field!(TreadState {
 
 #[cfg(test)]
 mod tests {
-    use crate::state::AircraftState;
+    use crate::state::{AircraftState, SlotsInUse};
     use crate::OdeState;
 
     /// A state whose every element is distinct and not exactly representable after scaling
@@ -128,7 +132,7 @@ mod tests {
         let mut s = AircraftState::default();
         let n = core::cell::Cell::new(0.0_f64);
         let zero = s;
-        s.lanes([&zero], |_, _| {
+        s.lanes([&zero], SlotsInUse::ALL, |_, _| {
             n.set(n.get() + 1.0);
             seed * (1.0 + n.get().sqrt()) / 3.0
         });
@@ -169,6 +173,63 @@ mod tests {
         }
     }
 
+    /// The slots past `in_use` of a state, as debug text (their values, in order).
+    fn spare_slots(s: &AircraftState) -> String {
+        let u = s.in_use;
+        format!(
+            "{:?}{:?}{:?}{:?}",
+            &s.legs.0[u.legs..],
+            &s.wheel_speed_rad_s.0[u.legs..],
+            &s.brakes.0[u.channels..],
+            &s.tread.0[u.legs..]
+        )
+    }
+
+    #[test]
+    fn in_place_combinations_write_the_slots_in_use_and_keep_the_spare_ones() {
+        let mut y = distinct(1.0);
+        y.in_use = SlotsInUse::new(3, 2);
+        let k = [
+            distinct(-0.7),
+            distinct(2.3),
+            distinct(1e3),
+            distinct(-4.1e-5),
+        ];
+        let c = 1e-4 / 6.0;
+        let [a, _, r] = operators(y, k, c);
+        // Buffers whose spare slots hold other values than the result's.
+        let mut stage = distinct(5.0);
+        stage.set_plus_scaled(&y, &k[0], c);
+        let mut next = distinct(7.0);
+        next.set_plus_rk4(&y, &k[0], &k[1], &k[2], &k[3], c);
+        for (buffer, seed, operator) in [(stage, 5.0, a), (next, 7.0, r)] {
+            assert_eq!(buffer.in_use, y.in_use);
+            let before = AircraftState {
+                in_use: y.in_use,
+                ..distinct(seed)
+            };
+            assert_eq!(spare_slots(&buffer), spare_slots(&before));
+            // Everything else is the operator form's, bit for bit: give the buffer the
+            // operator form's spare slots and compare the whole state.
+            let mut whole = operator;
+            let u = y.in_use;
+            whole.legs.0[..u.legs].copy_from_slice(&buffer.legs.0[..u.legs]);
+            whole.wheel_speed_rad_s.0[..u.legs]
+                .copy_from_slice(&buffer.wheel_speed_rad_s.0[..u.legs]);
+            whole.brakes.0[..u.channels].copy_from_slice(&buffer.brakes.0[..u.channels]);
+            whole.tread.0[..u.legs].copy_from_slice(&buffer.tread.0[..u.legs]);
+            whole.body = buffer.body;
+            whole.rudder = buffer.rudder;
+            whole.steering = buffer.steering;
+            whole.gust_distance_m = buffer.gust_distance_m;
+            whole.work = buffer.work;
+            assert_eq!(format!("{whole:?}"), format!("{operator:?}"));
+        }
+        // The value forms on a state with spare slots keep the receiver's spare slots.
+        let v = y.plus_scaled(&k[0], c);
+        assert_eq!(spare_slots(&v), spare_slots(&y));
+    }
+
     #[test]
     fn the_walk_visits_every_element_once() {
         // Counting through the walk gives distinct values; the operator form of `y + y·1`
@@ -179,7 +240,7 @@ mod tests {
         let zero = ones;
         {
             use super::Lanes;
-            ones.lanes([&zero], |_, _| 1.0);
+            ones.lanes([&zero], SlotsInUse::ALL, |_, _| 1.0);
         }
         // Every element 1: the debug text has no element left at another value.
         let text = format!("{ones:?}");

@@ -166,8 +166,8 @@ pub use gust::{
     Gust, GustParams, GustSide, DERIVED_GUST_VELOCITY_M_S, GUST_LENGTH_M, GUST_ONSET_S,
 };
 pub use integrator::{
-    rk4_step, rk4_step_split, steps_per_period, IntegrationMethod, IntegratorSettings, OdeState,
-    CONTROLLER_RATE_HZ, REFERENCE_STEP_S,
+    rk4_step, rk4_step_in_place, rk4_step_split, steps_per_period, IntegrationMethod,
+    IntegratorSettings, OdeState, Rk4Stages, CONTROLLER_RATE_HZ, REFERENCE_STEP_S,
 };
 pub use metrics::{Authorities, AxisMoments, AxisRatios, PerWheel, Summary, Work};
 pub use model::{ContactOutput, HeldCommands, ModelOutputs, Vehicle};
@@ -193,7 +193,7 @@ pub use sim::{
     static_wheel_loads_n, RunOutput,
 };
 pub use state::{
-    AircraftState, PerChannel, PerLeg, Slots, WorkLedger, MAX_BRAKE_CHANNELS, MAX_LEGS,
+    AircraftState, PerChannel, PerLeg, Slots, SlotsInUse, WorkLedger, MAX_BRAKE_CHANNELS, MAX_LEGS,
 };
 pub use statics::{static_leg_loads_n, StaticsError};
 pub use thrust::{thrust_n, ThrustLevel, ThrustSettings, MAX_STATIC_THRUST_N, THRUST_DECAY_TIME_S};

@@ -37,7 +37,6 @@ use crate::state::{AircraftState, PerChannel, PerLeg, WorkLedger, MAX_LEGS};
 use crate::thrust::thrust_n;
 use crate::tread::{TreadCoupling, TreadRates};
 use crate::vec3::Vec3;
-use rollout_brakes::BrakeState;
 use rollout_brakes::{
     applied_brake_torque_nm, brake_torque_nm, pressure_derivative, wheel_acceleration, BrakeParams,
     WheelParams,
@@ -336,16 +335,32 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
     /// Sums over the legs run in the layout's order, starting from the first term (not from
     /// 0), so that the tricycle's sums are the same floating-point operations whatever the
     /// number of legs.
-    #[inline(always)]
+    #[inline]
     pub fn derivative(
         &self,
         t_s: f64,
         s: &AircraftState,
         held: &HeldCommands,
     ) -> (AircraftState, ModelOutputs) {
-        self.evaluate(t_s, s, held, |derivative, e| {
+        let mut d = Self::zero_derivative(s);
+        let outputs = self.derivative_into(t_s, s, held, &mut d);
+        (d, outputs)
+    }
+
+    /// [`Self::derivative`] written into `d` (in place, for the integrators' stage buffers):
+    /// every element of the slots `s` uses (`s.in_use`) is written, the others are left as
+    /// they are. Returns the model's outputs.
+    #[inline(always)]
+    pub fn derivative_into(
+        &self,
+        t_s: f64,
+        s: &AircraftState,
+        held: &HeldCommands,
+        d: &mut AircraftState,
+    ) -> ModelOutputs {
+        self.evaluate(t_s, s, held, d, |e| {
             let (steering_yaw_moment_nm, brake_yaw_moment_nm) = self.yaw_moments(e.pass);
-            let outputs = ModelOutputs {
+            ModelOutputs {
                 steering_yaw_moment_nm,
                 brake_yaw_moment_nm,
                 contacts: e.pass.contacts,
@@ -355,21 +370,32 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
                 ground_speed_m_s: e.ground_speed_m_s,
                 caster_angle_rad: e.caster_angle_rad,
                 tread: *e.tread_rates,
-            };
-            (derivative, outputs)
+            }
         })
     }
 
-    /// The steps of one evaluation; `finish` gets the state derivative and the intermediate
-    /// results by reference, and makes what the caller returns (the derivative alone, or the
-    /// derivative and the outputs), so that neither path copies what it does not need.
+    /// The zero derivative of the slots `s` uses: the starting point of [`Self::derivative`]
+    /// and [`Self::rates`], whose unused slots stay 0.
+    #[inline(always)]
+    fn zero_derivative(s: &AircraftState) -> AircraftState {
+        AircraftState {
+            tread: PerLeg::splat(TreadState::initial(0.0)),
+            in_use: s.in_use,
+            ..AircraftState::default()
+        }
+    }
+
+    /// The steps of one evaluation, writing the state derivative into `d` (the slots in use);
+    /// `finish` gets the intermediate results by reference and makes what the caller returns
+    /// (the outputs, or nothing), so that neither path copies what it does not need.
     #[inline(always)]
     fn evaluate<R>(
         &self,
         t_s: f64,
         s: &AircraftState,
         held: &HeldCommands,
-        finish: impl FnOnce(AircraftState, Evaluation<'_>) -> R,
+        d: &mut AircraftState,
+        finish: impl FnOnce(Evaluation<'_>) -> R,
     ) -> R {
         let att = Attitude::new(s.body.euler_rad);
         let v_body = att.runway_to_body(s.body.velocity_runway_m_s);
@@ -378,37 +404,27 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
         let air = self.air_and_thrust(t_s, s, &att, v_body);
         let mut pass = LegPass::default();
         self.legs_and_contacts(s, &att, v_body, &mut pass);
-        let (wheel_d, brakes_d) = self.wheels_and_brakes(s, held, &mut pass);
-        // TreadState::initial(0) is the zero vector.
-        let mut tread_d = PerLeg::splat(TreadState::initial(0.0));
+        self.wheels_and_brakes(s, held, &mut pass, d);
         let mut tread_rates = PerLeg::<TreadRates>::default();
-        self.treads(s, &pass.contacts, &mut tread_d, &mut tread_rates);
+        self.treads(s, &pass.contacts, &mut d.tread, &mut tread_rates);
         let (caster, steering_d, rudder_d) = self.actuators(s, held, &pass.contacts);
         let (force_runway, moment, gear_dissipation) = self.airframe_loads(&att, &air, &pass);
-        let body_d = rigid_body_derivative(&self.mass, &s.body, &att, force_runway, moment);
-        let work = self.work_ledger(s, v_body, &air, &pass, gear_dissipation);
-
-        let derivative = AircraftState {
-            body: body_d,
-            legs: PerLeg::from_fn(|i| pass.leg_out[i].derivative),
-            wheel_speed_rad_s: wheel_d,
-            brakes: brakes_d,
-            rudder: rudder_d,
-            steering: steering_d,
-            gust_distance_m: if air.gust_on { ground_speed } else { 0.0 },
-            work,
-            tread: tread_d,
-        };
-        finish(
-            derivative,
-            Evaluation {
-                air: &air,
-                pass: &pass,
-                tread_rates: &tread_rates,
-                caster_angle_rad: caster,
-                ground_speed_m_s: ground_speed,
-            },
-        )
+        d.body = rigid_body_derivative(&self.mass, &s.body, &att, force_runway, moment);
+        d.work = self.work_ledger(s, v_body, &air, &pass, gear_dissipation);
+        for i in 0..self.layout.legs().len() {
+            d.legs[i] = pass.leg_out[i].derivative;
+        }
+        d.rudder = rudder_d;
+        d.steering = steering_d;
+        d.gust_distance_m = if air.gust_on { ground_speed } else { 0.0 };
+        d.in_use = s.in_use;
+        finish(Evaluation {
+            air: &air,
+            pass: &pass,
+            tread_rates: &tread_rates,
+            caster_angle_rad: caster,
+            ground_speed_m_s: ground_speed,
+        })
     }
 
     /// Gust, aerodynamics and thrust at time `t_s`.
@@ -489,19 +505,21 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
         }
     }
 
-    /// Wheel spin of the braked legs (their applied brake torque into the contacts) and the
-    /// brake pressure of each channel.
+    /// Wheel spin of the braked legs (their applied brake torque into the contacts; an
+    /// unbraked leg's spin derivative is 0) and the brake pressure of each channel, into `d`.
     #[inline(always)]
     fn wheels_and_brakes(
         &self,
         s: &AircraftState,
         held: &HeldCommands,
         p: &mut LegPass,
-    ) -> (PerLeg<f64>, PerChannel<BrakeState>) {
+        d: &mut AircraftState,
+    ) {
         let re = self.main_wheel.rolling_radius_m;
         let omega = &s.wheel_speed_rad_s;
-        let mut wheel_d = PerLeg::<f64>::default();
+        let wheel_d = &mut d.wheel_speed_rad_s;
         for (i, leg) in self.layout.legs().iter().enumerate() {
+            wheel_d[i] = 0.0;
             if let Some(ch) = leg.brake_channel {
                 let c = &mut p.contacts[i];
                 let ground = -c.fx_n * re;
@@ -512,19 +530,17 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
                     wheel_acceleration(self.main_wheel, omega[i], ground, capacity, rolling);
             }
         }
-        let mut brakes_d = PerChannel::<BrakeState>::default();
         for ch in 0..self.layout.channels().len() {
-            brakes_d[ch] =
+            d.brakes[ch] =
                 pressure_derivative(self.brake, &s.brakes[ch], held.pressure_command_pa[ch]);
         }
-        (wheel_d, brakes_d)
     }
 
     /// Tread heat and wear (crate::tread): actual slip velocities, Fx without rolling
     /// resistance; a free wheel rolls freely (no longitudinal slip). Off, the zero derivative
     /// keeps the treads where they are.
-    /// Writes the derivatives into `tread_d` and the rates into `tread_rates`, both zero on
-    /// entry.
+    /// Writes the derivatives of the legs' treads into `tread_d` and the rates into
+    /// `tread_rates` (zero on entry).
     #[inline(always)]
     fn treads(
         &self,
@@ -555,6 +571,11 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
                     &mut tread_d[i],
                     &mut tread_rates[i],
                 );
+            }
+        } else {
+            let zero = TreadState::initial(0.0);
+            for d in &mut tread_d.0[..self.layout.legs().len()] {
+                *d = zero;
             }
         }
     }
@@ -694,7 +715,21 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
     /// state derivative as [`Self::derivative`], bit for bit, without building the outputs.
     #[inline]
     pub fn rates(&self, t_s: f64, s: &AircraftState, held: &HeldCommands) -> AircraftState {
-        self.evaluate(t_s, s, held, |derivative, _| derivative)
+        let mut d = Self::zero_derivative(s);
+        self.rates_into(t_s, s, held, &mut d);
+        d
+    }
+
+    /// [`Self::rates`] written into `d` (in place, as [`Self::derivative_into`]).
+    #[inline(always)]
+    pub fn rates_into(
+        &self,
+        t_s: f64,
+        s: &AircraftState,
+        held: &HeldCommands,
+        d: &mut AircraftState,
+    ) {
+        self.evaluate(t_s, s, held, d, |_| ());
     }
 
     /// Mechanical energy of the aircraft at `s`, J: kinetic and potential energy of the sprung

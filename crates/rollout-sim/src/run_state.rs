@@ -7,7 +7,7 @@
 use crate::error::{ScenarioError, SimError};
 use crate::events::{Event, EventKind, LegName, StopReason};
 use crate::fast::{aircraft_error_norm, FastStepper};
-use crate::integrator::{rk4_step_split, steps_per_period, IntegrationMethod};
+use crate::integrator::{rk4_step_in_place, steps_per_period, IntegrationMethod, Rk4Stages};
 use crate::layout::{GearLayout, TreadSlot};
 use crate::metrics::{Authorities, AxisMoments, AxisRatios, Summary, Work};
 use crate::model::{ContactOutput, HeldCommands, ModelOutputs, Vehicle};
@@ -147,6 +147,8 @@ pub(crate) struct RunState<'a, T: ?Sized, O: ?Sized> {
     /// Loop steps done: the state is at t = k·h.
     k: u64,
     fast: FastStepper,
+    /// The reference mode's stage buffers.
+    rk4: Rk4Stages<AircraftState>,
     state: AircraftState,
     ctl: Controllers,
     metrics: MetricTracker,
@@ -270,6 +272,7 @@ where
             rec_steps,
             k: 0,
             fast: FastStepper::new(),
+            rk4: Rk4Stages::new(&state),
             ctl,
             metrics: MetricTracker::default(),
             flags: EventFlags::default(),
@@ -473,19 +476,31 @@ where
         let vehicle = &self.vehicle;
         let held = &self.ctl.held;
         // The outputs are those of the first evaluation: the others compute the derivative only.
-        let first = |tt: f64, ss: &AircraftState| vehicle.derivative(tt, ss, held);
-        let rest = |tt: f64, ss: &AircraftState| vehicle.rates(tt, ss, held);
         match self.method {
-            IntegrationMethod::Rk4 => rk4_step_split(t, self.state, h, first, rest),
+            IntegrationMethod::Rk4 => {
+                let out = rk4_step_in_place(
+                    t,
+                    &self.state,
+                    h,
+                    &mut self.rk4,
+                    |tt, ss, d| vehicle.derivative_into(tt, ss, held, d),
+                    |tt, ss, d| vehicle.rates_into(tt, ss, held, d),
+                );
+                (*self.rk4.next(), out)
+            }
             IntegrationMethod::Fast => {
+                let first = |tt: f64, ss: &AircraftState| vehicle.derivative(tt, ss, held);
+                let rest = |tt: f64, ss: &AircraftState| vehicle.rates(tt, ss, held);
                 let project = |s| project_state(vehicle, held.steering_mode, s);
-                let (legs, channels) =
-                    (vehicle.layout.legs().len(), vehicle.layout.channels().len());
-                let norm = |low: &AircraftState, high: &AircraftState, y0: &AircraftState| {
-                    aircraft_error_norm(low, high, y0, legs, channels)
-                };
-                self.fast
-                    .step_split(t, self.state, h, first, rest, &norm, &project)
+                self.fast.step_split(
+                    t,
+                    self.state,
+                    h,
+                    first,
+                    rest,
+                    &aircraft_error_norm,
+                    &project,
+                )
             }
         }
     }
@@ -602,8 +617,7 @@ where
     /// finite, advances the time and the tread peaks.
     fn accept(&mut self, next: AircraftState) -> Result<(), SimError> {
         let next = project_state(&self.vehicle, self.ctl.held.steering_mode, next);
-        let layout = self.vehicle.layout;
-        if let Some(sub) = next.non_finite_in(layout.legs().len(), layout.channels().len()) {
+        if let Some(sub) = next.non_finite_subsystem() {
             return Err(SimError::NonFinite {
                 time_s: self.time_s() + self.h,
                 subsystem: sub,

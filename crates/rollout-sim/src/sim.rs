@@ -13,7 +13,9 @@ use crate::recorder::{ChannelSample, HistoryRecorder, LegSample, Observer, Sampl
 use crate::rigid_body::{Attitude, MassProperties, RigidBodyState};
 use crate::run_state::RunState;
 use crate::scenario::{InitialGear, InitialWheelSpin, Scenario};
-use crate::state::{AircraftState, PerChannel, PerLeg, WorkLedger, MAX_BRAKE_CHANNELS, MAX_LEGS};
+use crate::state::{
+    AircraftState, PerChannel, PerLeg, SlotsInUse, WorkLedger, MAX_BRAKE_CHANNELS, MAX_LEGS,
+};
 use crate::statics::{static_leg_loads_n, StaticsError};
 use crate::thrust::ThrustLevel;
 use crate::tread::{TreadCoupling, CM3_PER_M3, KELVIN_AT_0_C};
@@ -316,6 +318,7 @@ pub(crate) fn initial_state(
         gust_distance_m: 0.0,
         work: WorkLedger::default(),
         tread: PerLeg::splat(TreadState::initial(sc.tread.ambient_k())),
+        in_use: SlotsInUse::new(layout.legs().len(), layout.channels().len()),
     })
 }
 

@@ -20,6 +20,56 @@ pub const MAX_LEGS: usize = 6;
 /// Most brake channels (hydraulic lines, each with its antiskid) a layout may have \[E\].
 pub const MAX_BRAKE_CHANNELS: usize = 4;
 
+/// How many of a state's per-leg and per-brake-channel slots a run's layout uses.
+///
+/// The integrators' element-wise combinations, the fast mode's error norm and the finiteness
+/// check visit only these: the slots past them have a zero derivative, so they keep their
+/// initial values and skipping them changes no result, bit for bit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SlotsInUse {
+    /// Leg slots in use (at most [`MAX_LEGS`]).
+    pub legs: usize,
+    /// Brake-channel slots in use (at most [`MAX_BRAKE_CHANNELS`]).
+    pub channels: usize,
+}
+
+// A slot array's length tells per-leg from per-channel slots (`SlotsInUse::of`).
+const _: () = assert!(MAX_LEGS != MAX_BRAKE_CHANNELS);
+
+impl SlotsInUse {
+    /// Every slot.
+    pub const ALL: Self = Self {
+        legs: MAX_LEGS,
+        channels: MAX_BRAKE_CHANNELS,
+    };
+
+    /// The first `legs` leg slots and `channels` brake-channel slots (each at most its
+    /// capacity).
+    pub fn new(legs: usize, channels: usize) -> Self {
+        Self {
+            legs: legs.min(MAX_LEGS),
+            channels: channels.min(MAX_BRAKE_CHANNELS),
+        }
+    }
+
+    /// How many of a slot array's `slots` are in use: the legs for a per-leg array
+    /// ([`MAX_LEGS`] slots), the brake channels for a per-channel one.
+    #[inline(always)]
+    pub(crate) fn of(self, slots: usize) -> usize {
+        if slots == MAX_LEGS {
+            self.legs
+        } else {
+            self.channels
+        }
+    }
+}
+
+impl Default for SlotsInUse {
+    fn default() -> Self {
+        Self::ALL
+    }
+}
+
 /// A fixed-capacity array of per-item values (per gear leg, per brake channel) with the
 /// element-wise `Add`/`Mul<f64>` an integrator needs. Index it with the item's position in
 /// the layout.
@@ -145,13 +195,16 @@ macro_rules! aircraft_state {
         #[derive(Clone, Copy, Debug, PartialEq)]
         pub struct AircraftState {
             $($(#[doc = $doc])+ pub $name: $ty,)+
+            /// The per-leg and per-channel slots the layout uses (not integrated: the left
+            /// operand's is kept by `+` and `·`).
+            pub in_use: SlotsInUse,
         }
 
         impl Add for AircraftState {
             type Output = Self;
             #[inline]
             fn add(self, o: Self) -> Self {
-                Self { $($name: self.$name + o.$name,)+ }
+                Self { $($name: self.$name + o.$name,)+ in_use: self.in_use }
             }
         }
 
@@ -159,11 +212,23 @@ macro_rules! aircraft_state {
             type Output = Self;
             #[inline]
             fn mul(self, k: f64) -> Self {
-                Self { $($name: self.$name * k,)+ }
+                Self { $($name: self.$name * k,)+ in_use: self.in_use }
             }
         }
 
-        crate::lanes::lanes_by_field!(AircraftState { $($name),+ });
+        impl Lanes for AircraftState {
+            /// The slots in use only (`in_use`, the receiver's).
+            #[inline(always)]
+            fn lanes<const K: usize>(
+                &mut self,
+                others: [&Self; K],
+                _: SlotsInUse,
+                op: impl Fn(f64, [f64; K]) -> f64 + Copy,
+            ) {
+                let AircraftState { $($name,)+ in_use } = self;
+                $($name.lanes(others.map(|o| &o.$name), *in_use, op);)+
+            }
+        }
 
         impl AircraftState {
             /// Adds every field's scaled error `high − low` of a sub-step from `y0` to the
@@ -204,27 +269,45 @@ aircraft_state! {
 /// the same operations in the same order as the operator forms, without a temporary state
 /// per `+` and `·`.
 impl OdeState for AircraftState {
-    #[inline]
+    #[inline(always)]
     fn plus_scaled(&self, k: &Self, c: f64) -> Self {
         let mut r = *self;
-        r.lanes([k], move |y, [k]| y + k * c);
+        r.lanes([k], self.in_use, move |y, [k]| y + k * c);
         r
     }
 
-    #[inline]
+    #[inline(always)]
     fn plus_sum_scaled(&self, a: &Self, b: &Self, c: f64) -> Self {
         let mut r = *self;
-        r.lanes([a, b], move |y, [a, b]| y + (a + b) * c);
+        r.lanes([a, b], self.in_use, move |y, [a, b]| y + (a + b) * c);
         r
     }
 
-    #[inline]
+    #[inline(always)]
     fn plus_rk4(&self, k1: &Self, k2: &Self, k3: &Self, k4: &Self, c: f64) -> Self {
         let mut r = *self;
-        r.lanes([k1, k2, k3, k4], move |y, [k1, k2, k3, k4]| {
+        r.lanes([k1, k2, k3, k4], self.in_use, move |y, [k1, k2, k3, k4]| {
             y + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * c
         });
         r
+    }
+
+    /// Writes the slots `y` uses, and every other field; the spare slots keep what they hold.
+    #[inline(always)]
+    fn set_plus_scaled(&mut self, y: &Self, k: &Self, c: f64) {
+        self.in_use = y.in_use;
+        self.lanes([y, k], y.in_use, move |_, [y, k]| y + k * c);
+    }
+
+    /// Writes the slots `y` uses, and every other field; the spare slots keep what they hold.
+    #[inline(always)]
+    fn set_plus_rk4(&mut self, y: &Self, k1: &Self, k2: &Self, k3: &Self, k4: &Self, c: f64) {
+        self.in_use = y.in_use;
+        self.lanes(
+            [y, k1, k2, k3, k4],
+            y.in_use,
+            move |_, [y, k1, k2, k3, k4]| y + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * c,
+        );
     }
 }
 
@@ -241,6 +324,7 @@ impl Default for AircraftState {
             gust_distance_m: 0.0,
             work: WorkLedger::default(),
             tread: PerLeg::splat(TreadState::initial(AMBIENT_ISA_C + KELVIN_AT_0_C)),
+            in_use: SlotsInUse::ALL,
         }
     }
 }
@@ -261,15 +345,10 @@ fn leg_finite(s: &GearLegState) -> bool {
 }
 
 impl AircraftState {
-    /// The first subsystem whose state is not finite, if any.
+    /// The first subsystem whose state is not finite, if any (over the slots in use: the
+    /// others have a zero derivative and keep their initial values).
     pub fn non_finite_subsystem(&self) -> Option<&'static str> {
-        self.non_finite_in(MAX_LEGS, MAX_BRAKE_CHANNELS)
-    }
-
-    /// [`Self::non_finite_subsystem`] over the first `legs` leg slots and `channels` brake
-    /// channel slots only (the run loop's check: the slots past the layout's legs and channels
-    /// have a zero derivative and keep their finite initial values).
-    pub(crate) fn non_finite_in(&self, legs: usize, channels: usize) -> Option<&'static str> {
+        let SlotsInUse { legs, channels } = self.in_use;
         if !self.body.is_finite() {
             return Some("rigid body");
         }

@@ -2,7 +2,7 @@
 //! [`AircraftState`], which decides where the fast mode sub-steps.
 
 use crate::rigid_body::RigidBodyState;
-use crate::state::{AircraftState, PerLeg, Slots, MAX_BRAKE_CHANNELS, MAX_LEGS};
+use crate::state::{AircraftState, PerLeg, Slots, SlotsInUse};
 use crate::vec3::Vec3;
 use rollout_brakes::BrakeState;
 use rollout_control::{RudderActuatorState, SteeringActuatorState};
@@ -53,47 +53,29 @@ pub(crate) const RELATIVE_TOLERANCE: f64 = 1e-4;
 /// bookkeeping integrals are not error-controlled (they are carried along and integrated to
 /// second order).
 ///
-/// Only the first `legs` leg slots and `channels` brake-channel slots are visited: the slots
-/// past the layout's legs and channels have a zero derivative, so their error is exactly 0 and
-/// cannot raise the max-norm — skipping them gives the same norm, bit for bit.
+/// Only the slots in use (`y0.in_use`) are visited: the slots past the layout's legs and
+/// channels have a zero derivative, so their error is exactly 0 and cannot raise the
+/// max-norm — skipping them gives the same norm, bit for bit.
 pub(crate) fn aircraft_error_norm(
     low: &AircraftState,
     high: &AircraftState,
     y0: &AircraftState,
-    legs: usize,
-    channels: usize,
 ) -> f64 {
     let mut n = Norm {
         value: 0.0,
-        legs,
-        channels,
+        in_use: y0.in_use,
     };
     AircraftState::accumulate_error(low, high, y0, &mut n);
     n.value
 }
 
-// A slot array's length tells per-leg from per-channel slots (`Norm::used`).
-const _: () = assert!(MAX_LEGS != MAX_BRAKE_CHANNELS);
-
-/// A running scaled max-norm, with the number of leg and brake-channel slots in use.
+/// A running scaled max-norm, with the leg and brake-channel slots in use.
 pub(crate) struct Norm {
     value: f64,
-    legs: usize,
-    channels: usize,
+    in_use: SlotsInUse,
 }
 
 impl Norm {
-    /// How many of a slot array's `slots` are in use: the layout's legs for a per-leg array
-    /// ([`MAX_LEGS`] slots), its brake channels for a per-channel one.
-    #[inline(always)]
-    fn used(&self, slots: usize) -> usize {
-        if slots == MAX_LEGS {
-            self.legs
-        } else {
-            self.channels
-        }
-    }
-
     #[inline(always)]
     fn add(&mut self, low: f64, high: f64, y0: f64, atol: f64) {
         let r = (high - low).abs() / (atol + RELATIVE_TOLERANCE * y0.abs().max(high.abs()));
@@ -126,7 +108,7 @@ pub(crate) fn not_error_controlled<T>(_: &T, _: &T, _: &T, _: &mut Norm) {}
 /// 0).
 #[inline(always)]
 pub(crate) fn wheel_speeds(l: &PerLeg<f64>, h: &PerLeg<f64>, a: &PerLeg<f64>, n: &mut Norm) {
-    for i in 0..n.legs {
+    for i in 0..n.in_use.legs {
         n.add(l[i], h[i], a[i], tol::WHEEL_SPEED_RAD_S);
     }
 }
@@ -135,7 +117,7 @@ impl<T: ErrorControlled, const N: usize> ErrorControlled for Slots<T, N> {
     /// The slots in use (the others have a zero error and add nothing).
     #[inline(always)]
     fn accumulate(l: &Self, h: &Self, a: &Self, n: &mut Norm) {
-        for i in 0..n.used(N) {
+        for i in 0..n.in_use.of(N) {
             T::accumulate(&l[i], &h[i], &a[i], n);
         }
     }
