@@ -148,9 +148,8 @@ impl FastStepper {
         E: Fn(&S, &S, &S) -> f64,
         P: Fn(S) -> S,
     {
-        let (f0, out) = f(t, &y);
-        let state = self.advance(t, y, h, f0, |tt: f64, ss: &S| f(tt, ss).0, err, project);
-        (state, out)
+        let first = f(t, &y);
+        self.step_split(t, y, h, |_, _| first, |tt, ss| f(tt, ss).0, err, project)
     }
 
     /// [`Self::step`] with the first evaluation and the others made by different closures:
@@ -165,7 +164,7 @@ impl FastStepper {
         y: S,
         h: f64,
         first: F1,
-        rest: F,
+        mut rest: F,
         err: &E,
         project: &P,
     ) -> (S, O)
@@ -176,40 +175,73 @@ impl FastStepper {
         E: Fn(&S, &S, &S) -> f64,
         P: Fn(S) -> S,
     {
-        let (f0, out) = first(t, &y);
-        (self.advance(t, y, h, f0, rest, err, project), out)
+        let mut stages = FastStages::new(&y);
+        let out = self.step_in_place(
+            t,
+            &y,
+            h,
+            &mut stages,
+            |tt, ss, d| {
+                let (f, out) = first(tt, ss);
+                *d = f;
+                out
+            },
+            |tt, ss, d| *d = rest(tt, ss),
+            err,
+            &|s: &mut S| *s = project(*s),
+        );
+        (stages.state, out)
     }
 
-    /// The macro step from `y` at `t` given its first derivative `f0`.
+    /// [`Self::step_split`] in place: `first` and `rest` write the derivative into the buffer
+    /// they are given (every element the state uses), `project` limits a state in place, and
+    /// the sub-steps are formed in `stages` (the new state is [`FastStages::state`]), so a
+    /// large state is not copied at every sub-step. The same operations in the same order: the
+    /// same state, bit for bit.
     #[allow(clippy::too_many_arguments)]
-    fn advance<S, F, E, P>(
+    pub fn step_in_place<S, O, F1, F, E, P>(
         &mut self,
         t: f64,
-        y: S,
+        y: &S,
         h: f64,
-        f0: S,
-        mut rhs: F,
+        stages: &mut FastStages<S>,
+        first: F1,
+        mut rest: F,
         err: &E,
         project: &P,
-    ) -> S
+    ) -> O
     where
         S: OdeState,
-        F: FnMut(f64, &S) -> S,
+        F1: FnOnce(f64, &S, &mut S) -> O,
+        F: FnMut(f64, &S, &mut S),
         E: Fn(&S, &S, &S) -> f64,
-        P: Fn(S) -> S,
+        P: Fn(&mut S),
     {
         self.stats.macro_steps += 1;
         self.stats.evaluations += 1;
+        let FastStages {
+            state,
+            f0,
+            next,
+            levels,
+        } = stages;
+        let out = first(t, y, f0);
         let n = 1u64 << self.level;
         let hs = h / n as f64;
-        let mut state = y;
         let mut worst: f64 = 0.0;
         let mut deepest = self.level;
+        let levels = &mut levels[self.level as usize..];
         for i in 0..n {
             let ts = t + i as f64 * hs;
-            let first = if i == 0 { Some(f0) } else { None };
-            let (s, e, d) = self.sub_step(&mut rhs, err, project, ts, state, hs, first, self.level);
-            state = s;
+            let from = if i == 0 { y } else { &*state };
+            if i > 0 {
+                self.stats.evaluations += 1;
+                rest(ts, from, f0);
+            }
+            let (e, d) = self.sub_step(
+                levels, &mut rest, err, project, ts, from, hs, f0, next, self.level,
+            );
+            state.clone_from(next);
             worst = worst.max(e);
             deepest = deepest.max(d);
         }
@@ -218,47 +250,125 @@ impl FastStepper {
         } else if worst < FAST_COARSEN_BELOW && self.level > 0 {
             self.level -= 1;
         }
-        state
+        out
     }
 
+    /// One sub-step of `h` from `y` (its derivative `f0` given) into `out`, refined into
+    /// halves while its error norm exceeds 1; `levels` are the buffers of this level and the
+    /// deeper ones. Returns the worst accepted norm and the deepest level used.
     #[allow(clippy::too_many_arguments)]
     fn sub_step<S, F, E, P>(
         &mut self,
+        levels: &mut [LevelStages<S>],
         f: &mut F,
         err: &E,
         project: &P,
         t: f64,
-        y: S,
+        y: &S,
         h: f64,
-        f0: Option<S>,
+        f0: &S,
+        out: &mut S,
         level: u32,
-    ) -> (S, f64, u32)
+    ) -> (f64, u32)
     where
         S: OdeState,
-        F: FnMut(f64, &S) -> S,
+        F: FnMut(f64, &S, &mut S),
         E: Fn(&S, &S, &S) -> f64,
-        P: Fn(S) -> S,
+        P: Fn(&mut S),
     {
-        let f0 = match f0 {
-            Some(v) => v,
-            None => {
-                self.stats.evaluations += 1;
-                f(t, &y)
-            }
+        let Some((b, deeper)) = levels.split_first_mut() else {
+            unreachable!("a buffer per level down to FAST_MAX_LEVEL")
         };
+        // Heun–Euler (`heun_euler_step`), in place.
         self.stats.evaluations += 1;
-        let (next, euler) = heun_euler_step(t, y, h, f0, &mut *f);
-        let norm = err(&euler, &next, &y);
+        b.euler.set_plus_scaled(y, f0, h);
+        f(t + h, &b.euler, &mut b.k2);
+        out.set_plus_sum_scaled(y, f0, &b.k2, 0.5 * h);
+        let norm = err(&b.euler, out, y);
         // A NaN norm is a rejection too (refine; at the finest level the blow-up is returned
         // for the caller's finiteness check).
         if norm <= 1.0 || level >= FAST_MAX_LEVEL {
             self.stats.accepted += 1;
-            return (project(next), norm, level);
+            project(out);
+            return (norm, level);
         }
         self.stats.rejected += 1;
         let half = 0.5 * h;
-        let (mid, e1, d1) = self.sub_step(f, err, project, t, y, half, Some(f0), level + 1);
-        let (end, e2, d2) = self.sub_step(f, err, project, t + half, mid, half, None, level + 1);
-        (end, e1.max(e2), d1.max(d2))
+        let (e1, d1) = self.sub_step(
+            deeper,
+            f,
+            err,
+            project,
+            t,
+            y,
+            half,
+            f0,
+            &mut b.mid,
+            level + 1,
+        );
+        self.stats.evaluations += 1;
+        f(t + half, &b.mid, &mut b.f_mid);
+        let (e2, d2) = self.sub_step(
+            deeper,
+            f,
+            err,
+            project,
+            t + half,
+            &b.mid,
+            half,
+            &b.f_mid,
+            out,
+            level + 1,
+        );
+        (e1.max(e2), d1.max(d2))
+    }
+}
+
+/// The buffers of [`FastStepper::step_in_place`]: the macro step's state, derivative and
+/// sub-step end, and per sub-step level its Euler state, second derivative and refined
+/// midpoint. Made once per run from the initial state, as [`crate::Rk4Stages`].
+#[derive(Clone, Debug)]
+pub struct FastStages<S> {
+    state: S,
+    f0: S,
+    next: S,
+    levels: [LevelStages<S>; FAST_MAX_LEVEL as usize + 1],
+}
+
+#[derive(Clone, Copy, Debug)]
+struct LevelStages<S> {
+    euler: S,
+    k2: S,
+    mid: S,
+    f_mid: S,
+}
+
+impl<S: OdeState> FastStages<S> {
+    /// Buffers for integrating from `y`.
+    pub fn new(y: &S) -> Self {
+        let level = LevelStages {
+            euler: *y,
+            k2: *y,
+            mid: *y,
+            f_mid: *y,
+        };
+        Self {
+            state: *y,
+            f0: *y,
+            next: *y,
+            levels: [level; FAST_MAX_LEVEL as usize + 1],
+        }
+    }
+
+    /// The state the last macro step reached.
+    #[inline]
+    pub fn state(&self) -> &S {
+        &self.state
+    }
+
+    /// The state the last macro step reached, to adjust in place before it is taken.
+    #[inline]
+    pub fn state_mut(&mut self) -> &mut S {
+        &mut self.state
     }
 }

@@ -59,6 +59,13 @@ pub trait OdeState: Copy + Add<Output = Self> + Mul<f64, Output = Self> {
         *self = y.plus_scaled(k, c);
     }
 
+    /// `*self = y + (a + b)·c`, in place, as [`OdeState::set_plus_scaled`] (the fast mode's
+    /// sub-steps).
+    #[inline]
+    fn set_plus_sum_scaled(&mut self, y: &Self, a: &Self, b: &Self, c: f64) {
+        *self = y.plus_sum_scaled(a, b, c);
+    }
+
     /// `*self = y + (k1 + 2·k2 + 2·k3 + k4)·c`, in place, as [`OdeState::set_plus_scaled`].
     #[inline]
     fn set_plus_rk4(&mut self, y: &Self, k1: &Self, k2: &Self, k3: &Self, k4: &Self, c: f64) {
@@ -237,6 +244,12 @@ impl<S: OdeState> Rk4Stages<S> {
     #[inline]
     pub fn next(&self) -> &S {
         &self.next
+    }
+
+    /// The state the last step reached, to adjust in place before it is taken.
+    #[inline]
+    pub fn next_mut(&mut self) -> &mut S {
+        &mut self.next
     }
 }
 

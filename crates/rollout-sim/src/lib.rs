@@ -157,7 +157,9 @@ pub use aircraft::{
 pub use calibration::{Calibration, ModelSet};
 pub use error::{ComponentError, Readable, ScenarioError, SimError};
 pub use events::{Event, EventKind, LegName, StopReason};
-pub use fast::{heun_euler_step, FastStats, FastStepper, FAST_COARSEN_BELOW, FAST_MAX_LEVEL};
+pub use fast::{
+    heun_euler_step, FastStages, FastStats, FastStepper, FAST_COARSEN_BELOW, FAST_MAX_LEVEL,
+};
 pub use gear::{
     reference_brake_channels, reference_tricycle, BrakeChannelSettings, ContactSide,
     DifferentialSide, GearLeg, TireModelParams, MAX_CHANNELS, MAX_GEAR_LEGS,

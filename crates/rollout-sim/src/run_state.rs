@@ -6,7 +6,7 @@
 
 use crate::error::{ScenarioError, SimError};
 use crate::events::{Event, EventKind, LegName, StopReason};
-use crate::fast::{aircraft_error_norm, FastStepper};
+use crate::fast::{aircraft_error_norm, FastStages, FastStepper};
 use crate::integrator::{rk4_step_in_place, steps_per_period, IntegrationMethod, Rk4Stages};
 use crate::layout::{GearLayout, TreadSlot};
 use crate::metrics::{Authorities, AxisMoments, AxisRatios, Summary, Work};
@@ -149,6 +149,8 @@ pub(crate) struct RunState<'a, T: ?Sized, O: ?Sized> {
     fast: FastStepper,
     /// The reference mode's stage buffers.
     rk4: Rk4Stages<AircraftState>,
+    /// The fast mode's sub-step buffers.
+    fast_stages: Box<FastStages<AircraftState>>,
     state: AircraftState,
     ctl: Controllers,
     metrics: MetricTracker,
@@ -273,6 +275,7 @@ where
             k: 0,
             fast: FastStepper::new(),
             rk4: Rk4Stages::new(&state),
+            fast_stages: Box::new(FastStages::new(&state)),
             ctl,
             metrics: MetricTracker::default(),
             flags: EventFlags::default(),
@@ -306,7 +309,7 @@ where
         if self.k.is_multiple_of(self.ctrl_steps) {
             self.sample_controllers();
         }
-        let (next, out) = self.integrate();
+        let out = self.integrate();
         if self.k.is_multiple_of(self.ctrl_steps) && self.check_outcome(&out)? {
             // A terminal outcome ends the run at this state (see `stop_reason`).
             return Ok(());
@@ -315,7 +318,7 @@ where
         if self.rec_steps.is_some_and(|n| self.k.is_multiple_of(n)) {
             self.record(&out);
         }
-        self.accept(next)
+        self.accept()
     }
 
     /// Events due at the current time (brakes on, gust onset, steering failure) and the
@@ -470,32 +473,30 @@ where
     }
 
     /// One loop step of the integrator from the current state under the held commands: the
-    /// next state (not yet projected) and the model's outputs at the current state.
-    fn integrate(&mut self) -> (AircraftState, ModelOutputs) {
+    /// model's outputs at the current state; the next state (not yet projected) is left in the
+    /// integrator's buffers ([`Self::accept`] takes it).
+    fn integrate(&mut self) -> ModelOutputs {
         let (t, h) = (self.time_s(), self.h);
         let vehicle = &self.vehicle;
         let held = &self.ctl.held;
         // The outputs are those of the first evaluation: the others compute the derivative only.
+        let first = |tt: f64, ss: &AircraftState, d: &mut AircraftState| {
+            vehicle.derivative_into(tt, ss, held, d)
+        };
+        let rest = |tt: f64, ss: &AircraftState, d: &mut AircraftState| {
+            vehicle.rates_into(tt, ss, held, d)
+        };
         match self.method {
             IntegrationMethod::Rk4 => {
-                let out = rk4_step_in_place(
+                rk4_step_in_place(t, &self.state, h, &mut self.rk4, first, rest)
+            }
+            IntegrationMethod::Fast => {
+                let project = |s: &mut AircraftState| project_state(vehicle, held.steering_mode, s);
+                self.fast.step_in_place(
                     t,
                     &self.state,
                     h,
-                    &mut self.rk4,
-                    |tt, ss, d| vehicle.derivative_into(tt, ss, held, d),
-                    |tt, ss, d| vehicle.rates_into(tt, ss, held, d),
-                );
-                (*self.rk4.next(), out)
-            }
-            IntegrationMethod::Fast => {
-                let first = |tt: f64, ss: &AircraftState| vehicle.derivative(tt, ss, held);
-                let rest = |tt: f64, ss: &AircraftState| vehicle.rates(tt, ss, held);
-                let project = |s| project_state(vehicle, held.steering_mode, s);
-                self.fast.step_split(
-                    t,
-                    self.state,
-                    h,
+                    &mut self.fast_stages,
                     first,
                     rest,
                     &aircraft_error_norm,
@@ -613,17 +614,21 @@ where
         self.observer.sample(&s);
     }
 
-    /// Takes the integrated step: projects it inside the physical limits, checks that it is
-    /// finite, advances the time and the tread peaks.
-    fn accept(&mut self, next: AircraftState) -> Result<(), SimError> {
-        let next = project_state(&self.vehicle, self.ctl.held.steering_mode, next);
+    /// Takes the integrated step (from the integrator's buffers): projects it inside the
+    /// physical limits, checks that it is finite, advances the time and the tread peaks.
+    fn accept(&mut self) -> Result<(), SimError> {
+        let next = match self.method {
+            IntegrationMethod::Rk4 => self.rk4.next_mut(),
+            IntegrationMethod::Fast => self.fast_stages.state_mut(),
+        };
+        project_state(&self.vehicle, self.ctl.held.steering_mode, next);
         if let Some(sub) = next.non_finite_subsystem() {
             return Err(SimError::NonFinite {
                 time_s: self.time_s() + self.h,
                 subsystem: sub,
             });
         }
-        self.state = next;
+        self.state.clone_from(next);
         self.k += 1;
         if self.sc.tread.enabled {
             self.tread.update(self.time_s(), &self.state.tread);

@@ -385,14 +385,14 @@ fn sum_from_first(mut terms: impl Iterator<Item = f64>) -> f64 {
     terms.fold(first, |acc, x| acc + x)
 }
 
-/// The state after an accepted step or sub-step brought back inside its physical limits:
-/// wheel spins ≥ 0, brake pressures in their range, actuators within their travel (and the
-/// steering actuator following its mode).
+/// Brings the state after an accepted step or sub-step back inside its physical limits, in
+/// place: wheel spins ≥ 0, brake pressures in their range, actuators within their travel (and
+/// the steering actuator following its mode).
 pub(crate) fn project_state<T: ?Sized>(
     vehicle: &Vehicle<'_, T>,
     mode: ActuatorMode,
-    mut s: AircraftState,
-) -> AircraftState {
+    s: &mut AircraftState,
+) {
     for (i, leg) in vehicle.layout.legs().iter().enumerate() {
         if leg.brake_channel.is_some() {
             s.wheel_speed_rad_s[i] = project_wheel_speed(s.wheel_speed_rad_s[i]);
@@ -403,7 +403,6 @@ pub(crate) fn project_state<T: ?Sized>(
     }
     s.steering = project_steering(vehicle.steering, s.steering, mode);
     s.rudder = project_rudder(vehicle.rudder, s.rudder);
-    s
 }
 
 /// The recorded sample of the state `s` at time `t` with the model's outputs `o` there, the

@@ -301,6 +301,13 @@ impl OdeState for AircraftState {
 
     /// Writes the slots `y` uses, and every other field; the spare slots keep what they hold.
     #[inline(always)]
+    fn set_plus_sum_scaled(&mut self, y: &Self, a: &Self, b: &Self, c: f64) {
+        self.in_use = y.in_use;
+        self.lanes([y, a, b], y.in_use, move |_, [y, a, b]| y + (a + b) * c);
+    }
+
+    /// Writes the slots `y` uses, and every other field; the spare slots keep what they hold.
+    #[inline(always)]
     fn set_plus_rk4(&mut self, y: &Self, k1: &Self, k2: &Self, k3: &Self, k4: &Self, c: f64) {
         self.in_use = y.in_use;
         self.lanes(
