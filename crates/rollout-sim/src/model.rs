@@ -558,12 +558,12 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
                     Some(_) => (c.rolling_speed_m_s - omega[i] * re, c.fx_n),
                     None => (0.0, 0.0),
                 };
-                let params = match leg.tread {
-                    TreadSlot::Main => tc.main,
-                    TreadSlot::Nose => tc.nose,
+                let model = match leg.tread {
+                    TreadSlot::Main => &tc.main,
+                    TreadSlot::Nose => &tc.nose,
                 };
                 tc.tire(
-                    params,
+                    model,
                     &s.tread[i],
                     c,
                     vsx,

@@ -27,7 +27,7 @@ use rollout_control::{
 };
 use rollout_gear::GearLegState;
 use rollout_tire::TireModel;
-use rollout_wear::TreadState;
+use rollout_wear::{TreadKernel, TreadState};
 
 /// Everything a run produces.
 #[derive(Clone, Debug, PartialEq)]
@@ -250,8 +250,8 @@ pub(crate) fn build_vehicle<'a, T: TireModel + ?Sized>(
         thrust_decay_time_s: sc.thrust.decay_time_s,
         gust_onset_s: sc.gust.onset_s().unwrap_or(f64::INFINITY),
         tread: sc.tread.enabled.then_some(TreadCoupling {
-            main: &sc.tread.main,
-            nose: &sc.tread.nose,
+            main: TreadKernel::new(&sc.tread.main),
+            nose: TreadKernel::new(&sc.tread.nose),
             ambient_k: sc.tread.ambient_k(),
         }),
     }

@@ -21,7 +21,7 @@ use crate::error::ScenarioError;
 use crate::layout::{GearLayout, TreadSlot};
 use crate::model::ContactOutput;
 use crate::state::{PerLeg, MAX_LEGS};
-use rollout_wear::{evaluate, ContactSample, PeakTracker, TreadParams, TreadState};
+use rollout_wear::{ContactSample, PeakTracker, TreadKernel, TreadParams, TreadState};
 use serde::{Deserialize, Serialize};
 
 /// Kelvin at 0 °C.
@@ -90,11 +90,12 @@ pub struct TreadRates {
     pub wear_rate_m3_s: f64,
 }
 
-/// The tread model of a run: parameters per gear and the ambient temperature.
+/// The tread model of a run: the model of each gear's parameters (their parameter-only
+/// quantities computed once per run) and the ambient temperature.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct TreadCoupling<'a> {
-    pub(crate) main: &'a TreadParams,
-    pub(crate) nose: &'a TreadParams,
+    pub(crate) main: TreadKernel<'a>,
+    pub(crate) nose: TreadKernel<'a>,
     pub(crate) ambient_k: f64,
 }
 
@@ -106,7 +107,7 @@ impl TreadCoupling<'_> {
     #[inline]
     pub(crate) fn tire(
         &self,
-        params: &TreadParams,
+        model: &TreadKernel<'_>,
         state: &TreadState,
         c: &ContactOutput,
         slip_velocity_x_m_s: f64,
@@ -125,7 +126,7 @@ impl TreadCoupling<'_> {
             slip_ratio: c.slip_ratio,
             ambient_k: self.ambient_k,
         };
-        let e = evaluate(params, state, &sample);
+        let e = model.evaluate(state, &sample);
         *derivative = e.derivative;
         *rates = TreadRates {
             friction_power_w: e.friction_power_w,

@@ -71,7 +71,7 @@ pub use health::{PeakTracker, RemovalReason, TireHealth};
 pub use model::{
     archard_wear_rate_m3_s, evaluate, heat_partition, heated_area_m2, heated_depth_m,
     heated_fraction_target, lock_weight, rates, stored_heat_j, surface_heat_capacity_j_k,
-    TreadEvaluation,
+    TreadEvaluation, TreadKernel,
 };
 pub use params::{
     gent_modulus_pa, TreadParams, DECOMPOSITION_BLEND_K, DECOMPOSITION_TEMP_K, SHORE_A_MAX,

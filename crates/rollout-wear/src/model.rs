@@ -67,13 +67,16 @@ pub fn rates(p: &TreadParams, s: &TreadState, c: &ContactSample) -> TreadState {
 /// ε = 1/R_lock, λ clamped to [−1, 1]. At λ = 0 (equal contact times) η = e_t/(e_t + e_r).
 #[inline]
 pub fn heat_partition(p: &TreadParams, slip_ratio: f64) -> f64 {
+    let k = TreadKernel::new(p);
+    partition(k.eps, k.effusivity_ratio_sq, slip_ratio)
+}
+
+/// [`heat_partition`] from ε and the squared effusivity ratio (runway over rubber).
+#[inline]
+fn partition(eps: f64, effusivity_ratio_sq: f64, slip_ratio: f64) -> f64 {
     let lambda = slip_ratio.clamp(-1.0, 1.0);
-    let eps = 1.0 / p.locked_contact_time_ratio;
     let ratio = (1.0 + eps) / (1.0 - lambda + eps);
     // (e_r/e_t)·sqrt(r) with a single square root.
-    let effusivity_ratio_sq =
-        p.runway_conductivity_w_mk * p.runway_density_kg_m3 * p.runway_specific_heat_j_kgk
-            / (p.rubber_conductivity_w_mk * p.rubber_volumetric_heat_j_m3k());
     1.0 / (1.0 + (effusivity_ratio_sq * ratio).sqrt())
 }
 
@@ -117,11 +120,20 @@ pub fn heated_depth_m(p: &TreadParams, s: &TreadState) -> f64 {
 /// Depth and its time derivative for a contact-time rate `tau_rate`.
 #[inline]
 fn depth_and_rate(p: &TreadParams, contact_time_s: f64, tau_rate: f64) -> (f64, f64) {
-    let d0 = p.initial_heated_depth_m;
-    let dmax = p.max_heated_depth_m();
-    let cd2k = p.heated_depth_factor * p.heated_depth_factor * p.rubber_diffusivity_m2_s();
-    let u = d0 * d0 + cd2k * contact_time_s.max(0.0);
-    let d = 1.0 / (1.0 / u + 1.0 / (dmax * dmax)).sqrt();
+    TreadKernel::new(p).depth_and_rate(contact_time_s, tau_rate)
+}
+
+/// The depth law from d0², c_d²·κ and 1/d_max².
+#[inline]
+fn depth_law(
+    d0_sq: f64,
+    cd2k: f64,
+    inv_dmax_sq: f64,
+    contact_time_s: f64,
+    tau_rate: f64,
+) -> (f64, f64) {
+    let u = d0_sq + cd2k * contact_time_s.max(0.0);
+    let d = 1.0 / (1.0 / u + inv_dmax_sq).sqrt();
     let d_rate = 0.5 * d * d * d * cd2k * tau_rate / (u * u);
     (d, d_rate)
 }
@@ -152,116 +164,208 @@ pub fn archard_wear_rate_m3_s(
 /// Locked-wheel weight: smoothstep from 0 at λ_lock − w/2 to 1 at λ_lock + w/2 \[-\].
 #[inline]
 pub fn lock_weight(p: &TreadParams, slip_ratio: f64) -> f64 {
-    let x = ((slip_ratio - (p.lock_slip_ratio - p.lock_blend_width / 2.0)) / p.lock_blend_width)
-        .clamp(0.0, 1.0);
+    smoothstep((slip_ratio - (p.lock_slip_ratio - p.lock_blend_width / 2.0)) / p.lock_blend_width)
+}
+
+/// x·x·(3 − 2x) of x clamped to [0, 1].
+#[inline]
+fn smoothstep(x: f64) -> f64 {
+    let x = x.clamp(0.0, 1.0);
     x * x * (3.0 - 2.0 * x)
 }
 
 /// Full evaluation of the model for one (state, sample); see the crate docs for the equations.
 ///
 /// Inlined, so a caller that reads only some of the outputs (the derivative inside an
-/// integrator) does not pay for the others (the footprint length, the heat flux, …).
+/// integrator) does not pay for the others (the footprint length, the heat flux, …). A caller
+/// evaluating the same parameters many times should make a [`TreadKernel`] once: the same
+/// result, bit for bit, without recomputing the quantities of the parameters alone.
 #[inline]
 pub fn evaluate(p: &TreadParams, s: &TreadState, c: &ContactSample) -> TreadEvaluation {
-    let load = c.load_n.max(0.0);
-    let in_contact = if load > 0.0 { 1.0 } else { 0.0 };
-    let patch = ContactPatch::from_sample(p, c);
-    // Admissible kinematics (see `MAX_SPEED_M_S`): keeps every rate bounded on the
-    // unphysical samples an RK4 stage of a stiff vehicle transient can produce.
-    let rolling_speed = c.rolling_speed_m_s.clamp(-MAX_SPEED_M_S, MAX_SPEED_M_S);
-    let vsx = c.slip_velocity_x_m_s.clamp(-MAX_SPEED_M_S, MAX_SPEED_M_S);
-    let vsy = c.slip_velocity_y_m_s.clamp(-MAX_SPEED_M_S, MAX_SPEED_M_S);
+    TreadKernel::new(p).evaluate(s, c)
+}
 
-    // Heat generation and partition.
-    let friction_power_w = (c.force_x_n * vsx).abs() + (c.force_y_n * vsy).abs();
-    let partition = heat_partition(p, c.slip_ratio);
-    let heat_in = partition * friction_power_w;
+/// The tread model of one parameter set with every quantity that depends on the parameters
+/// alone computed once (areas, heat capacities, the effusivity ratio, the depth law's
+/// constants): [`TreadKernel::evaluate`] is [`evaluate`], bit for bit — the same operations
+/// in the same order, only the parameter-only ones hoisted.
+///
+/// ```
+/// use rollout_wear::{evaluate, ContactSample, TreadKernel, TreadParams, TreadState};
+/// let p = TreadParams::reference_main();
+/// let s = TreadState::initial(288.15);
+/// let c = ContactSample::braking(19_000.0, 50.0, 0.05, 0.39, 288.15);
+/// assert_eq!(TreadKernel::new(&p).evaluate(&s, &c), evaluate(&p, &s, &c));
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct TreadKernel<'a> {
+    p: &'a TreadParams,
+    /// ε = 1/R_lock.
+    eps: f64,
+    /// (k·ρ·c)_runway / (k·ρ·c)_rubber.
+    effusivity_ratio_sq: f64,
+    a_p: f64,
+    a_band: f64,
+    circumference: f64,
+    d0_sq: f64,
+    cd2k: f64,
+    inv_dmax_sq: f64,
+    rc: f64,
+    c_b: f64,
+    /// λ_lock − w/2.
+    lock_start: f64,
+    /// 2.3·sqrt(w·d) of the footprint.
+    area_factor_root_wd: f64,
+}
 
-    // Heated area: relaxes toward φ*(λ) over one tread circumference of rolled ground.
-    // The area is a function of the clamped fraction, so its rate is the fraction's rate only
-    // inside [0, 1]: outside (an RK4 overshoot) the fraction relaxes back while the area, and
-    // the heat the released-area term hands to the bulk, stay put.
-    let a_p = p.reference_patch_area_m2();
-    let a_band = p.band_area_m2();
-    let phi = s.heated_fraction.clamp(0.0, 1.0);
-    let area = a_p + (a_band - a_p) * phi;
-    let phi_rate = in_contact
-        * (heated_fraction_target(p, c.slip_ratio) - s.heated_fraction)
-        * rolling_speed.abs()
-        / p.circumference_m();
-    let area_rate = if (0.0..=1.0).contains(&s.heated_fraction) {
-        (a_band - a_p) * phi_rate
-    } else {
-        0.0
-    };
+impl<'a> TreadKernel<'a> {
+    /// The kernel of parameters `p`.
+    #[inline]
+    pub fn new(p: &'a TreadParams) -> Self {
+        let dmax = p.max_heated_depth_m();
+        let d0 = p.initial_heated_depth_m;
+        Self {
+            p,
+            eps: 1.0 / p.locked_contact_time_ratio,
+            effusivity_ratio_sq: p.runway_conductivity_w_mk
+                * p.runway_density_kg_m3
+                * p.runway_specific_heat_j_kgk
+                / (p.rubber_conductivity_w_mk * p.rubber_volumetric_heat_j_m3k()),
+            a_p: p.reference_patch_area_m2(),
+            a_band: p.band_area_m2(),
+            circumference: p.circumference_m(),
+            d0_sq: d0 * d0,
+            cd2k: p.heated_depth_factor * p.heated_depth_factor * p.rubber_diffusivity_m2_s(),
+            inv_dmax_sq: 1.0 / (dmax * dmax),
+            rc: p.rubber_volumetric_heat_j_m3k(),
+            c_b: p.bulk_heat_capacity_j_k(),
+            lock_start: p.lock_slip_ratio - p.lock_blend_width / 2.0,
+            area_factor_root_wd: crate::patch::AREA_FACTOR
+                * (p.section_width_m * p.outside_diameter_m).sqrt(),
+        }
+    }
 
-    // Heated layer: depth grows with the contact time.
-    let tau_rate = in_contact;
-    let (depth, depth_rate) = depth_and_rate(p, s.contact_time_s, tau_rate);
-    let rc = p.rubber_volumetric_heat_j_m3k();
-    let c_s = rc * area * depth;
-    let c_s_rate = rc * (area_rate * depth + area * depth_rate);
-    let c_b = p.bulk_heat_capacity_j_k();
+    /// The parameters.
+    pub fn params(&self) -> &'a TreadParams {
+        self.p
+    }
 
-    // Wear.
-    // Physical slip speeds cannot overflow the square; hypot is several times slower.
-    let slip_speed = (vsx * vsx + vsy * vsy).sqrt() * in_contact;
-    let shore_a = p.shore_a(s.surface_temp_k.min(p.decomposition_temp_k));
-    let hardness_pa = crate::params::gent_modulus_pa(shore_a);
-    let wear_rate = p.wear_coefficient * load * slip_speed / hardness_pa;
-    let w_lock = lock_weight(p, c.slip_ratio);
-    let flat_rate = if patch.area_m2 > 0.0 {
-        w_lock * wear_rate / patch.area_m2
-    } else {
-        0.0
-    };
+    /// Full evaluation of the model for one (state, sample): [`evaluate`].
+    #[inline]
+    pub fn evaluate(&self, s: &TreadState, c: &ContactSample) -> TreadEvaluation {
+        let p = self.p;
+        let load = c.load_n.max(0.0);
+        let in_contact = if load > 0.0 { 1.0 } else { 0.0 };
+        let patch = ContactPatch::from_sample_with(p, self.area_factor_root_wd, c);
+        // Admissible kinematics (see `MAX_SPEED_M_S`): keeps every rate bounded on the
+        // unphysical samples an RK4 stage of a stiff vehicle transient can produce.
+        let rolling_speed = c.rolling_speed_m_s.clamp(-MAX_SPEED_M_S, MAX_SPEED_M_S);
+        let vsx = c.slip_velocity_x_m_s.clamp(-MAX_SPEED_M_S, MAX_SPEED_M_S);
+        let vsy = c.slip_velocity_y_m_s.clamp(-MAX_SPEED_M_S, MAX_SPEED_M_S);
 
-    // Two-node network.
-    let theta = s.surface_temp_k - s.bulk_temp_k;
-    let conductance = p.rubber_conductivity_w_mk * area / ((depth + p.tread_thickness_m) / 2.0);
-    let h = p.convection_coefficient_w_m2k;
-    let q_conv_s = h * area * (s.surface_temp_k - c.ambient_k);
-    let q_conv_b = h * (a_band - area) * (s.bulk_temp_k - c.ambient_k);
-    // Area given up by a shrinking heated zone hands its excess heat to the bulk.
-    let q_release = theta * rc * depth * (-area_rate).max(0.0);
-    let q_sb = conductance * theta;
-    // Worn-off rubber leaves at the surface temperature: it takes the layer's excess with it.
-    let q_ablation = theta * rc * wear_rate;
-    let e_s_rate = heat_in - q_conv_s - q_sb - q_release - q_ablation;
-    let theta_rate_free = (e_s_rate - theta * c_s_rate) / c_s;
-    let bulk_rate = (q_sb + q_release - q_conv_b) / c_b;
-    // Decomposition limit: near and at T_dec the heat that would heat the layer further
-    // leaves with the pyrolysis products (the layer is pinned at T_dec, never above).
-    let q_decomposition =
-        p.decomposition_weight(s.surface_temp_k) * (c_s * (bulk_rate + theta_rate_free)).max(0.0);
-    let theta_rate = theta_rate_free - q_decomposition / c_s;
+        // Heat generation and partition.
+        let friction_power_w = (c.force_x_n * vsx).abs() + (c.force_y_n * vsy).abs();
+        let partition = partition(self.eps, self.effusivity_ratio_sq, c.slip_ratio);
+        let heat_in = partition * friction_power_w;
 
-    TreadEvaluation {
-        derivative: TreadState {
-            surface_temp_k: bulk_rate + theta_rate,
-            bulk_temp_k: bulk_rate,
-            worn_volume_m3: wear_rate,
-            flat_spot_depth_m: flat_rate,
-            friction_work_j: friction_power_w,
-            heat_into_tire_j: heat_in,
-            convected_heat_j: q_conv_s + q_conv_b,
-            ablated_heat_j: q_ablation + q_decomposition,
-            sliding_distance_m: slip_speed,
-            contact_time_s: tau_rate,
-            heated_fraction: phi_rate,
-        },
-        patch,
-        friction_power_w,
-        partition,
-        heat_into_tire_w: heat_in,
-        heat_flux_w_m2: heat_in / area,
-        heated_area_m2: area,
-        heated_depth_m: depth,
-        convection_w: q_conv_s + q_conv_b,
-        shore_a,
-        hardness_pa,
-        slip_speed_m_s: slip_speed,
-        wear_rate_m3_s: wear_rate,
-        lock_weight: w_lock,
+        // Heated area: relaxes toward φ*(λ) over one tread circumference of rolled ground.
+        // The area is a function of the clamped fraction, so its rate is the fraction's rate
+        // only inside [0, 1]: outside (an RK4 overshoot) the fraction relaxes back while the
+        // area, and the heat the released-area term hands to the bulk, stay put.
+        let (a_p, a_band) = (self.a_p, self.a_band);
+        let phi = s.heated_fraction.clamp(0.0, 1.0);
+        let area = a_p + (a_band - a_p) * phi;
+        let phi_rate = in_contact
+            * (heated_fraction_target(p, c.slip_ratio) - s.heated_fraction)
+            * rolling_speed.abs()
+            / self.circumference;
+        let area_rate = if (0.0..=1.0).contains(&s.heated_fraction) {
+            (a_band - a_p) * phi_rate
+        } else {
+            0.0
+        };
+
+        // Heated layer: depth grows with the contact time.
+        let tau_rate = in_contact;
+        let (depth, depth_rate) = self.depth_and_rate(s.contact_time_s, tau_rate);
+        let rc = self.rc;
+        let c_s = rc * area * depth;
+        let c_s_rate = rc * (area_rate * depth + area * depth_rate);
+        let c_b = self.c_b;
+
+        // Wear.
+        // Physical slip speeds cannot overflow the square; hypot is several times slower.
+        let slip_speed = (vsx * vsx + vsy * vsy).sqrt() * in_contact;
+        let shore_a = p.shore_a(s.surface_temp_k.min(p.decomposition_temp_k));
+        let hardness_pa = crate::params::gent_modulus_pa(shore_a);
+        let wear_rate = p.wear_coefficient * load * slip_speed / hardness_pa;
+        let w_lock = smoothstep((c.slip_ratio - self.lock_start) / p.lock_blend_width);
+        let flat_rate = if patch.area_m2 > 0.0 {
+            w_lock * wear_rate / patch.area_m2
+        } else {
+            0.0
+        };
+
+        // Two-node network.
+        let theta = s.surface_temp_k - s.bulk_temp_k;
+        let conductance = p.rubber_conductivity_w_mk * area / ((depth + p.tread_thickness_m) / 2.0);
+        let h = p.convection_coefficient_w_m2k;
+        let q_conv_s = h * area * (s.surface_temp_k - c.ambient_k);
+        let q_conv_b = h * (a_band - area) * (s.bulk_temp_k - c.ambient_k);
+        // Area given up by a shrinking heated zone hands its excess heat to the bulk.
+        let q_release = theta * rc * depth * (-area_rate).max(0.0);
+        let q_sb = conductance * theta;
+        // Worn-off rubber leaves at the surface temperature: it takes the layer's excess with
+        // it.
+        let q_ablation = theta * rc * wear_rate;
+        let e_s_rate = heat_in - q_conv_s - q_sb - q_release - q_ablation;
+        let theta_rate_free = (e_s_rate - theta * c_s_rate) / c_s;
+        let bulk_rate = (q_sb + q_release - q_conv_b) / c_b;
+        // Decomposition limit: near and at T_dec the heat that would heat the layer further
+        // leaves with the pyrolysis products (the layer is pinned at T_dec, never above).
+        let q_decomposition = p.decomposition_weight(s.surface_temp_k)
+            * (c_s * (bulk_rate + theta_rate_free)).max(0.0);
+        let theta_rate = theta_rate_free - q_decomposition / c_s;
+
+        TreadEvaluation {
+            derivative: TreadState {
+                surface_temp_k: bulk_rate + theta_rate,
+                bulk_temp_k: bulk_rate,
+                worn_volume_m3: wear_rate,
+                flat_spot_depth_m: flat_rate,
+                friction_work_j: friction_power_w,
+                heat_into_tire_j: heat_in,
+                convected_heat_j: q_conv_s + q_conv_b,
+                ablated_heat_j: q_ablation + q_decomposition,
+                sliding_distance_m: slip_speed,
+                contact_time_s: tau_rate,
+                heated_fraction: phi_rate,
+            },
+            patch,
+            friction_power_w,
+            partition,
+            heat_into_tire_w: heat_in,
+            heat_flux_w_m2: heat_in / area,
+            heated_area_m2: area,
+            heated_depth_m: depth,
+            convection_w: q_conv_s + q_conv_b,
+            shore_a,
+            hardness_pa,
+            slip_speed_m_s: slip_speed,
+            wear_rate_m3_s: wear_rate,
+            lock_weight: w_lock,
+        }
+    }
+
+    /// Depth and its time derivative for a contact-time rate `tau_rate` ([`depth_and_rate`]).
+    #[inline]
+    fn depth_and_rate(&self, contact_time_s: f64, tau_rate: f64) -> (f64, f64) {
+        depth_law(
+            self.d0_sq,
+            self.cd2k,
+            self.inv_dmax_sq,
+            contact_time_s,
+            tau_rate,
+        )
     }
 }

@@ -50,19 +50,26 @@ impl ContactPatch {
     /// ```
     #[inline]
     pub fn from_sample(p: &TreadParams, c: &ContactSample) -> Self {
+        let root_wd = (p.section_width_m * p.outside_diameter_m).sqrt();
+        Self::from_sample_with(p, AREA_FACTOR * root_wd, c)
+    }
+
+    /// [`Self::from_sample`] with 2.3·sqrt(w·d) of `p` given (computed once per parameter
+    /// set by [`crate::TreadKernel`]).
+    #[inline]
+    pub(crate) fn from_sample_with(
+        p: &TreadParams,
+        area_factor_root_wd: f64,
+        c: &ContactSample,
+    ) -> Self {
         let d = p.outside_diameter_m;
-        let root_wd = (p.section_width_m * d).sqrt();
         let load = c.load_n.max(0.0);
         let load_over_pressure_m2 = load / p.inflation_pressure_pa;
         let (area_m2, deflection_m, source) = if c.deflection_m > 0.0 {
             let delta = c.deflection_m.min(d / 2.0);
-            (
-                AREA_FACTOR * root_wd * delta,
-                delta,
-                PatchSource::Deflection,
-            )
+            (area_factor_root_wd * delta, delta, PatchSource::Deflection)
         } else {
-            let delta = (load_over_pressure_m2 / (AREA_FACTOR * root_wd)).min(d / 2.0);
+            let delta = (load_over_pressure_m2 / area_factor_root_wd).min(d / 2.0);
             (load_over_pressure_m2, delta, PatchSource::LoadOverPressure)
         };
         let length_m = LENGTH_FACTOR
