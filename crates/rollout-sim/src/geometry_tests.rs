@@ -203,3 +203,38 @@ fn a_constant_side_force_banks_the_aircraft_by_force_times_cg_height_over_roll_s
     );
     assert!(b < 0.0);
 }
+
+#[test]
+fn the_energy_audit_from_an_evaluation_equals_the_energy_from_the_state_bit_for_bit() {
+    // The audit of each controller period takes the strokes from the first evaluation's
+    // contacts; they must be the strokes the energy function computes from the state itself,
+    // on a banked, pitched, moving pose with every leg compressed differently.
+    let sc = Scenario::default_scenario();
+    let layout = GearLayout::from_scenario(&sc);
+    let (main, nose) = (
+        MagicFormula::thesis_main_gear(),
+        NoseCornering::thesis_nose_gear(),
+    );
+    let models: [&dyn TireModel; 3] = [&nose, &main, &main];
+    let v = build_vehicle(&sc, &layout, &models);
+    let mut s = initial_state(&sc, &layout).unwrap();
+    s.body.euler_rad.x = 1.5_f64.to_radians();
+    s.body.euler_rad.y += 0.4_f64.to_radians();
+    s.body.rates_body_rad_s.x = 0.05;
+    s.body.position_runway_m.z += 0.03;
+    for (i, leg) in s.legs.0[..3].iter_mut().enumerate() {
+        leg.axle_height_m -= 0.01 * (i as f64 + 1.0);
+    }
+    let (_, out) = v.derivative(0.0, &s, &HeldCommands::default());
+    let from_state = v.mechanical_energy_j(&s);
+    let from_outputs = v.mechanical_energy_at_j(&s, &out);
+    assert!(from_state.is_finite() && from_state > 0.0);
+    assert_eq!(from_outputs.to_bits(), from_state.to_bits());
+    // The strokes differ from leg to leg, so a stroke taken from the wrong leg would show.
+    let strokes: Vec<f64> = out.contacts.0[..3].iter().map(|c| c.stroke_m).collect();
+    let apart = |a: f64, b: f64| (a - b).abs() > 1e-4;
+    assert!(
+        apart(strokes[0], strokes[1]) && apart(strokes[1], strokes[2]),
+        "{strokes:?}"
+    );
+}

@@ -419,7 +419,7 @@ where
     /// the outcome monitor. Returns whether a terminal outcome ends the run here.
     fn check_outcome(&mut self, out: &ModelOutputs) -> Result<bool, SimError> {
         let t = self.time_s();
-        let energy_j = self.vehicle.mechanical_energy_j(&self.state);
+        let energy_j = self.vehicle.mechanical_energy_at_j(&self.state, out);
         let e0 = *self.metrics.initial_energy.get_or_insert(energy_j);
         audit_energy(t, e0, energy_j, &self.state.work)?;
         if self.outcome.terminal.is_some() {
