@@ -238,3 +238,64 @@ fn the_energy_audit_from_an_evaluation_equals_the_energy_from_the_state_bit_for_
         "{strokes:?}"
     );
 }
+
+#[test]
+fn an_in_place_rk4_step_gives_the_same_state_whatever_the_slots_marked_in_use() {
+    // The run's state marks the layout's slots in use; a state built by hand marks all of
+    // them. Both must step to the same values, and the spare slots must not move.
+    use crate::integrator::{rk4_step_in_place, Rk4Stages};
+    use crate::state::SlotsInUse;
+    let sc = Scenario::default_scenario();
+    let layout = GearLayout::from_scenario(&sc);
+    let (main, nose) = (
+        MagicFormula::thesis_main_gear(),
+        NoseCornering::thesis_nose_gear(),
+    );
+    let models: [&dyn TireModel; 3] = [&nose, &main, &main];
+    let v = build_vehicle(&sc, &layout, &models);
+    let held = HeldCommands::default();
+    let run_state = initial_state(&sc, &layout).unwrap();
+    assert_eq!(run_state.in_use, SlotsInUse::new(3, 2));
+    let all = AircraftState {
+        in_use: SlotsInUse::ALL,
+        ..run_state
+    };
+    let step = |y: &AircraftState| {
+        let mut stages = Rk4Stages::new(y);
+        let mut y = *y;
+        for k in 0..20 {
+            let t = f64::from(k) * 1e-4;
+            rk4_step_in_place(
+                t,
+                &y,
+                1e-4,
+                &mut stages,
+                |tt, ss, d| v.derivative_into(tt, ss, &held, d),
+                |tt, ss, d| v.rates_into(tt, ss, &held, d),
+            );
+            y = *stages.next();
+        }
+        y
+    };
+    let (a, b) = (step(&run_state), step(&all));
+    assert_eq!(
+        format!(
+            "{:?}",
+            AircraftState {
+                in_use: SlotsInUse::ALL,
+                ..a
+            }
+        ),
+        format!("{b:?}")
+    );
+    // The spare slots kept their initial values (the state moved: the aircraft rolls on).
+    assert_eq!(
+        format!("{:?}", &b.tread.0[3..]),
+        format!("{:?}", &run_state.tread.0[3..])
+    );
+    assert_eq!(
+        format!("{:?}", &b.brakes.0[2..]),
+        format!("{:?}", &run_state.brakes.0[2..])
+    );
+    assert!(b.body.position_runway_m.x > run_state.body.position_runway_m.x + 0.09);
+}

@@ -33,7 +33,7 @@ use crate::aircraft::{AircraftParams, Environment};
 use crate::gust::Gust;
 use crate::layout::{GearLayout, LegModel, TreadSlot};
 use crate::rigid_body::{rigid_body_derivative, Attitude, MassProperties};
-use crate::state::{AircraftState, PerChannel, PerLeg, WorkLedger, MAX_LEGS};
+use crate::state::{AircraftState, PerChannel, PerLeg, SlotsInUse, WorkLedger, MAX_LEGS};
 use crate::thrust::thrust_n;
 use crate::tread::{TreadCoupling, TreadRates};
 use crate::vec3::Vec3;
@@ -348,8 +348,9 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
     }
 
     /// [`Self::derivative`] written into `d` (in place, for the integrators' stage buffers):
-    /// every element of the slots `s` uses (`s.in_use`) is written, the others are left as
-    /// they are. Returns the model's outputs.
+    /// every element of the slots `s` uses (`s.in_use`, which must cover the layout's legs and
+    /// channels, as the run's initial state does) is written, the others are left as they are.
+    /// Returns the model's outputs.
     #[inline(always)]
     pub fn derivative_into(
         &self,
@@ -417,6 +418,11 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
         d.rudder = rudder_d;
         d.steering = steering_d;
         d.gust_distance_m = if air.gust_on { ground_speed } else { 0.0 };
+        let (legs, channels) = (self.layout.legs().len(), self.layout.channels().len());
+        debug_assert!(s.in_use.legs >= legs && s.in_use.channels >= channels);
+        if s.in_use.legs > legs || s.in_use.channels > channels {
+            zero_spare_slots(d, s.in_use, legs, channels);
+        }
         d.in_use = s.in_use;
         finish(Evaluation {
             air: &air,
@@ -781,6 +787,20 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
             - self.mass.vertical_mass_kg * g * s.body.position_runway_m.z
             + leg_energy
             + 0.5 * j * spin_sq
+    }
+}
+
+/// The derivative of the slots marked in use past the layout's `legs` and `channels` (a state
+/// built with `SlotsInUse::ALL`): zero, so that they do not move.
+#[cold]
+fn zero_spare_slots(d: &mut AircraftState, in_use: SlotsInUse, legs: usize, channels: usize) {
+    for i in legs..in_use.legs {
+        d.legs[i] = GearLegState::default();
+        d.wheel_speed_rad_s[i] = 0.0;
+        d.tread[i] = TreadState::initial(0.0);
+    }
+    for ch in channels..in_use.channels {
+        d.brakes[ch] = rollout_brakes::BrakeState::default();
     }
 }
 

@@ -54,7 +54,9 @@
 //! [`rates`] is a handful of square roots per call (one `powf` for a heated-area exponent other
 //! than 1/4, 1/2 or 1), no allocation, no branches
 //! beyond clamps; the fastest decay mode allows explicit steps of a few ms
-//! ([`TreadParams::stable_step_s`]), far above the simulator's h = 1e-4 s.
+//! ([`TreadParams::stable_step_s`]), far above the simulator's h = 1e-4 s. A caller that
+//! evaluates one parameter set many times (inside an integrator) makes a [`TreadKernel`] once:
+//! the same results bit for bit, without recomputing the quantities of the parameters alone.
 
 mod error;
 mod health;
