@@ -299,3 +299,40 @@ fn an_in_place_rk4_step_gives_the_same_state_whatever_the_slots_marked_in_use() 
     );
     assert!(b.body.position_runway_m.x > run_state.body.position_runway_m.x + 0.09);
 }
+
+#[test]
+fn an_evaluation_on_reused_working_memory_equals_a_fresh_one_bit_for_bit() {
+    // The run loop keeps the leg pass and tread rates of one evaluation for the next: every
+    // part an evaluation reads must be one it wrote. Dirty the memory with an evaluation at a
+    // very different state (braking hard, banked, one main tire in the air), then compare.
+    use crate::model::Scratch;
+    let sc = Scenario::default_scenario();
+    let layout = GearLayout::from_scenario(&sc);
+    let (main, nose) = (
+        MagicFormula::thesis_main_gear(),
+        NoseCornering::thesis_nose_gear(),
+    );
+    let models: [&dyn TireModel; 3] = [&nose, &main, &main];
+    let v = build_vehicle(&sc, &layout, &models);
+    let s = initial_state(&sc, &layout).unwrap();
+    let mut other = s;
+    other.body.euler_rad.x = 3.0_f64.to_radians();
+    other.legs[2].axle_height_m += 0.2;
+    other.wheel_speed_rad_s[1] = 0.0;
+    other.brakes[0].pressure_pa = 3.0e6;
+    let held = HeldCommands {
+        pressure_command_pa: crate::state::PerChannel::splat(3.0e6),
+        ..HeldCommands::default()
+    };
+    let mut scratch = Scratch::default();
+    let mut d_other = AircraftState::default();
+    v.derivative_reusing(0.5, &other, &held, &mut d_other, &mut scratch);
+    let (d_fresh, out_fresh) = v.derivative(2.0, &s, &held);
+    let mut d_reused = d_fresh;
+    d_reused.body.rates_body_rad_s.x = 99.0; // overwritten below
+    let out_reused = v.derivative_reusing(2.0, &s, &held, &mut d_reused, &mut scratch);
+    assert_eq!(format!("{d_reused:?}"), format!("{d_fresh:?}"));
+    assert_eq!(format!("{out_reused:?}"), format!("{out_fresh:?}"));
+    // The dirtying evaluation did differ (otherwise the test would prove nothing).
+    assert_ne!(format!("{d_other:?}"), format!("{d_fresh:?}"));
+}

@@ -170,6 +170,16 @@ struct Air {
     thrust_n: f64,
 }
 
+/// The working memory of one evaluation: the leg pass and the tread rates. An evaluation
+/// writes every part of it that it reads (the layout's legs), so the run loop keeps one across
+/// its evaluations instead of zeroing ≈ 2 KB at each; the slots past the layout's legs stay
+/// zero.
+#[derive(Default)]
+pub(crate) struct Scratch {
+    pass: LegPass,
+    tread_rates: PerLeg<TreadRates>,
+}
+
 /// What the legs and their contacts give one evaluation, per leg in the layout's order.
 #[derive(Default)]
 struct LegPass {
@@ -359,7 +369,21 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
         held: &HeldCommands,
         d: &mut AircraftState,
     ) -> ModelOutputs {
-        self.evaluate(t_s, s, held, d, |e| {
+        self.derivative_reusing(t_s, s, held, d, &mut Scratch::default())
+    }
+
+    /// [`Self::derivative_into`] on the working memory `scratch` of an earlier evaluation
+    /// (the run loop's: the evaluation rewrites every part of it that it reads).
+    #[inline(always)]
+    pub(crate) fn derivative_reusing(
+        &self,
+        t_s: f64,
+        s: &AircraftState,
+        held: &HeldCommands,
+        d: &mut AircraftState,
+        scratch: &mut Scratch,
+    ) -> ModelOutputs {
+        self.evaluate(t_s, s, held, d, scratch, |e| {
             let (steering_yaw_moment_nm, brake_yaw_moment_nm) = self.yaw_moments(e.pass);
             ModelOutputs {
                 steering_yaw_moment_nm,
@@ -396,6 +420,7 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
         s: &AircraftState,
         held: &HeldCommands,
         d: &mut AircraftState,
+        scratch: &mut Scratch,
         finish: impl FnOnce(Evaluation<'_>) -> R,
     ) -> R {
         let att = Attitude::new(s.body.euler_rad);
@@ -403,15 +428,14 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
         let ground_speed = s.body.ground_speed_m_s();
 
         let air = self.air_and_thrust(t_s, s, &att, v_body);
-        let mut pass = LegPass::default();
-        self.legs_and_contacts(s, &att, v_body, &mut pass);
-        self.wheels_and_brakes(s, held, &mut pass, d);
-        let mut tread_rates = PerLeg::<TreadRates>::default();
-        self.treads(s, &pass.contacts, &mut d.tread, &mut tread_rates);
+        let Scratch { pass, tread_rates } = scratch;
+        self.legs_and_contacts(s, &att, v_body, pass);
+        self.wheels_and_brakes(s, held, pass, d);
+        self.treads(s, &pass.contacts, &mut d.tread, tread_rates);
         let (caster, steering_d, rudder_d) = self.actuators(s, held, &pass.contacts);
-        let (force_runway, moment, gear_dissipation) = self.airframe_loads(&att, &air, &pass);
+        let (force_runway, moment, gear_dissipation) = self.airframe_loads(&att, &air, pass);
         d.body = rigid_body_derivative(&self.mass, &s.body, &att, force_runway, moment);
-        d.work = self.work_ledger(s, v_body, &air, &pass, gear_dissipation);
+        d.work = self.work_ledger(s, v_body, &air, pass, gear_dissipation);
         for i in 0..self.layout.legs().len() {
             d.legs[i] = pass.leg_out[i].derivative;
         }
@@ -426,8 +450,8 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
         d.in_use = s.in_use;
         finish(Evaluation {
             air: &air,
-            pass: &pass,
-            tread_rates: &tread_rates,
+            pass,
+            tread_rates,
             caster_angle_rad: caster,
             ground_speed_m_s: ground_speed,
         })
@@ -466,7 +490,7 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
     }
 
     /// Each leg (vertical) and its tire's contact (tangential), gear walk fed back, into `p`
-    /// (zero on entry; filled in place).
+    /// (in place: every entry of the layout's legs is written).
     #[inline(always)]
     fn legs_and_contacts(&self, s: &AircraftState, att: &Attitude, v_body: Vec3, p: &mut LegPass) {
         let g = self.env.gravity_m_s2;
@@ -545,8 +569,8 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
     /// Tread heat and wear (crate::tread): actual slip velocities, Fx without rolling
     /// resistance; a free wheel rolls freely (no longitudinal slip). Off, the zero derivative
     /// keeps the treads where they are.
-    /// Writes the derivatives of the legs' treads into `tread_d` and the rates into
-    /// `tread_rates` (zero on entry).
+    /// Writes the derivatives of the legs' treads into `tread_d` and, with the model on, their
+    /// rates into `tread_rates` (left as they are, zero, with it off).
     #[inline(always)]
     fn treads(
         &self,
@@ -735,7 +759,20 @@ impl<T: TireModel + ?Sized> Vehicle<'_, T> {
         held: &HeldCommands,
         d: &mut AircraftState,
     ) {
-        self.evaluate(t_s, s, held, d, |_| ());
+        self.rates_reusing(t_s, s, held, d, &mut Scratch::default());
+    }
+
+    /// [`Self::rates_into`] on the working memory `scratch` of an earlier evaluation.
+    #[inline(always)]
+    pub(crate) fn rates_reusing(
+        &self,
+        t_s: f64,
+        s: &AircraftState,
+        held: &HeldCommands,
+        d: &mut AircraftState,
+        scratch: &mut Scratch,
+    ) {
+        self.evaluate(t_s, s, held, d, scratch, |_| ());
     }
 
     /// Mechanical energy of the aircraft at `s`, J: kinetic and potential energy of the sprung

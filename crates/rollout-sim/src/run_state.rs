@@ -10,7 +10,7 @@ use crate::fast::{aircraft_error_norm, FastStages, FastStepper};
 use crate::integrator::{rk4_step_in_place, steps_per_period, IntegrationMethod, Rk4Stages};
 use crate::layout::{GearLayout, TreadSlot};
 use crate::metrics::{Authorities, AxisMoments, AxisRatios, Summary, Work};
-use crate::model::{ContactOutput, HeldCommands, ModelOutputs, Vehicle};
+use crate::model::{ContactOutput, HeldCommands, ModelOutputs, Scratch, Vehicle};
 use crate::outcome::{
     ContactSnapshot, Outcome, OutcomeDetail, OutcomeEvent, OutcomeMonitor, OutcomeSnapshot,
     ENERGY_AUDIT_FRACTION,
@@ -151,6 +151,8 @@ pub(crate) struct RunState<'a, T: ?Sized, O: ?Sized> {
     rk4: Rk4Stages<AircraftState>,
     /// The fast mode's sub-step buffers.
     fast_stages: Box<FastStages<AircraftState>>,
+    /// The working memory of the first evaluation of a step and of the others.
+    scratch: Box<[Scratch; 2]>,
     state: AircraftState,
     ctl: Controllers,
     metrics: MetricTracker,
@@ -276,6 +278,7 @@ where
             fast: FastStepper::new(),
             rk4: Rk4Stages::new(&state),
             fast_stages: Box::new(FastStages::new(&state)),
+            scratch: Box::default(),
             ctl,
             metrics: MetricTracker::default(),
             flags: EventFlags::default(),
@@ -480,11 +483,12 @@ where
         let vehicle = &self.vehicle;
         let held = &self.ctl.held;
         // The outputs are those of the first evaluation: the others compute the derivative only.
+        let [first_scratch, rest_scratch] = &mut *self.scratch;
         let first = |tt: f64, ss: &AircraftState, d: &mut AircraftState| {
-            vehicle.derivative_into(tt, ss, held, d)
+            vehicle.derivative_reusing(tt, ss, held, d, first_scratch)
         };
         let rest = |tt: f64, ss: &AircraftState, d: &mut AircraftState| {
-            vehicle.rates_into(tt, ss, held, d)
+            vehicle.rates_reusing(tt, ss, held, d, rest_scratch)
         };
         match self.method {
             IntegrationMethod::Rk4 => {
