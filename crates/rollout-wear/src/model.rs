@@ -67,17 +67,37 @@ pub fn rates(p: &TreadParams, s: &TreadState, c: &ContactSample) -> TreadState {
 /// ε = 1/R_lock, λ clamped to [−1, 1]. At λ = 0 (equal contact times) η = e_t/(e_t + e_r).
 #[inline]
 pub fn heat_partition(p: &TreadParams, slip_ratio: f64) -> f64 {
-    let k = TreadKernel::new(p);
-    partition(k.eps, k.effusivity_ratio_sq, slip_ratio)
+    Partition::new(p).at(slip_ratio)
 }
 
-/// [`heat_partition`] from ε and the squared effusivity ratio (runway over rubber).
-#[inline]
-fn partition(eps: f64, effusivity_ratio_sq: f64, slip_ratio: f64) -> f64 {
-    let lambda = slip_ratio.clamp(-1.0, 1.0);
-    let ratio = (1.0 + eps) / (1.0 - lambda + eps);
-    // (e_r/e_t)·sqrt(r) with a single square root.
-    1.0 / (1.0 + (effusivity_ratio_sq * ratio).sqrt())
+/// The heat partition's parameter-only quantities: ε and the squared effusivity ratio
+/// (runway over rubber).
+#[derive(Clone, Copy, Debug)]
+struct Partition {
+    eps: f64,
+    effusivity_ratio_sq: f64,
+}
+
+impl Partition {
+    #[inline]
+    fn new(p: &TreadParams) -> Self {
+        Self {
+            eps: 1.0 / p.locked_contact_time_ratio,
+            effusivity_ratio_sq: p.runway_conductivity_w_mk
+                * p.runway_density_kg_m3
+                * p.runway_specific_heat_j_kgk
+                / (p.rubber_conductivity_w_mk * p.rubber_volumetric_heat_j_m3k()),
+        }
+    }
+
+    /// [`heat_partition`] at slip ratio `slip_ratio`.
+    #[inline]
+    fn at(&self, slip_ratio: f64) -> f64 {
+        let lambda = slip_ratio.clamp(-1.0, 1.0);
+        let ratio = (1.0 + self.eps) / (1.0 - lambda + self.eps);
+        // (e_r/e_t)·sqrt(r) with a single square root.
+        1.0 / (1.0 + (self.effusivity_ratio_sq * ratio).sqrt())
+    }
 }
 
 /// Target heated fraction φ*(λ) = (1 − λ)^n for λ ∈ [0, 1], 1 for driving slip \[-\].
@@ -120,22 +140,38 @@ pub fn heated_depth_m(p: &TreadParams, s: &TreadState) -> f64 {
 /// Depth and its time derivative for a contact-time rate `tau_rate`.
 #[inline]
 fn depth_and_rate(p: &TreadParams, contact_time_s: f64, tau_rate: f64) -> (f64, f64) {
-    TreadKernel::new(p).depth_and_rate(contact_time_s, tau_rate)
+    DepthLaw::new(p).at(contact_time_s, tau_rate)
 }
 
-/// The depth law from d0², c_d²·κ and 1/d_max².
-#[inline]
-fn depth_law(
+/// The depth law's parameter-only quantities: d0², c_d²·κ and 1/d_max².
+#[derive(Clone, Copy, Debug)]
+struct DepthLaw {
     d0_sq: f64,
     cd2k: f64,
     inv_dmax_sq: f64,
-    contact_time_s: f64,
-    tau_rate: f64,
-) -> (f64, f64) {
-    let u = d0_sq + cd2k * contact_time_s.max(0.0);
-    let d = 1.0 / (1.0 / u + inv_dmax_sq).sqrt();
-    let d_rate = 0.5 * d * d * d * cd2k * tau_rate / (u * u);
-    (d, d_rate)
+}
+
+impl DepthLaw {
+    #[inline]
+    fn new(p: &TreadParams) -> Self {
+        let dmax = p.max_heated_depth_m();
+        let d0 = p.initial_heated_depth_m;
+        Self {
+            d0_sq: d0 * d0,
+            cd2k: p.heated_depth_factor * p.heated_depth_factor * p.rubber_diffusivity_m2_s(),
+            inv_dmax_sq: 1.0 / (dmax * dmax),
+        }
+    }
+
+    /// Depth and its time derivative at contact time `contact_time_s` for a contact-time rate
+    /// `tau_rate`.
+    #[inline]
+    fn at(&self, contact_time_s: f64, tau_rate: f64) -> (f64, f64) {
+        let u = self.d0_sq + self.cd2k * contact_time_s.max(0.0);
+        let d = 1.0 / (1.0 / u + self.inv_dmax_sq).sqrt();
+        let d_rate = 0.5 * d * d * d * self.cd2k * tau_rate / (u * u);
+        (d, d_rate)
+    }
 }
 
 /// Heat capacity of the heated surface layer ρ·c·A_h·d \[J/K\].
@@ -200,16 +236,11 @@ pub fn evaluate(p: &TreadParams, s: &TreadState, c: &ContactSample) -> TreadEval
 #[derive(Clone, Copy, Debug)]
 pub struct TreadKernel<'a> {
     p: &'a TreadParams,
-    /// ε = 1/R_lock.
-    eps: f64,
-    /// (k·ρ·c)_runway / (k·ρ·c)_rubber.
-    effusivity_ratio_sq: f64,
+    partition: Partition,
+    depth: DepthLaw,
     a_p: f64,
     a_band: f64,
     circumference: f64,
-    d0_sq: f64,
-    cd2k: f64,
-    inv_dmax_sq: f64,
     rc: f64,
     c_b: f64,
     /// λ_lock − w/2.
@@ -222,21 +253,13 @@ impl<'a> TreadKernel<'a> {
     /// The kernel of parameters `p`.
     #[inline]
     pub fn new(p: &'a TreadParams) -> Self {
-        let dmax = p.max_heated_depth_m();
-        let d0 = p.initial_heated_depth_m;
         Self {
             p,
-            eps: 1.0 / p.locked_contact_time_ratio,
-            effusivity_ratio_sq: p.runway_conductivity_w_mk
-                * p.runway_density_kg_m3
-                * p.runway_specific_heat_j_kgk
-                / (p.rubber_conductivity_w_mk * p.rubber_volumetric_heat_j_m3k()),
+            partition: Partition::new(p),
+            depth: DepthLaw::new(p),
             a_p: p.reference_patch_area_m2(),
             a_band: p.band_area_m2(),
             circumference: p.circumference_m(),
-            d0_sq: d0 * d0,
-            cd2k: p.heated_depth_factor * p.heated_depth_factor * p.rubber_diffusivity_m2_s(),
-            inv_dmax_sq: 1.0 / (dmax * dmax),
             rc: p.rubber_volumetric_heat_j_m3k(),
             c_b: p.bulk_heat_capacity_j_k(),
             lock_start: p.lock_slip_ratio - p.lock_blend_width / 2.0,
@@ -265,7 +288,7 @@ impl<'a> TreadKernel<'a> {
 
         // Heat generation and partition.
         let friction_power_w = (c.force_x_n * vsx).abs() + (c.force_y_n * vsy).abs();
-        let partition = partition(self.eps, self.effusivity_ratio_sq, c.slip_ratio);
+        let partition = self.partition.at(c.slip_ratio);
         let heat_in = partition * friction_power_w;
 
         // Heated area: relaxes toward φ*(λ) over one tread circumference of rolled ground.
@@ -287,7 +310,7 @@ impl<'a> TreadKernel<'a> {
 
         // Heated layer: depth grows with the contact time.
         let tau_rate = in_contact;
-        let (depth, depth_rate) = self.depth_and_rate(s.contact_time_s, tau_rate);
+        let (depth, depth_rate) = self.depth.at(s.contact_time_s, tau_rate);
         let rc = self.rc;
         let c_s = rc * area * depth;
         let c_s_rate = rc * (area_rate * depth + area * depth_rate);
@@ -355,17 +378,5 @@ impl<'a> TreadKernel<'a> {
             wear_rate_m3_s: wear_rate,
             lock_weight: w_lock,
         }
-    }
-
-    /// Depth and its time derivative for a contact-time rate `tau_rate` ([`depth_and_rate`]).
-    #[inline]
-    fn depth_and_rate(&self, contact_time_s: f64, tau_rate: f64) -> (f64, f64) {
-        depth_law(
-            self.d0_sq,
-            self.cd2k,
-            self.inv_dmax_sq,
-            contact_time_s,
-            tau_rate,
-        )
     }
 }
