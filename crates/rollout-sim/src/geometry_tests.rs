@@ -204,11 +204,11 @@ fn a_constant_side_force_banks_the_aircraft_by_force_times_cg_height_over_roll_s
     assert!(b < 0.0);
 }
 
-#[test]
-fn the_energy_audit_from_an_evaluation_equals_the_energy_from_the_state_bit_for_bit() {
-    // The audit of each controller period takes the strokes from the first evaluation's
-    // contacts; they must be the strokes the energy function computes from the state itself,
-    // on a banked, pitched, moving pose with every leg compressed differently.
+/// Runs `f` on the default scenario, its layout and its vehicle with the thesis tires (nose
+/// law on the nose leg, the Magic Formula on the main legs).
+fn with_default_vehicle<R>(
+    f: impl FnOnce(&Scenario, &GearLayout, &Vehicle<'_, dyn TireModel>) -> R,
+) -> R {
     let sc = Scenario::default_scenario();
     let layout = GearLayout::from_scenario(&sc);
     let (main, nose) = (
@@ -216,27 +216,36 @@ fn the_energy_audit_from_an_evaluation_equals_the_energy_from_the_state_bit_for_
         NoseCornering::thesis_nose_gear(),
     );
     let models: [&dyn TireModel; 3] = [&nose, &main, &main];
-    let v = build_vehicle(&sc, &layout, &models);
-    let mut s = initial_state(&sc, &layout).unwrap();
-    s.body.euler_rad.x = 1.5_f64.to_radians();
-    s.body.euler_rad.y += 0.4_f64.to_radians();
-    s.body.rates_body_rad_s.x = 0.05;
-    s.body.position_runway_m.z += 0.03;
-    for (i, leg) in s.legs.0[..3].iter_mut().enumerate() {
-        leg.axle_height_m -= 0.01 * (i as f64 + 1.0);
-    }
-    let (_, out) = v.derivative(0.0, &s, &HeldCommands::default());
-    let from_state = v.mechanical_energy_j(&s);
-    let from_outputs = v.mechanical_energy_at_j(&s, &out);
-    assert!(from_state.is_finite() && from_state > 0.0);
-    assert_eq!(from_outputs.to_bits(), from_state.to_bits());
-    // The strokes differ from leg to leg, so a stroke taken from the wrong leg would show.
-    let strokes: Vec<f64> = out.contacts.0[..3].iter().map(|c| c.stroke_m).collect();
-    let apart = |a: f64, b: f64| (a - b).abs() > 1e-4;
-    assert!(
-        apart(strokes[0], strokes[1]) && apart(strokes[1], strokes[2]),
-        "{strokes:?}"
-    );
+    f(&sc, &layout, &build_vehicle(&sc, &layout, &models))
+}
+
+#[test]
+fn the_energy_audit_from_an_evaluation_equals_the_energy_from_the_state_bit_for_bit() {
+    // The audit of each controller period takes the strokes from the first evaluation's
+    // contacts; they must be the strokes the energy function computes from the state itself,
+    // on a banked, pitched, moving pose with every leg compressed differently.
+    with_default_vehicle(|sc, layout, v| {
+        let mut s = initial_state(sc, layout).unwrap();
+        s.body.euler_rad.x = 1.5_f64.to_radians();
+        s.body.euler_rad.y += 0.4_f64.to_radians();
+        s.body.rates_body_rad_s.x = 0.05;
+        s.body.position_runway_m.z += 0.03;
+        for (i, leg) in s.legs.0[..3].iter_mut().enumerate() {
+            leg.axle_height_m -= 0.01 * (i as f64 + 1.0);
+        }
+        let (_, out) = v.derivative(0.0, &s, &HeldCommands::default());
+        let from_state = v.mechanical_energy_j(&s);
+        let from_outputs = v.mechanical_energy_at_j(&s, &out);
+        assert!(from_state.is_finite() && from_state > 0.0);
+        assert_eq!(from_outputs.to_bits(), from_state.to_bits());
+        // The strokes differ from leg to leg, so a stroke taken from the wrong leg would show.
+        let strokes: Vec<f64> = out.contacts.0[..3].iter().map(|c| c.stroke_m).collect();
+        let apart = |a: f64, b: f64| (a - b).abs() > 1e-4;
+        assert!(
+            apart(strokes[0], strokes[1]) && apart(strokes[1], strokes[2]),
+            "{strokes:?}"
+        );
+    });
 }
 
 #[test]
@@ -245,59 +254,53 @@ fn an_in_place_rk4_step_gives_the_same_state_whatever_the_slots_marked_in_use() 
     // them. Both must step to the same values, and the spare slots must not move.
     use crate::integrator::{rk4_step_in_place, Rk4Stages};
     use crate::state::SlotsInUse;
-    let sc = Scenario::default_scenario();
-    let layout = GearLayout::from_scenario(&sc);
-    let (main, nose) = (
-        MagicFormula::thesis_main_gear(),
-        NoseCornering::thesis_nose_gear(),
-    );
-    let models: [&dyn TireModel; 3] = [&nose, &main, &main];
-    let v = build_vehicle(&sc, &layout, &models);
-    let held = HeldCommands::default();
-    let run_state = initial_state(&sc, &layout).unwrap();
-    assert_eq!(run_state.in_use, SlotsInUse::new(3, 2));
-    let all = AircraftState {
-        in_use: SlotsInUse::ALL,
-        ..run_state
-    };
-    let step = |y: &AircraftState| {
-        let mut stages = Rk4Stages::new(y);
-        let mut y = *y;
-        for k in 0..20 {
-            let t = f64::from(k) * 1e-4;
-            rk4_step_in_place(
-                t,
-                &y,
-                1e-4,
-                &mut stages,
-                |tt, ss, d| v.derivative_into(tt, ss, &held, d),
-                |tt, ss, d| v.rates_into(tt, ss, &held, d),
-            );
-            y = *stages.next();
-        }
-        y
-    };
-    let (a, b) = (step(&run_state), step(&all));
-    assert_eq!(
-        format!(
-            "{:?}",
-            AircraftState {
-                in_use: SlotsInUse::ALL,
-                ..a
+    with_default_vehicle(|sc, layout, v| {
+        let held = HeldCommands::default();
+        let run_state = initial_state(sc, layout).unwrap();
+        assert_eq!(run_state.in_use, SlotsInUse::new(3, 2));
+        let all = AircraftState {
+            in_use: SlotsInUse::ALL,
+            ..run_state
+        };
+        let step = |y: &AircraftState| {
+            let mut stages = Rk4Stages::new(y);
+            let mut y = *y;
+            for k in 0..20 {
+                let t = f64::from(k) * 1e-4;
+                rk4_step_in_place(
+                    t,
+                    &y,
+                    1e-4,
+                    &mut stages,
+                    |tt, ss, d| v.derivative_into(tt, ss, &held, d),
+                    |tt, ss, d| v.rates_into(tt, ss, &held, d),
+                );
+                y = *stages.next();
             }
-        ),
-        format!("{b:?}")
-    );
-    // The spare slots kept their initial values (the state moved: the aircraft rolls on).
-    assert_eq!(
-        format!("{:?}", &b.tread.0[3..]),
-        format!("{:?}", &run_state.tread.0[3..])
-    );
-    assert_eq!(
-        format!("{:?}", &b.brakes.0[2..]),
-        format!("{:?}", &run_state.brakes.0[2..])
-    );
-    assert!(b.body.position_runway_m.x > run_state.body.position_runway_m.x + 0.09);
+            y
+        };
+        let (a, b) = (step(&run_state), step(&all));
+        assert_eq!(
+            format!(
+                "{:?}",
+                AircraftState {
+                    in_use: SlotsInUse::ALL,
+                    ..a
+                }
+            ),
+            format!("{b:?}")
+        );
+        // The spare slots kept their initial values (the state moved: the aircraft rolls on).
+        assert_eq!(
+            format!("{:?}", &b.tread.0[3..]),
+            format!("{:?}", &run_state.tread.0[3..])
+        );
+        assert_eq!(
+            format!("{:?}", &b.brakes.0[2..]),
+            format!("{:?}", &run_state.brakes.0[2..])
+        );
+        assert!(b.body.position_runway_m.x > run_state.body.position_runway_m.x + 0.09);
+    });
 }
 
 #[test]
@@ -306,33 +309,27 @@ fn an_evaluation_on_reused_working_memory_equals_a_fresh_one_bit_for_bit() {
     // part an evaluation reads must be one it wrote. Dirty the memory with an evaluation at a
     // very different state (braking hard, banked, one main tire in the air), then compare.
     use crate::model::Scratch;
-    let sc = Scenario::default_scenario();
-    let layout = GearLayout::from_scenario(&sc);
-    let (main, nose) = (
-        MagicFormula::thesis_main_gear(),
-        NoseCornering::thesis_nose_gear(),
-    );
-    let models: [&dyn TireModel; 3] = [&nose, &main, &main];
-    let v = build_vehicle(&sc, &layout, &models);
-    let s = initial_state(&sc, &layout).unwrap();
-    let mut other = s;
-    other.body.euler_rad.x = 3.0_f64.to_radians();
-    other.legs[2].axle_height_m += 0.2;
-    other.wheel_speed_rad_s[1] = 0.0;
-    other.brakes[0].pressure_pa = 3.0e6;
-    let held = HeldCommands {
-        pressure_command_pa: crate::state::PerChannel::splat(3.0e6),
-        ..HeldCommands::default()
-    };
-    let mut scratch = Scratch::default();
-    let mut d_other = AircraftState::default();
-    v.derivative_reusing(0.5, &other, &held, &mut d_other, &mut scratch);
-    let (d_fresh, out_fresh) = v.derivative(2.0, &s, &held);
-    let mut d_reused = d_fresh;
-    d_reused.body.rates_body_rad_s.x = 99.0; // overwritten below
-    let out_reused = v.derivative_reusing(2.0, &s, &held, &mut d_reused, &mut scratch);
-    assert_eq!(format!("{d_reused:?}"), format!("{d_fresh:?}"));
-    assert_eq!(format!("{out_reused:?}"), format!("{out_fresh:?}"));
-    // The dirtying evaluation did differ (otherwise the test would prove nothing).
-    assert_ne!(format!("{d_other:?}"), format!("{d_fresh:?}"));
+    with_default_vehicle(|sc, layout, v| {
+        let s = initial_state(sc, layout).unwrap();
+        let mut other = s;
+        other.body.euler_rad.x = 3.0_f64.to_radians();
+        other.legs[2].axle_height_m += 0.2;
+        other.wheel_speed_rad_s[1] = 0.0;
+        other.brakes[0].pressure_pa = 3.0e6;
+        let held = HeldCommands {
+            pressure_command_pa: crate::state::PerChannel::splat(3.0e6),
+            ..HeldCommands::default()
+        };
+        let mut scratch = Scratch::default();
+        let mut d_other = AircraftState::default();
+        v.derivative_reusing(0.5, &other, &held, &mut d_other, &mut scratch);
+        let (d_fresh, out_fresh) = v.derivative(2.0, &s, &held);
+        let mut d_reused = d_fresh;
+        d_reused.body.rates_body_rad_s.x = 99.0; // overwritten below
+        let out_reused = v.derivative_reusing(2.0, &s, &held, &mut d_reused, &mut scratch);
+        assert_eq!(format!("{d_reused:?}"), format!("{d_fresh:?}"));
+        assert_eq!(format!("{out_reused:?}"), format!("{out_fresh:?}"));
+        // The dirtying evaluation did differ (otherwise the test would prove nothing).
+        assert_ne!(format!("{d_other:?}"), format!("{d_fresh:?}"));
+    });
 }
